@@ -1,0 +1,44 @@
+#include "app/cli/cli_support.h"
+
+#include "core/kinematics/skeleton_file.h"
+#include "core/util/text.h"
+
+namespace chiro::cli {
+
+camera::ImageSize ParseImageSize(const std::string& text) {
+  if (text.empty()) return {};
+  const size_t x = text.find('x');
+  const auto width = x == std::string::npos ? std::nullopt : util::ParseInt(text.substr(0, x));
+  const auto height = x == std::string::npos ? std::nullopt : util::ParseInt(text.substr(x + 1));
+  if (!width || !height || *width <= 0 || *height <= 0) {
+    throw CommandError("--image-size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
+  }
+  return {*width, *height};
+}
+
+kinematics::Skeleton LoadSkeleton(const std::string& path) {
+  if (path.empty()) return kinematics::BuiltinBat();
+  return OrThrow(kinematics::ReadSkeletonFile(path));
+}
+
+void AddCalibrationInputOptions(CLI::App& command, CalibrationInput& input, bool positional) {
+  if (positional) {
+    command.add_option("input", input.paths, "Calibration file(s) or a MultiCamSelfCal folder")->required();
+  } else {
+    command.add_option("--calibration", input.paths, "Calibration file(s) or a MultiCamSelfCal folder")->required();
+  }
+  command.add_option("--format", input.format, "auto|anipose|opencv|dlt|mcsc")
+      ->check(CLI::IsMember({"auto", "anipose", "opencv", "dlt", "mcsc"}));
+  command.add_option("--profile", input.profile, "Argus/easyWand camera profile for DLT coefficients");
+  command.add_option("--image-size", input.image_size, "Image size WIDTHxHEIGHT for DLT cameras without a profile");
+}
+
+camera::Calibration LoadCalibration(const CalibrationInput& input) {
+  camera::CalibrationReadOptions options;
+  options.format = *camera::ParseCalibrationFormat(input.format);
+  options.profile_path = input.profile;
+  options.image_size = ParseImageSize(input.image_size);
+  return OrThrow(camera::ReadCalibration(input.paths, options));
+}
+
+}  // namespace chiro::cli

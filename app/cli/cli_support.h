@@ -1,0 +1,39 @@
+// Helpers shared by the chiro subcommands: option parsing and loading inputs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "core/camera/calibration.h"
+#include "core/kinematics/skeleton.h"
+#include "core/util/expected.h"
+
+namespace chiro::cli {
+
+// The value of an Expected, or a CommandError with its message.
+template <typename T>
+T OrThrow(util::Expected<T> expected) {
+  if (!expected) throw CommandError(expected.error().message);
+  return std::move(expected).value();
+}
+inline void OrThrow(const util::Status& status) {
+  if (!status) throw CommandError(status.error().message);
+}
+
+// "1280x720" -> size; empty text -> unknown size.
+camera::ImageSize ParseImageSize(const std::string& text);
+
+// The given skeleton file, or the built-in bat when the path is empty.
+kinematics::Skeleton LoadSkeleton(const std::string& path);
+
+struct CalibrationInput {
+  std::vector<std::string> paths;
+  std::string format = "auto";
+  std::string profile;
+  std::string image_size;
+};
+void AddCalibrationInputOptions(CLI::App& command, CalibrationInput& input, bool positional);
+camera::Calibration LoadCalibration(const CalibrationInput& input);
+
+}  // namespace chiro::cli

@@ -1,0 +1,22 @@
+// The chiro subcommands. Each Add*Command registers its options and a callback;
+// callbacks report failures by throwing CommandError, which main() prints.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace chiro::cli {
+
+// A failure the user can act on: printed as "chiro: error: <message>", exit code 1.
+class CommandError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void AddSkeletonCommand(CLI::App& app);
+void AddCalibCommand(CLI::App& app);
+void AddTriangulateCommand(CLI::App& app);
+void AddDemoCommand(CLI::App& app);
+
+}  // namespace chiro::cli

@@ -1,0 +1,7 @@
+find_package(OpenCV 4 REQUIRED COMPONENTS core)
+chiro_add_module(camera
+  SOURCES lens_distortion.cpp camera.cpp triangulation.cpp calibration.cpp
+          anipose_toml.cpp opencv_yaml.cpp dlt_csv.cpp mcsc.cpp
+  DEPS chiro::math chiro::util Eigen3::Eigen)
+# OpenCV's FileStorage reads the YAML/XML calibrations; only core is linked (never highgui).
+target_link_libraries(chiro_camera PRIVATE opencv_core tomlplusplus::tomlplusplus)

@@ -1,0 +1,201 @@
+#include "core/camera/calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "core/camera/calibration_formats.h"
+#include "core/math/rotation.h"
+#include "core/util/natural_sort.h"
+#include "core/util/text.h"
+
+namespace chiro::camera {
+
+using util::Error;
+using util::Expected;
+
+std::optional<PixelOrigin> ParsePixelOrigin(const std::string& text) {
+  if (text == "top-left") return PixelOrigin::kTopLeft;
+  if (text == "bottom-left") return PixelOrigin::kBottomLeft;
+  return std::nullopt;
+}
+
+std::optional<CalibrationFormat> ParseCalibrationFormat(const std::string& text) {
+  if (text == "auto") return CalibrationFormat::kAuto;
+  if (text == "anipose") return CalibrationFormat::kAnipose;
+  if (text == "opencv") return CalibrationFormat::kOpenCv;
+  if (text == "dlt") return CalibrationFormat::kDlt;
+  if (text == "mcsc") return CalibrationFormat::kMcsc;
+  return std::nullopt;
+}
+
+void Calibration::SortNaturally() {
+  std::stable_sort(cameras.begin(), cameras.end(),
+                   [](const Camera& a, const Camera& b) { return util::NaturalLess(a.name(), b.name()); });
+}
+
+std::optional<size_t> Calibration::IndexOf(const std::string& camera_name) const {
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    if (cameras[i].name() == camera_name) return i;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+Expected<CalibrationFormat> DetectFormat(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::is_directory(path) || util::EndsWith(path, ".Pmat.cal")) return CalibrationFormat::kMcsc;
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".toml") return CalibrationFormat::kAnipose;
+  if (extension == ".yaml" || extension == ".yml" || extension == ".xml") return CalibrationFormat::kOpenCv;
+  if (extension == ".csv" || extension == ".txt") return CalibrationFormat::kDlt;
+  return Error{path + ": cannot tell the calibration format from the name; pass --format anipose|opencv|dlt|mcsc"};
+}
+
+Expected<Calibration> ReadOne(const std::string& path, CalibrationFormat format, const CalibrationReadOptions& options) {
+  switch (format) {
+    case CalibrationFormat::kAnipose: return ReadAniposeToml(path);
+    case CalibrationFormat::kOpenCv: return ReadOpenCvYaml(path);
+    case CalibrationFormat::kDlt: return ReadDltCsv(path, options.profile_path, options.image_size);
+    case CalibrationFormat::kMcsc: return ReadMcsc(path);
+    case CalibrationFormat::kAuto: break;
+  }
+  return Error{path + ": no calibration format chosen"};
+}
+
+}  // namespace
+
+Expected<Calibration> ReadCalibration(const std::vector<std::string>& paths, const CalibrationReadOptions& options) {
+  if (paths.empty()) return Error{"no calibration file given"};
+  Calibration all;
+  for (const std::string& path : paths) {
+    if (!std::filesystem::exists(path)) return Error{path + ": no such file or folder"};
+    CalibrationFormat format = options.format;
+    if (format == CalibrationFormat::kAuto) {
+      auto detected = DetectFormat(path);
+      if (!detected) return detected.error();
+      format = *detected;
+    }
+    if (!options.profile_path.empty() && format != CalibrationFormat::kDlt) {
+      return Error{options.profile_path + ": a camera profile applies to DLT coefficients only, and " + path +
+                   " is not a DLT file"};
+    }
+    auto part = ReadOne(path, format, options);
+    if (!part) return part.error();
+    for (Camera& camera : part->cameras) {
+      if (all.IndexOf(camera.name())) return Error{path + ": camera '" + camera.name() + "' appears twice"};
+      all.cameras.push_back(std::move(camera));
+    }
+    all.notes.insert(all.notes.end(), part->notes.begin(), part->notes.end());
+  }
+  if (all.cameras.empty()) return Error{paths.front() + ": no cameras found"};
+  all.SortNaturally();
+  return all;
+}
+
+util::Status DeclareDltOrigin(Calibration& calibration, PixelOrigin origin, bool require_height) {
+  for (Camera& camera : calibration.cameras) {
+    if (camera.pixel_frame() != PixelFrame::kAsDigitised) continue;
+    if (origin == PixelOrigin::kTopLeft) {
+      camera = camera.DeclaredTopLeft();
+    } else if (camera.image_size().Known()) {
+      camera = camera.FromBottomLeft();
+    } else if (require_height || camera.lens()) {
+      return Error{"camera '" + camera.name() +
+                   "': a bottom-left image origin needs the image height; give a camera profile or --image-size"};
+    }
+  }
+  return util::Ok{};
+}
+
+util::Status RequireOriginForProfiles(const Calibration& calibration) {
+  for (const Camera& camera : calibration.cameras) {
+    if (camera.pixel_frame() == PixelFrame::kAsDigitised && camera.lens()) {
+      return Error{"camera '" + camera.name() +
+                   "': a DLT with a distortion profile needs the points' image origin; pass --origin top-left "
+                   "(DLTdv8) or --origin bottom-left (DLTdv 5-7, Argus)"};
+    }
+  }
+  return util::Ok{};
+}
+
+namespace {
+
+// TOML 0.5 (the 'toml' Python package Anipose uses) wants floats spelled as floats.
+std::string TomlFloat(double value) {
+  if (std::isnan(value)) return "nan";
+  std::string text = util::FormatDouble(value);
+  if (text.find_first_of(".eE") == std::string::npos) text += ".0";
+  return text;
+}
+
+template <typename Vector>
+std::string TomlArray(const Vector& v) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + TomlFloat(v(i));
+  return text + "]";
+}
+
+// Largest raw-pixel difference, over a grid on the image, between a lens and the
+// same coefficients applied with another K.
+double LensApproximationError(const LensDistortion& lens, const Eigen::Matrix3d& K, ImageSize size) {
+  const LensDistortion approximation(K, lens.coefficients());
+  double worst = 0;
+  for (int i = 0; i <= 20; ++i) {
+    for (int j = 0; j <= 20; ++j) {
+      const Eigen::Vector2d raw(size.width * i / 20.0, size.height * j / 20.0);
+      const Eigen::Vector2d linear = lens.Undistort(raw);
+      if (!linear.allFinite()) continue;
+      worst = std::max(worst, (approximation.Distort(linear) - raw).norm());
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+Expected<std::string> FormatAniposeToml(const Calibration& calibration, std::vector<std::string>& notes) {
+  std::ostringstream out;
+  for (size_t index = 0; index < calibration.cameras.size(); ++index) {
+    const Camera& camera = calibration.cameras[index];
+    const std::string who = "camera '" + camera.name() + "'";
+    if (camera.pixel_frame() == PixelFrame::kAsDigitised) {
+      return Error{who + ": the DLT coefficients do not say which image origin they were computed in; pass "
+                         "--origin top-left (DLTdv8) or --origin bottom-left (DLTdv 5-7, Argus)"};
+    }
+    if (!camera.image_size().Known()) {
+      return Error{who + ": image size unknown; give a camera profile or --image-size WIDTHxHEIGHT"};
+    }
+    const auto pinhole = camera.Decompose();
+    if (!pinhole) return Error{who + ": the projection has no finite camera centre, so no K, R, t exist"};
+    const Eigen::Matrix3d& K = pinhole->K;
+    DistortionCoefficients distortion;
+    if (camera.lens()) {
+      distortion = camera.lens()->coefficients();
+      const double relative = (camera.lens()->K() - K).norm() / K.norm();
+      if (relative > 1e-9) {
+        notes.push_back(who + ": the distortion profile's K differs from the DLT's K; the exported lens is off by up to " +
+                        util::FormatDouble(LensApproximationError(*camera.lens(), K, camera.image_size())) + " px");
+      }
+    }
+    if (std::abs(K(0, 1)) > 1e-6 * K(0, 0)) {
+      notes.push_back(who + ": K has a skew of " + util::FormatDouble(K(0, 1)) +
+                      " px, which OpenCV-based tools (Anipose) ignore");
+    }
+    const Eigen::Vector3d rotation = math::RodriguesFromRotation(pinhole->cam_from_world.linear());
+    out << "[cam_" << index << "]\n";
+    out << "name = \"" << camera.name() << "\"\n";
+    out << "size = [" << camera.image_size().width << ", " << camera.image_size().height << "]\n";
+    out << "matrix = [" << TomlArray(K.row(0)) << ", " << TomlArray(K.row(1)) << ", " << TomlArray(K.row(2)) << "]\n";
+    out << "distortions = " << TomlArray(distortion.AsVector()) << "\n";
+    out << "rotation = " << TomlArray(rotation) << "\n";
+    out << "translation = " << TomlArray(pinhole->cam_from_world.translation()) << "\n\n";
+  }
+  out << "[metadata]\nadjusted = false\nsource = \"ChiroTrack\"\n";
+  return out.str();
+}
+
+}  // namespace chiro::camera

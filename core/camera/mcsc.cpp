@@ -1,0 +1,131 @@
+// Reader for MultiCamSelfCal results: camera%d.Pmat.cal and %d.rad files.
+#include <filesystem>
+#include <map>
+#include <regex>
+
+#include "core/camera/calibration_formats.h"
+#include "core/util/text.h"
+
+namespace chiro::camera {
+namespace {
+
+namespace fs = std::filesystem;
+using util::Error;
+using util::Expected;
+
+Expected<Matrix34d> ReadPmat(const std::string& path) {
+  auto text = util::ReadTextFile(path);
+  if (!text) return text.error();
+  Matrix34d P;
+  int row = 0;
+  const auto lines = util::SplitLines(*text);
+  for (size_t l = 0; l < lines.size(); ++l) {
+    const auto fields = util::SplitBlanks(lines[l]);
+    if (fields.empty()) continue;
+    const int line_number = static_cast<int>(l + 1);
+    if (row == 3) return Error::At(path, line_number, "expected 3 rows of a 3x4 projection matrix, found more");
+    if (fields.size() != 4) return Error::At(path, line_number, "expected 4 numbers, found " + std::to_string(fields.size()));
+    for (int c = 0; c < 4; ++c) {
+      const auto value = util::ParseDouble(fields[static_cast<size_t>(c)]);
+      if (!value) return Error::At(path, line_number, "'" + fields[static_cast<size_t>(c)] + "' is not a number");
+      P(row, c) = *value;
+    }
+    ++row;
+  }
+  if (row != 3) return Error{path + ": expected a 3x4 projection matrix (3 rows of 4 numbers), found " + std::to_string(row) + " rows"};
+  return P;
+}
+
+// Lines "K11 = 1000.0" .. "K33 = 1", then "kc1 = ..." .. "kc4 = ..." (k1 k2 p1 p2).
+Expected<LensDistortion> ReadRad(const std::string& path) {
+  auto text = util::ReadTextFile(path);
+  if (!text) return text.error();
+  std::map<std::string, double> values;
+  const auto lines = util::SplitLines(*text);
+  for (size_t l = 0; l < lines.size(); ++l) {
+    const std::string line = util::Trim(lines[l]);
+    if (line.empty()) continue;
+    const size_t equals = line.find('=');
+    const int line_number = static_cast<int>(l + 1);
+    if (equals == std::string::npos) return Error::At(path, line_number, "expected 'NAME = VALUE'");
+    std::string value_text = util::Trim(line.substr(equals + 1));
+    if (!value_text.empty() && value_text.back() == ';') value_text.pop_back();
+    const auto value = util::ParseDouble(value_text);
+    if (!value) return Error::At(path, line_number, "'" + value_text + "' is not a number");
+    values[util::Trim(line.substr(0, equals))] = *value;
+  }
+  Eigen::Matrix3d K;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      const std::string key = "K" + std::to_string(r + 1) + std::to_string(c + 1);
+      if (!values.count(key)) return Error::InField(path, key, "missing (expected K11 .. K33 and kc1 .. kc4)");
+      K(r, c) = values[key];
+    }
+  }
+  double kc[4];
+  for (int i = 0; i < 4; ++i) {
+    const std::string key = "kc" + std::to_string(i + 1);
+    if (!values.count(key)) return Error::InField(path, key, "missing (expected kc1 .. kc4)");
+    kc[i] = values[key];
+  }
+  return LensDistortion(K, {kc[0], kc[1], kc[2], kc[3], 0.0});
+}
+
+// Res.dat: one "width height" line per camera, in camera order.
+std::vector<ImageSize> ReadResolutions(const fs::path& folder) {
+  std::vector<ImageSize> sizes;
+  auto text = util::ReadTextFile((folder / "Res.dat").string());
+  if (!text) return sizes;
+  for (const std::string& line : util::SplitLines(*text)) {
+    const auto fields = util::SplitBlanks(line);
+    if (fields.size() < 2) continue;
+    const auto w = util::ParseDouble(fields[0]), h = util::ParseDouble(fields[1]);
+    sizes.push_back(w && h ? ImageSize{static_cast<int>(*w), static_cast<int>(*h)} : ImageSize{});
+  }
+  return sizes;
+}
+
+}  // namespace
+
+util::Expected<Calibration> ReadMcsc(const std::string& path) {
+  const fs::path folder = fs::is_directory(path) ? fs::path(path) : fs::path(path).parent_path();
+  const std::regex pmat_name(R"(camera(\d+)\.Pmat\.cal)");
+  std::map<int, fs::path> pmats;
+  if (fs::is_directory(path)) {
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      std::smatch match;
+      const std::string name = entry.path().filename().string();
+      if (std::regex_match(name, match, pmat_name)) pmats[std::stoi(match[1])] = entry.path();
+    }
+  } else {
+    std::smatch match;
+    const std::string name = fs::path(path).filename().string();
+    if (!std::regex_match(name, match, pmat_name)) return Error{path + ": expected a file named camera<N>.Pmat.cal"};
+    pmats[std::stoi(match[1])] = path;
+  }
+  if (pmats.empty()) return Error{path + ": no camera<N>.Pmat.cal files found (expected MultiCamSelfCal output)"};
+  const std::vector<ImageSize> sizes = ReadResolutions(folder);
+  Calibration calibration;
+  size_t order = 0;
+  for (const auto& [index, pmat_path] : pmats) {
+    auto P = ReadPmat(pmat_path.string());
+    if (!P) return P.error();
+    std::optional<LensDistortion> lens;
+    for (const std::string& rad_name : {std::to_string(index) + ".rad", "camera" + std::to_string(index) + ".rad"}) {
+      const fs::path rad_path = folder / rad_name;
+      if (!fs::exists(rad_path)) continue;
+      auto rad = ReadRad(rad_path.string());
+      if (!rad) return rad.error();
+      if (!rad->coefficients().IsZero()) lens = *rad;
+      break;
+    }
+    const ImageSize size = order < sizes.size() ? sizes[order] : ImageSize{};
+    calibration.cameras.push_back(Camera::Projective("camera" + std::to_string(index), *P, lens, size));
+    ++order;
+  }
+  calibration.notes.push_back(path + ": MultiCamSelfCal pixels are used as top-left pixels without a shift "
+                                     "(MATLAB numbers pixel centres from 1)");
+  return calibration;
+}
+
+}  // namespace chiro::camera

@@ -1,0 +1,166 @@
+// Reader for OpenCV FileStorage calibration files (YAML or XML), including the
+// ROS camera_info layout and files holding several cameras as top-level maps.
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+#include <vector>
+
+#include "core/camera/calibration_formats.h"
+#include "core/math/rotation.h"
+
+namespace chiro::camera {
+namespace {
+
+using util::Error;
+using util::Expected;
+
+cv::FileNode FirstOf(const cv::FileNode& parent, std::initializer_list<const char*> keys, std::string& found) {
+  for (const char* key : keys) {
+    const cv::FileNode node = parent[key];
+    if (!node.empty() && !node.isNone()) {
+      found = key;
+      return node;
+    }
+  }
+  return {};
+}
+
+// A matrix as !!opencv-matrix, as a ROS {rows, cols, data} map, or as a flat sequence.
+Expected<Eigen::MatrixXd> ReadMatrix(const cv::FileNode& node, const std::string& path, const std::string& field) {
+  int rows = -1, cols = -1;
+  cv::FileNode data = node;
+  if (node.isMap()) {
+    if (node["data"].empty()) return Error::InField(path, field, "expected a matrix with 'data'");
+    rows = static_cast<int>(node["rows"]);
+    cols = static_cast<int>(node["cols"]);
+    data = node["data"];
+  }
+  if (!data.isSeq()) return Error::InField(path, field, "expected a matrix or a sequence of numbers");
+  std::vector<double> values;
+  for (const cv::FileNode& entry : data) {
+    if (!entry.isReal() && !entry.isInt()) return Error::InField(path, field, "matrix entries must be numbers");
+    values.push_back(static_cast<double>(entry));
+  }
+  if (rows < 0) {
+    rows = static_cast<int>(values.size());
+    cols = 1;
+  }
+  if (rows * cols != static_cast<int>(values.size())) {
+    return Error::InField(path, field, "rows x cols = " + std::to_string(rows * cols) + " but data holds " +
+                                           std::to_string(values.size()) + " numbers");
+  }
+  Eigen::MatrixXd m(rows, cols);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) m(r, c) = values[static_cast<size_t>(r * cols + c)];
+  return m;
+}
+
+bool HoldsCamera(const cv::FileNode& node) {
+  return node.isMap() && (!node["camera_matrix"].empty() || !node["K"].empty() || !node["cameraMatrix"].empty() ||
+                          !node["intrinsic_matrix"].empty());
+}
+
+Expected<Camera> ReadCamera(const cv::FileNode& node, const std::string& default_name, const std::string& path,
+                            const std::string& prefix, std::vector<std::string>& notes) {
+  std::string key;
+  const cv::FileNode k_node = FirstOf(node, {"camera_matrix", "cameraMatrix", "K", "intrinsic_matrix"}, key);
+  auto K = ReadMatrix(k_node, path, prefix + key);
+  if (!K) return K.error();
+  if (K->rows() * K->cols() != 9) return Error::InField(path, prefix + key, "expected a 3x3 camera matrix");
+  Eigen::Matrix3d K3 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(K->data());
+  if (K->rows() == 3 && K->cols() == 3) K3 = *K;
+  if (!(K3(0, 0) > 0 && K3(1, 1) > 0)) return Error::InField(path, prefix + key, "focal lengths must be positive");
+
+  Eigen::Matrix<double, 5, 1> coefficients = Eigen::Matrix<double, 5, 1>::Zero();
+  const cv::FileNode d_node =
+      FirstOf(node, {"distortion_coefficients", "dist_coeffs", "distCoeffs", "D", "dist"}, key);
+  if (!d_node.empty()) {
+    auto d = ReadMatrix(d_node, path, prefix + key);
+    if (!d) return d.error();
+    const Eigen::VectorXd flat = Eigen::Map<const Eigen::VectorXd>(d->data(), d->size());
+    if (flat.size() < 4) return Error::InField(path, prefix + key, "expected 4 or 5 coefficients (k1 k2 p1 p2 [k3])");
+    const Eigen::Index used = std::min<Eigen::Index>(5, flat.size());
+    if (flat.size() > 5 && flat.tail(flat.size() - 5).cwiseAbs().maxCoeff() > 0) {
+      return Error::InField(path, prefix + key,
+                            "the rational / thin-prism distortion terms beyond k3 are not supported (expected 5 coefficients)");
+    }
+    coefficients.head(used) = flat.head(used);
+  }
+
+  ImageSize size;
+  if (!node["image_width"].empty()) {
+    size.width = static_cast<int>(node["image_width"]);
+    size.height = static_cast<int>(node["image_height"]);
+  } else {
+    const cv::FileNode s_node = FirstOf(node, {"image_size", "imageSize", "size"}, key);
+    if (!s_node.empty()) {
+      auto s = ReadMatrix(s_node, path, prefix + key);
+      if (!s) return s.error();
+      if (s->size() != 2) return Error::InField(path, prefix + key, "expected [width, height]");
+      size = {static_cast<int>((*s)(0)), static_cast<int>((*s)(1))};
+    }
+  }
+
+  Eigen::Isometry3d cam_from_world = Eigen::Isometry3d::Identity();
+  const cv::FileNode r_node = FirstOf(node, {"R", "rvec", "rotation", "rotation_matrix"}, key);
+  if (!r_node.empty()) {
+    auto r = ReadMatrix(r_node, path, prefix + key);
+    if (!r) return r.error();
+    if (r->size() == 3) {
+      cam_from_world.linear() = math::RotationFromRodrigues(Eigen::Map<const Eigen::Vector3d>(r->data()));
+    } else if (r->rows() == 3 && r->cols() == 3) {
+      const Eigen::Matrix3d R = *r;
+      if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0) {
+        return Error::InField(path, prefix + key, "expected a rotation matrix (orthonormal, determinant +1)");
+      }
+      cam_from_world.linear() = R;
+    } else {
+      return Error::InField(path, prefix + key, "expected a 3x3 rotation matrix or a 3-vector Rodrigues rotation");
+    }
+  }
+  const cv::FileNode t_node = FirstOf(node, {"T", "t", "tvec", "translation"}, key);
+  if (!t_node.empty()) {
+    auto t = ReadMatrix(t_node, path, prefix + key);
+    if (!t) return t.error();
+    if (t->size() != 3) return Error::InField(path, prefix + key, "expected 3 numbers");
+    cam_from_world.translation() = Eigen::Map<const Eigen::Vector3d>(t->data());
+  }
+  std::string name = default_name;
+  if (!node["camera_name"].empty() && node["camera_name"].isString()) name = static_cast<std::string>(node["camera_name"]);
+  if (r_node.empty() && t_node.empty()) {
+    notes.push_back(path + ": camera '" + name + "' has no extrinsics (R, T); placed at the world origin");
+  }
+  return Camera::Pinhole(name, K3, DistortionCoefficients::FromVector(coefficients), size, cam_from_world);
+}
+
+}  // namespace
+
+util::Expected<Calibration> ReadOpenCvYaml(const std::string& path) {
+  cv::FileStorage storage;
+  try {
+    if (!storage.open(path, cv::FileStorage::READ)) return Error{path + ": cannot open as an OpenCV FileStorage file"};
+  } catch (const cv::Exception& e) {
+    return Error{path + ": not a valid OpenCV YAML/XML file: " + e.msg};
+  }
+  Calibration calibration;
+  const cv::FileNode root = storage.root();
+  const std::string stem = std::filesystem::path(path).stem().string();
+  if (HoldsCamera(root)) {
+    auto camera = ReadCamera(root, stem, path, "", calibration.notes);
+    if (!camera) return camera.error();
+    calibration.cameras.push_back(std::move(*camera));
+    return calibration;
+  }
+  for (const cv::FileNode& child : root) {
+    if (!HoldsCamera(child)) continue;
+    auto camera = ReadCamera(child, child.name(), path, child.name() + ".", calibration.notes);
+    if (!camera) return camera.error();
+    calibration.cameras.push_back(std::move(*camera));
+  }
+  if (calibration.cameras.empty()) {
+    return Error{path + ": no camera found (expected 'camera_matrix' or 'K' at the top level or in a top-level map)"};
+  }
+  return calibration;
+}
+
+}  // namespace chiro::camera

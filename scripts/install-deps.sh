@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages ChiroTrack builds and tests with, if any are missing.
+# Idempotent: a machine that has them all is left alone (no apt-get call at all).
+# Runs as root, or through sudo when not root.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ make cmake ninja-build ccache pkg-config
+  # core libraries (see ../shared/reference/platform.md and docs/building.md)
+  libeigen3-dev libopencv-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libfmt-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: not root and no sudo; install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
