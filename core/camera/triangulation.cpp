@@ -52,6 +52,14 @@ void RefineGaussNewton(const std::vector<LinearView>& views, int max_iterations,
     }
     const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
     if (!step.allFinite()) return;
+    // Near the minimum the cost change drowns in rounding, and Gauss-Newton is in
+    // its quadratic regime: take small steps as they are, until they vanish.
+    if (step.norm() <= 1e-8 * (1 + x.norm())) {
+      x += step;
+      if (step.norm() <= 1e-14 * (1 + x.norm())) return;
+      cost = SumSquaredReprojection(views, x);
+      continue;
+    }
     // Halve the step until the cost does not increase (Gauss-Newton can overshoot
     // where distortion is strong).
     double scale = 1;
@@ -63,10 +71,8 @@ void RefineGaussNewton(const std::vector<LinearView>& views, int max_iterations,
       candidate_cost = SumSquaredReprojection(views, candidate);
     }
     if (candidate_cost > cost) return;
-    const bool converged = (scale * step).norm() <= 1e-14 * (1 + x.norm()) || cost - candidate_cost <= 1e-30;
     x = candidate;
     cost = candidate_cost;
-    if (converged) return;
   }
 }
 

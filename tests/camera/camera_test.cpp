@@ -1,0 +1,114 @@
+#include "core/camera/camera.h"
+
+#include <gtest/gtest.h>
+
+#include "core/math/rotation.h"
+#include "tests/support/scene.h"
+
+namespace chiro::camera {
+namespace {
+
+TEST(Camera, ProjectionJacobianMatchesFiniteDifferences) {
+  const auto cameras = test::MakeTestRig(5);
+  const auto points = test::RandomPointsInVolume(10, 3);
+  for (const Camera& camera : cameras) {
+    for (const Eigen::Vector3d& x : points) {
+      const Matrix23d analytic = camera.ProjectJacobian(x);
+      Matrix23d numeric;
+      const double h = 1e-6;
+      for (int i = 0; i < 3; ++i) {
+        Eigen::Vector3d step = Eigen::Vector3d::Zero();
+        step(i) = h;
+        numeric.col(i) = (camera.Project(x + step) - camera.Project(x - step)) / (2 * h);
+      }
+      EXPECT_LT((analytic - numeric).norm() / analytic.norm(), 1e-6);
+    }
+  }
+}
+
+TEST(Camera, BackProjectedRayPassesThroughThePoint) {
+  const auto cameras = test::MakeTestRig(4);
+  for (const Camera& camera : cameras) {
+    for (const Eigen::Vector3d& x : test::RandomPointsInVolume(10, 5)) {
+      const Ray ray = camera.BackProject(camera.Project(x));
+      const Eigen::Vector3d to_point = x - ray.origin_in_world;
+      EXPECT_GT(to_point.dot(ray.direction_in_world), 0) << "ray points away from the point";
+      EXPECT_LT((to_point - to_point.dot(ray.direction_in_world) * ray.direction_in_world).norm(), 1e-9);
+    }
+  }
+}
+
+TEST(Camera, PinholeDepthIsTheCameraFrameZ) {
+  const Camera camera = test::MakeTestRig(1).front();
+  const Eigen::Vector3d x = test::RandomPointsInVolume(1, 2).front();
+  const auto pinhole = camera.Decompose();
+  ASSERT_TRUE(pinhole);
+  EXPECT_NEAR(camera.Depth(x), (pinhole->cam_from_world * x).z(), 1e-12);
+  EXPECT_LT((camera.Centre() - pinhole->cam_from_world.inverse().translation()).norm(), 1e-12);
+}
+
+TEST(Camera, DltAndPinholeAgree) {
+  for (const Camera& pinhole : test::MakeTestRig(6)) {
+    const auto dlt11 = pinhole.ToDlt11();
+    ASSERT_TRUE(dlt11);
+    const Camera dlt = Camera::Dlt("dlt", *dlt11, pinhole.lens(), pinhole.image_size(), PixelFrame::kTopLeft);
+    for (const Eigen::Vector3d& x : test::RandomPointsInVolume(20, 7)) {
+      EXPECT_LT((dlt.Project(x) - pinhole.Project(x)).norm(), 1e-9);
+      EXPECT_GT(dlt.Depth(x), 0);
+    }
+  }
+}
+
+TEST(Camera, DecomposingADltRecoversKRt) {
+  const Eigen::Matrix3d K = MakeK(812.5, 790.25, 640.5, 355.0, 1.5);
+  Eigen::Isometry3d cam_from_world = Eigen::Isometry3d::Identity();
+  cam_from_world.linear() = math::RotationFromRodrigues(Eigen::Vector3d(0.3, -1.2, 0.4));
+  cam_from_world.translation() = Eigen::Vector3d(0.2, -0.1, 3.0);
+  const Camera pinhole = Camera::Pinhole("p", K, {}, {1280, 720}, cam_from_world);
+  const Camera dlt = Camera::Dlt("d", *pinhole.ToDlt11(), std::nullopt, {1280, 720}, PixelFrame::kTopLeft);
+  const auto decomposed = dlt.Decompose();
+  ASSERT_TRUE(decomposed);
+  EXPECT_LT((decomposed->K - K).norm(), 1e-9);
+  EXPECT_LT((decomposed->cam_from_world.matrix() - cam_from_world.matrix()).norm(), 1e-9);
+}
+
+TEST(Camera, DecomposeHandlesANegativeDltScale) {
+  // World origin behind the camera: the DLT normalisation P(2,3) = 1 flips P's sign.
+  Eigen::Isometry3d cam_from_world = Eigen::Isometry3d::Identity();
+  cam_from_world.translation() = Eigen::Vector3d(0, 0, -1);
+  const Camera pinhole = Camera::Pinhole("p", MakeK(500, 500, 320, 240), {}, {640, 480}, cam_from_world);
+  const Camera dlt = Camera::Dlt("d", *pinhole.ToDlt11(), std::nullopt, {640, 480}, PixelFrame::kTopLeft);
+  const auto decomposed = dlt.Decompose();
+  ASSERT_TRUE(decomposed);
+  EXPECT_LT((decomposed->cam_from_world.matrix() - cam_from_world.matrix()).norm(), 1e-9);
+}
+
+TEST(Camera, BottomLeftDltBecomesATopLeftCamera) {
+  const Camera pinhole = test::MakeTestRig(1).front();
+  const double height = pinhole.image_size().height;
+  // DLT coefficients computed on bottom-left pixels: y_bl = height - y_tl.
+  Eigen::Matrix3d flip;
+  flip << 1, 0, 0, 0, -1, height, 0, 0, 1;
+  const Camera bottom_left = Camera::Projective("bl", flip * pinhole.P(), std::nullopt, pinhole.image_size());
+  const Camera declared =
+      Camera::Dlt("bl", *bottom_left.ToDlt11(), std::nullopt, pinhole.image_size(), PixelFrame::kAsDigitised)
+          .FromBottomLeft();
+  EXPECT_EQ(declared.pixel_frame(), PixelFrame::kTopLeft);
+  for (const Eigen::Vector3d& x : test::RandomPointsInVolume(10, 9)) {
+    EXPECT_LT((declared.ProjectLinear(x) - pinhole.ProjectLinear(x)).norm(), 1e-9);
+  }
+}
+
+TEST(Camera, ScalingTheWorldKeepsTheImage) {
+  for (const Camera& camera : test::MakeTestRig(2)) {
+    const Camera dlt = Camera::Dlt("d", *camera.ToDlt11(), camera.lens(), camera.image_size(), PixelFrame::kTopLeft);
+    const Camera pinhole_mm = camera.WithWorldScaled(1000), dlt_mm = dlt.WithWorldScaled(1000);
+    for (const Eigen::Vector3d& x : test::RandomPointsInVolume(5, 4)) {
+      EXPECT_LT((pinhole_mm.Project(1000 * x) - camera.Project(x)).norm(), 1e-8);
+      EXPECT_LT((dlt_mm.Project(1000 * x) - camera.Project(x)).norm(), 1e-8);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace chiro::camera

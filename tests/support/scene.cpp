@@ -1,0 +1,49 @@
+#include "tests/support/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/synth/camera_rig.h"
+
+namespace chiro::test {
+
+std::vector<camera::Camera> MakeTestRig(int num_cameras) {
+  synth::RigOptions options;
+  options.num_cameras = num_cameras;
+  return synth::MakeCameraRig(options);
+}
+
+std::vector<Eigen::Vector3d> RandomPointsInVolume(int count, unsigned seed, double half_width_m) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(-half_width_m, half_width_m);
+  const Eigen::Vector3d centre = synth::RigOptions{}.target_in_world;
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < count; ++i) points.push_back(centre + Eigen::Vector3d(uniform(random), uniform(random), uniform(random)));
+  return points;
+}
+
+std::string MakeTempDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "chiro-tests" /
+                                    (std::string(info->test_suite_name()) + "." + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+}  // namespace chiro::test
