@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/skeleton_file.h"
+#include "core/util/text.h"
+#include "tests/support/scene.h"
+
+namespace chiro::kinematics {
+namespace {
+
+Eigen::VectorXd RandomPose(const Skeleton& s, unsigned seed) {
+  std::mt19937 random(seed);
+  Eigen::VectorXd q(s.num_dof());
+  for (int i = 0; i < s.num_dof(); ++i) {
+    const DhRow& row = s.dof_row(i);
+    const double lower = std::max(row.lower, -2.0), upper = std::min(row.upper, 2.0);
+    q(i) = std::uniform_real_distribution<double>(lower, upper)(random);
+  }
+  return q;
+}
+
+double Distance(const Eigen::Matrix3Xd& p, const Skeleton& s, const std::string& a, const std::string& b) {
+  return (p.col(*s.FindMarker(a)) - p.col(*s.FindMarker(b))).norm();
+}
+
+TEST(BuiltinBat, HasThePapersStructure) {
+  const Skeleton& bat = BuiltinBat();
+  EXPECT_EQ(bat.links().size(), 25u);
+  EXPECT_EQ(bat.num_dof(), 51);
+  EXPECT_EQ(bat.markers().size(), 34u);
+  ASSERT_EQ(bat.num_groups(), 5);
+  const std::vector<size_t> sizes = {7, 8, 12, 12, 12};
+  for (int g = 1; g <= 5; ++g) EXPECT_EQ(bat.GroupDofs(g).size(), sizes[static_cast<size_t>(g - 1)]) << "group " << g;
+  // Three prismatic body translations, the rest revolute.
+  int prismatic = 0;
+  for (int i = 0; i < bat.num_dof(); ++i) prismatic += bat.dof_row(i).type == JointType::kPrismatic;
+  EXPECT_EQ(prismatic, 3);
+  // Every group has markers on its links, so every group can be estimated.
+  for (int g = 1; g <= 5; ++g) EXPECT_FALSE(bat.GroupMarkers(g).empty());
+}
+
+TEST(BuiltinBat, BoneLengthsAtZeroAndAnyPose) {
+  // Lengths (mm) of H. pratti from ../shared/reference/bat-model-and-filters.md.
+  const Skeleton& bat = BuiltinBat();
+  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(bat.num_dof())), RandomPose(bat, 4), RandomPose(bat, 5)}) {
+    const Eigen::Matrix3Xd p = MarkerPositions(bat, q);
+    for (const char* side : {"_R", "_L"}) {
+      const std::string s(side);
+      EXPECT_NEAR(Distance(p, bat, "shoulder" + s, "elbow" + s), 0.060, 1e-12);
+      EXPECT_NEAR(Distance(p, bat, "elbow" + s, "wrist" + s), 0.087, 1e-12);
+      const double metacarpal[] = {0.062, 0.064, 0.062}, phalanx1[] = {0.029, 0.021, 0.019}, phalanx2[] = {0.028, 0.014, 0.0155};
+      for (int d = 3; d <= 5; ++d) {
+        const std::string D = "D" + std::to_string(d);
+        EXPECT_NEAR(Distance(p, bat, "wrist" + s, D + "_mcp" + s), metacarpal[d - 3], 1e-12);
+        EXPECT_NEAR(Distance(p, bat, D + "_mcp" + s, D + "_ip" + s), phalanx1[d - 3], 1e-12);
+        EXPECT_NEAR(Distance(p, bat, D + "_ip" + s, D + "_tip" + s), phalanx2[d - 3], 1e-12);
+      }
+    }
+  }
+}
+
+TEST(BuiltinBat, ZeroPoseIsLeftRightSymmetric) {
+  const Skeleton& bat = BuiltinBat();
+  const Eigen::Matrix3Xd p = MarkerPositions(bat, Eigen::VectorXd::Zero(bat.num_dof()));
+  for (const auto& marker : bat.markers()) {
+    if (!util::EndsWith(marker.name, "_R")) continue;
+    const std::string left = marker.name.substr(0, marker.name.size() - 2) + "_L";
+    const Eigen::Vector3d r = p.col(*bat.FindMarker(marker.name)), l = p.col(*bat.FindMarker(left));
+    EXPECT_LT((r - Eigen::Vector3d(l.x(), -l.y(), l.z())).norm(), 1e-12) << marker.name;
+    EXPECT_LT(r.y(), 0) << marker.name << " should be on the right (-y)";
+  }
+}
+
+TEST(BuiltinBat, PrismaticDofsTranslateTheWholeBat) {
+  const Skeleton& bat = BuiltinBat();
+  Eigen::VectorXd q = RandomPose(bat, 8);
+  const Eigen::Matrix3Xd before = MarkerPositions(bat, q);
+  q(*bat.FindDof("body_tx")) += 0.5;
+  q(*bat.FindDof("body_ty")) += 0.25;
+  q(*bat.FindDof("body_tz")) -= 1.0;
+  const Eigen::Matrix3Xd after = MarkerPositions(bat, q);
+  for (Eigen::Index m = 0; m < before.cols(); ++m) {
+    EXPECT_LT((after.col(m) - before.col(m) - Eigen::Vector3d(0.5, 0.25, -1.0)).norm(), 1e-12);
+  }
+}
+
+TEST(MarkerJacobian, MatchesFiniteDifferences) {
+  const Skeleton& bat = BuiltinBat();
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Eigen::VectorXd q = RandomPose(bat, seed);
+    const Eigen::MatrixXd analytic = MarkerJacobian(bat, q);
+    Eigen::MatrixXd numeric(analytic.rows(), analytic.cols());
+    const double h = 1e-6;
+    for (int i = 0; i < bat.num_dof(); ++i) {
+      Eigen::VectorXd plus = q, minus = q;
+      plus(i) += h;
+      minus(i) -= h;
+      const Eigen::Matrix3Xd d = (MarkerPositions(bat, plus) - MarkerPositions(bat, minus)) / (2 * h);
+      numeric.col(i) = Eigen::Map<const Eigen::VectorXd>(d.data(), d.size());
+    }
+    EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-8) << "seed " << seed;
+    // Markers do not depend on DOFs outboard of them: the Jacobian is block-sparse.
+    EXPECT_EQ(analytic.col(*bat.FindDof("D3_p2_flex_R")).segment(3 * *bat.FindMarker("wrist_R"), 3).norm(), 0);
+  }
+}
+
+TEST(SkeletonFile, FormatThenParseKeepsTheKinematics) {
+  const Skeleton& bat = BuiltinBat();
+  const auto parsed = ParseSkeletonJson(FormatSkeletonJson(bat), "round-trip");
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+  EXPECT_EQ(parsed->num_dof(), bat.num_dof());
+  const Eigen::VectorXd q = RandomPose(bat, 12);
+  EXPECT_LT((MarkerPositions(*parsed, q) - MarkerPositions(bat, q)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((parsed->UpperLimits() - bat.UpperLimits()).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(SkeletonFile, ErrorsNameTheField) {
+  struct Case {
+    std::string json, expected;
+  };
+  const std::string head = R"({"format": "chirotrack-skeleton", "version": 1, "groups": ["g"], )";
+  const std::vector<Case> cases = {
+      {"{", "not valid JSON"},
+      {R"({"format": "other"})", "field 'format'"},
+      {R"({"format": "chirotrack-skeleton", "version": 7, "groups": ["g"], "links": []})", "field 'version'"},
+      {head + R"("links": [{"name": "a", "group": 1, "rows": [{"joint": "hinge"}]}]})", "links[0].rows[0].joint"},
+      {head + R"("links": [{"name": "a", "group": 1, "rows": [{"joint": "revolute", "dof": "q"}]}]})",
+       "links[0].rows[0].limits"},
+      {head + R"("links": [{"name": "a", "group": 1, "rows": []}, {"name": "b", "parent": "zz", "group": 1, "rows": []}]})",
+       "links[1].parent"},
+      {head + R"("links": [{"name": "a", "group": 2, "rows": []}]})", "links[0].group"},
+      {head + R"("links": [{"name": "a", "group": 1, "rows": []}], "markers": [{"name": "m", "link": "nope"}]})",
+       "markers[0].link"},
+      {head + R"("links": [{"name": "a", "group": 1, "rows": []}], "markers": [{"name": "m", "link": "a", "colour": "red"}]})",
+       "markers[0].colour"},
+  };
+  for (const Case& c : cases) {
+    const auto parsed = ParseSkeletonJson(c.json, "test.json");
+    ASSERT_FALSE(parsed.ok()) << c.json;
+    EXPECT_NE(parsed.error().message.find("test.json"), std::string::npos) << parsed.error().message;
+    EXPECT_NE(parsed.error().message.find(c.expected), std::string::npos) << parsed.error().message;
+  }
+}
+
+TEST(SkeletonFile, UnitsAreConverted) {
+  const std::string json = R"({"format": "chirotrack-skeleton", "version": 1, "units": {"length": "mm", "angle": "deg"},
+    "groups": ["g"], "links": [{"name": "a", "group": 1, "rows": [
+      {"joint": "revolute", "dof": "q", "theta0": 90, "a": 100, "limits": [-90, 90]}]}],
+    "markers": [{"name": "tip", "link": "a", "position": [0, 0, 0]}]})";
+  const auto parsed = ParseSkeletonJson(json, "units.json");
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+  const Eigen::Matrix3Xd p = MarkerPositions(*parsed, Eigen::VectorXd::Zero(1));
+  EXPECT_LT((p.col(0) - Eigen::Vector3d(0, 0.1, 0)).norm(), 1e-12);
+  EXPECT_NEAR(parsed->UpperLimits()(0), M_PI / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace chiro::kinematics
