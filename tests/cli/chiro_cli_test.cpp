@@ -1,0 +1,170 @@
+// Runs the chiro executable the way a user does, end to end.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <sys/wait.h>
+
+#include "core/camera/calibration.h"
+#include "core/io/dltdv_points.h"
+#include "core/util/text.h"
+#include "tests/support/scene.h"
+
+namespace chiro {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+
+CliRun Chiro(const std::string& arguments, const std::string& dir) {
+  const std::string command =
+      std::string(CHIRO_CLI_PATH) + " " + arguments + " > " + dir + "/stdout.txt 2> " + dir + "/stderr.txt";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::ReadFile(dir + "/stdout.txt"),
+          test::ReadFile(dir + "/stderr.txt")};
+}
+
+// Writes a rig and the pixels of some points (some unseen) to dir.
+std::vector<Eigen::Vector3d> WriteScene(const std::string& dir, const std::vector<camera::Camera>& cameras) {
+  const auto points = test::RandomPointsInVolume(5, 31);
+  io::PointTracks2d tracks = io::PointTracks2d::Empty({"pt1", "pt2", "pt3", "pt4", "pt5"}, static_cast<int>(cameras.size()), 3);
+  for (int f = 0; f < 3; ++f)
+    for (int p = 0; p < 5; ++p)
+      for (int k = 0; k < static_cast<int>(cameras.size()); ++k) {
+        const Eigen::Vector3d x = points[static_cast<size_t>(p)] + Eigen::Vector3d(0.1 * f, 0, 0);
+        if (p == 4 && k > 0) continue;  // point 5 is seen by one camera only
+        tracks.Set(f, p, k, cameras[static_cast<size_t>(k)].Project(x));
+      }
+  EXPECT_TRUE(io::WriteXypts(dir + "/xypts.csv", tracks).ok());
+  return points;
+}
+
+std::vector<std::vector<double>> ReadCsvRows(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  const auto lines = util::SplitLines(test::ReadFile(path));
+  for (size_t l = 1; l < lines.size(); ++l) {
+    std::vector<double> row;
+    for (const std::string& field : util::SplitFields(lines[l], ',')) row.push_back(*util::ParseDouble(field, true));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(ChiroCli, TriangulateEndToEnd) {
+  const std::string dir = test::MakeTempDir();
+  const auto cameras = test::MakeTestRig(10);
+  std::vector<std::string> notes;
+  test::WriteFile(dir + "/calibration.toml", *camera::FormatAniposeToml({cameras, {}}, notes));
+  const auto points = WriteScene(dir, cameras);
+  const CliRun run = Chiro("triangulate --calibration " + dir + "/calibration.toml --points " + dir + "/xypts.csv --out " +
+                            dir + "/trial",
+                        dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("3 frames x 5 points: 12 reconstructed, 3 missing"), std::string::npos) << run.err;
+  const auto xyz = ReadCsvRows(dir + "/trial-xyzpts.csv");
+  const auto res = ReadCsvRows(dir + "/trial-xyzres.csv");
+  ASSERT_EQ(xyz.size(), 3u);
+  ASSERT_EQ(res.size(), 3u);
+  EXPECT_EQ(util::SplitLines(test::ReadFile(dir + "/trial-xyzpts.csv"))[0].substr(0, 23), "pt1_X,pt1_Y,pt1_Z,pt2_X");
+  for (int f = 0; f < 3; ++f) {
+    for (int p = 0; p < 4; ++p) {
+      const Eigen::Vector3d truth = points[static_cast<size_t>(p)] + Eigen::Vector3d(0.1 * f, 0, 0);
+      const Eigen::Vector3d got(xyz[f][3 * p], xyz[f][3 * p + 1], xyz[f][3 * p + 2]);
+      EXPECT_LT((got - truth).norm(), 1e-9);
+      EXPECT_LT(res[f][p], 1e-6);
+    }
+    EXPECT_TRUE(std::isnan(xyz[f][12]) && std::isnan(res[f][4])) << "a point in one camera must be missing";
+  }
+}
+
+TEST(ChiroCli, TriangulateBottomLeftPointsWithAPinholeCalibration) {
+  const std::string dir = test::MakeTempDir();
+  const auto cameras = test::MakeTestRig(4);
+  std::vector<std::string> notes;
+  test::WriteFile(dir + "/calibration.toml", *camera::FormatAniposeToml({cameras, {}}, notes));
+  const auto points = WriteScene(dir, cameras);
+  auto tracks = *io::ReadXypts(dir + "/xypts.csv");
+  ASSERT_TRUE(io::ConvertOrigin(tracks, cameras, camera::PixelOrigin::kTopLeft, camera::PixelOrigin::kBottomLeft).ok());
+  ASSERT_TRUE(io::WriteXypts(dir + "/xypts_bl.csv", tracks).ok());
+  const std::string base = "triangulate --calibration " + dir + "/calibration.toml --points " + dir + "/xypts_bl.csv --out " + dir + "/bl";
+  ASSERT_EQ(Chiro(base + " --origin bottom-left", dir).exit_code, 0);
+  const auto xyz = ReadCsvRows(dir + "/bl-xyzpts.csv");
+  EXPECT_LT((Eigen::Vector3d(xyz[0][0], xyz[0][1], xyz[0][2]) - points[0]).norm(), 1e-9);
+  // Without --origin the flipped points do not fit: large residuals, not silence.
+  ASSERT_EQ(Chiro(base, dir).exit_code, 0);
+  EXPECT_GT(ReadCsvRows(dir + "/bl-xyzres.csv")[0][0], 10);
+}
+
+TEST(ChiroCli, DltdvMethodWithDltCoefficients) {
+  const std::string dir = test::MakeTempDir();
+  const auto pinhole = test::MakeTestRig(3);
+  std::vector<camera::Camera> cameras;
+  std::string csv;
+  for (int row = 0; row < 11; ++row) {
+    for (size_t k = 0; k < pinhole.size(); ++k) csv += (k ? "," : "") + util::FormatDouble((*pinhole[k].ToDlt11())[static_cast<size_t>(row)]);
+    csv += "\n";
+  }
+  for (const auto& c : pinhole) cameras.push_back(camera::Camera::Dlt(c.name(), *c.ToDlt11(), std::nullopt, {}, camera::PixelFrame::kAsDigitised));
+  test::WriteFile(dir + "/coefficients.csv", csv);
+  const auto points = WriteScene(dir, cameras);
+  const CliRun run = Chiro("triangulate --calibration " + dir + "/coefficients.csv --points " + dir +
+                            "/xypts.csv --method dltdv --out " + dir + "/dlt",
+                        dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto xyz = ReadCsvRows(dir + "/dlt-xyzpts.csv");
+  EXPECT_LT((Eigen::Vector3d(xyz[2][3], xyz[2][4], xyz[2][5]) - points[1] - Eigen::Vector3d(0.2, 0, 0)).norm(), 1e-9);
+}
+
+TEST(ChiroCli, FailuresAreMessagesNotCrashes) {
+  const std::string dir = test::MakeTempDir();
+  test::WriteFile(dir + "/bad.csv", "1,2\n3,oops\n");
+  test::WriteFile(dir + "/xypts.csv", "pt1_cam1_X,pt1_cam1_Y,pt1_cam2_X,pt1_cam2_Y\n1,2,3,4\n");
+  CliRun run = Chiro("triangulate --calibration " + dir + "/bad.csv --points " + dir + "/xypts.csv --out " + dir + "/x", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("bad.csv:2: column 2: 'oops' is not a number"), std::string::npos) << run.err;
+  run = Chiro("triangulate --calibration " + dir + "/missing.toml --points " + dir + "/xypts.csv --out " + dir + "/x", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("missing.toml: no such file"), std::string::npos) << run.err;
+  run = Chiro("triangulate --points " + dir + "/xypts.csv", dir);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--calibration"), std::string::npos) << run.err;
+  run = Chiro("skeleton info --skeleton " + dir + "/xypts.csv", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("not valid JSON"), std::string::npos) << run.err;
+}
+
+TEST(ChiroCli, SkeletonInfoAndCalibConvert) {
+  const std::string dir = test::MakeTempDir();
+  CliRun run = Chiro("skeleton info --json", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("\"dof\": 51"), std::string::npos);
+  run = Chiro("--version", dir);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("chiro "), std::string::npos);
+
+  const auto cameras = test::MakeTestRig(3);
+  std::string csv;
+  for (int row = 0; row < 11; ++row) {
+    for (size_t k = 0; k < cameras.size(); ++k) csv += (k ? "," : "") + util::FormatDouble((*cameras[k].ToDlt11())[static_cast<size_t>(row)]);
+    csv += "\n";
+  }
+  test::WriteFile(dir + "/coefficients.csv", csv);
+  run = Chiro("calib convert " + dir + "/coefficients.csv --image-size 1280x720 --out " + dir + "/calibration.toml", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("--origin"), std::string::npos) << run.err;
+  run = Chiro("calib convert " + dir + "/coefficients.csv --origin top-left --image-size 1280x720 --out " + dir +
+                  "/calibration.toml",
+              dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto read = camera::ReadCalibration({dir + "/calibration.toml"});
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  for (size_t k = 0; k < cameras.size(); ++k) {
+    for (const Eigen::Vector3d& x : test::RandomPointsInVolume(3, 1)) {
+      EXPECT_LT((read->cameras[k].ProjectLinear(x) - cameras[k].ProjectLinear(x)).norm(), 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace chiro
