@@ -1,4 +1,3 @@
-find_package(OpenCV 4 REQUIRED COMPONENTS core)
 chiro_add_module(camera
   SOURCES lens_distortion.cpp camera.cpp triangulation.cpp calibration.cpp
           anipose_toml.cpp opencv_yaml.cpp dlt_csv.cpp mcsc.cpp

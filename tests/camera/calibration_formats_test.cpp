@@ -189,20 +189,10 @@ TEST(OpenCvYaml, MalformedFilesAreReported) {
   EXPECT_NE(read.error().message.find("garbage.yaml"), std::string::npos);
 }
 
-// DLT coefficients of a rig, 11 rows x N columns, as easyWand writes them.
-std::string DltCsv(const std::vector<Camera>& cameras) {
-  Eigen::MatrixXd coefficients(11, static_cast<Eigen::Index>(cameras.size()));
-  for (size_t k = 0; k < cameras.size(); ++k) {
-    const Dlt11 c = *cameras[k].ToDlt11();
-    for (int i = 0; i < 11; ++i) coefficients(i, static_cast<Eigen::Index>(k)) = c[static_cast<size_t>(i)];
-  }
-  return Numbers(coefficients, ",");
-}
-
 TEST(DltCsv, CoefficientsWithAProfile) {
   const auto cameras = test::MakeTestRig(4);
   const std::string dir = test::MakeTempDir();
-  WriteFile(dir + "/dlt.csv", DltCsv(cameras));
+  WriteFile(dir + "/dlt.csv", test::DltCoefficientsCsv(cameras));
   std::string profile;
   for (size_t k = 0; k < cameras.size(); ++k) {
     const auto& lens = *cameras[k].lens();
@@ -233,7 +223,7 @@ TEST(DltCsv, BottomLeftCoefficientsConvertToAnipose) {
     bottom_left.push_back(Camera::Projective(c.name(), flip * c.P(), std::nullopt, c.image_size()));
   }
   const std::string dir = test::MakeTempDir();
-  WriteFile(dir + "/dlt.csv", DltCsv(bottom_left));
+  WriteFile(dir + "/dlt.csv", test::DltCoefficientsCsv(bottom_left));
   CalibrationReadOptions options;
   options.image_size = {1280, 720};
   auto read = ReadCalibration({dir + "/dlt.csv"}, options);
@@ -268,7 +258,7 @@ TEST(DltCsv, MalformedFilesNameTheLineAndColumn) {
   read = ReadCalibration({dir + "/short.csv"});
   ASSERT_FALSE(read.ok());
   EXPECT_NE(read.error().message.find("expected 11 rows"), std::string::npos);
-  WriteFile(dir + "/ok.csv", DltCsv(test::MakeTestRig(2)));
+  WriteFile(dir + "/ok.csv", test::DltCoefficientsCsv(test::MakeTestRig(2)));
   WriteFile(dir + "/profile.txt", "1 700 1280 720 640 360 1 0 0 0\n");
   CalibrationReadOptions options;
   options.profile_path = dir + "/profile.txt";

@@ -100,13 +100,8 @@ TEST(ChiroCli, DltdvMethodWithDltCoefficients) {
   const std::string dir = test::MakeTempDir();
   const auto pinhole = test::MakeTestRig(3);
   std::vector<camera::Camera> cameras;
-  std::string csv;
-  for (int row = 0; row < 11; ++row) {
-    for (size_t k = 0; k < pinhole.size(); ++k) csv += (k ? "," : "") + util::FormatDouble((*pinhole[k].ToDlt11())[static_cast<size_t>(row)]);
-    csv += "\n";
-  }
   for (const auto& c : pinhole) cameras.push_back(camera::Camera::Dlt(c.name(), *c.ToDlt11(), std::nullopt, {}, camera::PixelFrame::kAsDigitised));
-  test::WriteFile(dir + "/coefficients.csv", csv);
+  test::WriteFile(dir + "/coefficients.csv", test::DltCoefficientsCsv(pinhole));
   const auto points = WriteScene(dir, cameras);
   const CliRun run = Chiro("triangulate --calibration " + dir + "/coefficients.csv --points " + dir +
                             "/xypts.csv --method dltdv --out " + dir + "/dlt",
@@ -144,12 +139,7 @@ TEST(ChiroCli, SkeletonInfoAndCalibConvert) {
   EXPECT_NE(run.out.find("chiro "), std::string::npos);
 
   const auto cameras = test::MakeTestRig(3);
-  std::string csv;
-  for (int row = 0; row < 11; ++row) {
-    for (size_t k = 0; k < cameras.size(); ++k) csv += (k ? "," : "") + util::FormatDouble((*cameras[k].ToDlt11())[static_cast<size_t>(row)]);
-    csv += "\n";
-  }
-  test::WriteFile(dir + "/coefficients.csv", csv);
+  test::WriteFile(dir + "/coefficients.csv", test::DltCoefficientsCsv(cameras));
   run = Chiro("calib convert " + dir + "/coefficients.csv --image-size 1280x720 --out " + dir + "/calibration.toml", dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("--origin"), std::string::npos) << run.err;

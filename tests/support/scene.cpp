@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/synth/camera_rig.h"
+#include "core/util/text.h"
 
 namespace chiro::test {
 
@@ -23,6 +24,15 @@ std::vector<Eigen::Vector3d> RandomPointsInVolume(int count, unsigned seed, doub
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < count; ++i) points.push_back(centre + Eigen::Vector3d(uniform(random), uniform(random), uniform(random)));
   return points;
+}
+
+std::string DltCoefficientsCsv(const std::vector<camera::Camera>& cameras) {
+  std::string csv;
+  for (size_t row = 0; row < 11; ++row) {
+    for (size_t k = 0; k < cameras.size(); ++k) csv += (k ? "," : "") + util::FormatDouble((*cameras[k].ToDlt11())[row]);
+    csv += "\n";
+  }
+  return csv;
 }
 
 std::string MakeTempDir() {
