@@ -1,11 +1,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(chiro_tests)
+
+# One test binary for the whole suite keeps link time low on 2-core machines;
+# ctest still sees every test case.
+add_executable(chiro_tests
+  support/scene.cpp
+  util/natural_sort_test.cpp
+  camera/lens_distortion_test.cpp
+  camera/camera_test.cpp
+  camera/triangulation_test.cpp
+  camera/calibration_formats_test.cpp
+  kinematics/skeleton_test.cpp
+  io/dltdv_points_test.cpp
+  cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::io chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
   GTest::gtest GTest::gtest_main chiro_warnings)
-file(GLOB_RECURSE CHIRO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-target_sources(chiro_tests PRIVATE ${CHIRO_TEST_SOURCES})
+# The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>")
 add_dependencies(chiro_tests chiro)
 gtest_discover_tests(chiro_tests DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,7 @@
 
 #include "core/camera/calibration_formats.h"
 #include "core/math/rotation.h"
+#include "core/util/natural_sort.h"
 
 namespace chiro::camera {
 namespace {
@@ -82,13 +83,16 @@ util::Expected<Calibration> ReadAniposeToml(const std::string& path) {
     message << e.description();
     return Error::At(path, static_cast<int>(e.source().begin.line), "TOML syntax error: " + message.str());
   }
-  Calibration calibration;
+  // Cameras in the natural order of their tables (cam_9 before cam_10), which is
+  // the order of the 2D data Anipose writes; camera names may sort otherwise.
+  std::vector<std::string> keys;
   for (const auto& [key, node] : root) {
-    const std::string name(key.str());
-    if (name == "metadata") continue;
-    const toml::table* table = node.as_table();
-    if (!table) continue;
-    auto camera = ReadCamera(*table, name, path);
+    if (key.str() != "metadata" && node.is_table()) keys.emplace_back(key.str());
+  }
+  util::NaturalSort(keys);
+  Calibration calibration;
+  for (const std::string& name : keys) {
+    auto camera = ReadCamera(*root[name].as_table(), name, path);
     if (!camera) return camera.error();
     if (calibration.IndexOf(camera->name())) return Error::InField(path, name + ".name", "camera name '" + camera->name() + "' used twice");
     calibration.cameras.push_back(std::move(*camera));

@@ -92,7 +92,9 @@ Expected<Calibration> ReadCalibration(const std::vector<std::string>& paths, con
     all.notes.insert(all.notes.end(), part->notes.begin(), part->notes.end());
   }
   if (all.cameras.empty()) return Error{paths.front() + ": no cameras found"};
-  all.SortNaturally();
+  // One camera per file (OpenCV): order by camera name, since shell globs sort
+  // as text (cam10.yaml before cam2.yaml). A single file keeps its own order.
+  if (paths.size() > 1) all.SortNaturally();
   return all;
 }
 

@@ -2,9 +2,11 @@
 //
 // Readers (calibration_formats.h) cover Anipose calibration.toml, OpenCV
 // FileStorage YAML/XML, DLT coefficient CSV (+ Argus/easyWand camera profile) and
-// MultiCamSelfCal P matrices. Cameras are always in natural name order
-// (cam_9 before cam_10). Every reader error names the file, the line or field, and
-// what was expected.
+// MultiCamSelfCal P matrices. Cameras come in natural order (cam_9 before
+// cam_10): of the tables or keys of one file (Anipose, OpenCV), the columns of a
+// DLT file, the numbers of MultiCamSelfCal files, or the camera names when each
+// file holds one camera. Every reader error names the file, the line or field,
+// and what was expected.
 #pragma once
 
 #include <optional>

@@ -7,6 +7,7 @@
 
 #include "core/camera/calibration_formats.h"
 #include "core/math/rotation.h"
+#include "core/util/natural_sort.h"
 
 namespace chiro::camera {
 namespace {
@@ -151,9 +152,12 @@ util::Expected<Calibration> ReadOpenCvYaml(const std::string& path) {
     calibration.cameras.push_back(std::move(*camera));
     return calibration;
   }
-  for (const cv::FileNode& child : root) {
-    if (!HoldsCamera(child)) continue;
-    auto camera = ReadCamera(child, child.name(), path, child.name() + ".", calibration.notes);
+  std::vector<std::string> keys;
+  for (const cv::FileNode& child : root)
+    if (HoldsCamera(child)) keys.push_back(child.name());
+  util::NaturalSort(keys);  // cam_9 before cam_10
+  for (const std::string& key : keys) {
+    auto camera = ReadCamera(root[key], key, path, key + ".", calibration.notes);
     if (!camera) return camera.error();
     calibration.cameras.push_back(std::move(*camera));
   }

@@ -50,6 +50,18 @@ TEST(AniposeToml, ExportThenImportRoundTripsAndSortsNaturally) {
   for (size_t i = 0; i < read->cameras.size(); ++i) EXPECT_EQ(read->cameras[i].name(), "cam" + std::to_string(i + 1));
 }
 
+TEST(AniposeToml, TableOrderWinsOverNames) {
+  // Anipose's 2D data follow the cam_N tables; names that sort otherwise must not reorder.
+  auto cameras = test::MakeTestRig(11);
+  for (size_t k = 0; k < cameras.size(); ++k) cameras[k] = cameras[k].Renamed(std::string(1, static_cast<char>('z' - k)));
+  std::vector<std::string> notes;
+  const std::string path = test::MakeTempDir() + "/calibration.toml";
+  WriteFile(path, *FormatAniposeToml({cameras, {}}, notes));
+  const auto read = ReadCalibration({path});
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  for (size_t k = 0; k < cameras.size(); ++k) EXPECT_EQ(read->cameras[k].name(), cameras[k].name());
+}
+
 TEST(AniposeToml, HandWrittenFileWithIntegers) {
   const std::string path = test::MakeTempDir() + "/calibration.toml";
   WriteFile(path, R"([cam_1]
