@@ -46,7 +46,6 @@ Camera Camera::Pinhole(std::string name, const Eigen::Matrix3d& K, const Distort
                        ImageSize size, const Eigen::Isometry3d& cam_from_world) {
   Camera camera;
   camera.name_ = std::move(name);
-  camera.model_ = CameraModel::kPinhole;
   camera.size_ = size;
   camera.P_ = K * cam_from_world.matrix().topRows<3>();
   if (!distortion.IsZero()) camera.lens_ = LensDistortion(K, distortion);
@@ -58,7 +57,6 @@ Camera Camera::Dlt(std::string name, const Dlt11& c, std::optional<LensDistortio
                    PixelFrame frame) {
   Camera camera;
   camera.name_ = std::move(name);
-  camera.model_ = CameraModel::kDlt;
   camera.pixel_frame_ = frame;
   camera.size_ = size;
   camera.P_ << c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], 1.0;
@@ -70,7 +68,6 @@ Camera Camera::Projective(std::string name, const Matrix34d& P, std::optional<Le
                           ImageSize size) {
   Camera camera;
   camera.name_ = std::move(name);
-  camera.model_ = CameraModel::kDlt;
   camera.size_ = size;
   // Scale so that points in front have positive depth (P's 3x3 with positive determinant).
   camera.P_ = P.leftCols<3>().determinant() < 0 ? Matrix34d(-P) : P;

@@ -29,7 +29,6 @@ using Matrix34d = Eigen::Matrix<double, 3, 4>;
 using Matrix23d = Eigen::Matrix<double, 2, 3>;
 using Dlt11 = std::array<double, 11>;
 
-enum class CameraModel { kPinhole, kDlt };
 enum class PixelFrame { kTopLeft, kAsDigitised };
 
 struct ImageSize {
@@ -60,7 +59,6 @@ class Camera {
                            ImageSize size);
 
   const std::string& name() const { return name_; }
-  CameraModel model() const { return model_; }
   PixelFrame pixel_frame() const { return pixel_frame_; }
   ImageSize image_size() const { return size_; }
   const Matrix34d& P() const { return P_; }
@@ -97,7 +95,6 @@ class Camera {
   Camera() = default;
 
   std::string name_;
-  CameraModel model_ = CameraModel::kPinhole;
   PixelFrame pixel_frame_ = PixelFrame::kTopLeft;
   ImageSize size_;
   Matrix34d P_ = Matrix34d::Zero();

@@ -67,12 +67,6 @@ bool Skeleton::IsAncestorOrSelf(int ancestor, int link) const {
   return false;
 }
 
-std::optional<int> Skeleton::FindLink(const std::string& name) const {
-  for (size_t i = 0; i < links_.size(); ++i)
-    if (links_[i].name == name) return static_cast<int>(i);
-  return std::nullopt;
-}
-
 std::optional<int> Skeleton::FindMarker(const std::string& name) const {
   for (size_t i = 0; i < markers_.size(); ++i)
     if (markers_[i].name == name) return static_cast<int>(i);
@@ -83,18 +77,6 @@ std::optional<int> Skeleton::FindDof(const std::string& name) const {
   for (int i = 0; i < num_dof_; ++i)
     if (dof_name(i) == name) return i;
   return std::nullopt;
-}
-
-Eigen::VectorXd Skeleton::LowerLimits() const {
-  Eigen::VectorXd limits(num_dof_);
-  for (int i = 0; i < num_dof_; ++i) limits(i) = dof_row(i).lower;
-  return limits;
-}
-
-Eigen::VectorXd Skeleton::UpperLimits() const {
-  Eigen::VectorXd limits(num_dof_);
-  for (int i = 0; i < num_dof_; ++i) limits(i) = dof_row(i).upper;
-  return limits;
 }
 
 }  // namespace chiro::kinematics

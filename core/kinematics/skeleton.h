@@ -74,12 +74,8 @@ class Skeleton {
   std::vector<int> GroupMarkers(int group) const;  // markers on the group's links
   bool IsAncestorOrSelf(int ancestor, int link) const;
 
-  std::optional<int> FindLink(const std::string& name) const;
   std::optional<int> FindMarker(const std::string& name) const;
   std::optional<int> FindDof(const std::string& name) const;
-
-  Eigen::VectorXd LowerLimits() const;
-  Eigen::VectorXd UpperLimits() const;
 
  private:
   std::string name_;

@@ -1,7 +1,5 @@
 #include "core/math/rotation.h"
 
-#include <Eigen/SVD>
-
 namespace chiro::math {
 
 Eigen::Matrix3d RotationFromRodrigues(const Eigen::Vector3d& rodrigues) {
@@ -13,13 +11,6 @@ Eigen::Matrix3d RotationFromRodrigues(const Eigen::Vector3d& rodrigues) {
 Eigen::Vector3d RodriguesFromRotation(const Eigen::Matrix3d& rotation) {
   const Eigen::AngleAxisd aa(rotation);
   return aa.axis() * aa.angle();
-}
-
-Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& m) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixU() * d * svd.matrixV().transpose();
 }
 
 Eigen::Isometry3d CamFromWorldLookAt(const Eigen::Vector3d& eye_in_world, const Eigen::Vector3d& target_in_world,

@@ -12,9 +12,6 @@ namespace chiro::math {
 Eigen::Matrix3d RotationFromRodrigues(const Eigen::Vector3d& rodrigues);
 Eigen::Vector3d RodriguesFromRotation(const Eigen::Matrix3d& rotation);
 
-// The nearest rotation (Frobenius norm) to a 3x3 matrix, via SVD.
-Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& m);
-
 // cam_from_world for a camera at eye_in_world looking at target_in_world, with
 // the image's "up" (-y in camera) as close as possible to up_in_world.
 // Camera axes: x right, y down, z forward (OpenCV).

@@ -11,6 +11,4 @@ Error Error::InField(const std::string& file, const std::string& field, const st
   return {file + ": field '" + field + "': " + what};
 }
 
-Error Error::Wrap(const std::string& context) const { return {context + ": " + message}; }
-
 }  // namespace chiro::util

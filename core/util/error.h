@@ -16,8 +16,6 @@ struct Error {
   static Error At(const std::string& file, int line, const std::string& what);
   // "file: field 'name': what".
   static Error InField(const std::string& file, const std::string& field, const std::string& what);
-  // Prefixes context, e.g. Wrap("reading calibration") -> "reading calibration: <message>".
-  [[nodiscard]] Error Wrap(const std::string& context) const;
 };
 
 }  // namespace chiro::util

@@ -21,7 +21,6 @@ std::vector<std::string> SplitFields(std::string_view line, char separator);
 // Splits on runs of blanks (spaces and tabs).
 std::vector<std::string> SplitBlanks(std::string_view line);
 std::string Trim(std::string_view s);
-bool StartsWith(std::string_view s, std::string_view prefix);
 bool EndsWith(std::string_view s, std::string_view suffix);
 
 // Parses a whole field as a double; "NaN", "nan" and an empty field give NaN

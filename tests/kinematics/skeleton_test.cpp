@@ -113,7 +113,10 @@ TEST(SkeletonFile, FormatThenParseKeepsTheKinematics) {
   EXPECT_EQ(parsed->num_dof(), bat.num_dof());
   const Eigen::VectorXd q = RandomPose(bat, 12);
   EXPECT_LT((MarkerPositions(*parsed, q) - MarkerPositions(bat, q)).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((parsed->UpperLimits() - bat.UpperLimits()).cwiseAbs().maxCoeff(), 1e-9);
+  for (int i = 0; i < bat.num_dof(); ++i) {
+    EXPECT_NEAR(parsed->dof_row(i).lower, bat.dof_row(i).lower, 1e-9);
+    EXPECT_NEAR(parsed->dof_row(i).upper, bat.dof_row(i).upper, 1e-9);
+  }
 }
 
 TEST(SkeletonFile, ErrorsNameTheField) {
@@ -153,7 +156,7 @@ TEST(SkeletonFile, UnitsAreConverted) {
   ASSERT_TRUE(parsed.ok()) << parsed.error().message;
   const Eigen::Matrix3Xd p = MarkerPositions(*parsed, Eigen::VectorXd::Zero(1));
   EXPECT_LT((p.col(0) - Eigen::Vector3d(0, 0.1, 0)).norm(), 1e-12);
-  EXPECT_NEAR(parsed->UpperLimits()(0), M_PI / 2, 1e-12);
+  EXPECT_NEAR(parsed->dof_row(0).upper, M_PI / 2, 1e-12);
 }
 
 }  // namespace
