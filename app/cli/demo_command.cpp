@@ -14,7 +14,7 @@
 
 #include "app/cli/cli_support.h"
 #include "core/io/dltdv_points.h"
-#include "core/io/triangulate_tracks.h"
+#include "core/camera/point_tracks.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/camera_rig.h"
@@ -68,7 +68,7 @@ void Run(const DemoOptions& options) {
 
   std::vector<std::string> names;
   for (const auto& marker : bat.markers()) names.push_back(marker.name);
-  io::PointTracks2d tracks = io::PointTracks2d::Empty(names, options.cameras, options.frames);
+  camera::PointTracks2d tracks = camera::PointTracks2d::Empty(names, options.cameras, options.frames);
   std::vector<Eigen::Matrix3Xd> truth;
   for (int f = 0; f < options.frames; ++f) {
     truth.push_back(kinematics::MarkerPositions(bat, DemoPose(bat, f / options.fps)));
@@ -95,8 +95,8 @@ void Run(const DemoOptions& options) {
 
   // Read back what a user would hand to `chiro triangulate`.
   const camera::Calibration calibration = OrThrow(camera::ReadCalibration({calibration_path}));
-  const io::PointTracks2d read_back = OrThrow(io::ReadXypts(points_path));
-  const io::PointTracks3d result = io::TriangulateTracks(calibration.cameras, read_back);
+  const camera::PointTracks2d read_back = OrThrow(io::ReadXypts(points_path));
+  const camera::PointTracks3d result = camera::TriangulateTracks(calibration.cameras, read_back);
   OrThrow(io::WriteXyzpts(options.out + "/demo-xyzpts.csv", result));
   OrThrow(io::WriteXyzres(options.out + "/demo-xyzres.csv", result));
 

@@ -6,7 +6,7 @@
 
 #include "app/cli/cli_support.h"
 #include "core/io/dltdv_points.h"
-#include "core/io/triangulate_tracks.h"
+#include "core/camera/point_tracks.h"
 
 namespace chiro::cli {
 namespace {
@@ -27,7 +27,7 @@ double Median(std::vector<double> values) {
 
 void Run(const TriangulateOptions& options) {
   camera::Calibration calibration = LoadCalibration(options.input);
-  io::PointTracks2d tracks = OrThrow(io::ReadXypts(options.points));
+  camera::PointTracks2d tracks = OrThrow(io::ReadXypts(options.points));
   if (tracks.num_cameras != static_cast<int>(calibration.cameras.size())) {
     throw CommandError(fmt::format("{} has {} cameras but the calibration has {}", options.points, tracks.num_cameras,
                                    calibration.cameras.size()));
@@ -43,7 +43,7 @@ void Run(const TriangulateOptions& options) {
   camera::TriangulationOptions triangulation;
   triangulation.method = options.method == "dltdv" ? camera::TriangulationMethod::kDltdv
                                                    : camera::TriangulationMethod::kRefined;
-  const io::PointTracks3d result = io::TriangulateTracks(calibration.cameras, tracks, triangulation);
+  const camera::PointTracks3d result = camera::TriangulateTracks(calibration.cameras, tracks, triangulation);
   OrThrow(io::WriteXyzpts(options.out + "-xyzpts.csv", result));
   OrThrow(io::WriteXyzres(options.out + "-xyzres.csv", result));
 

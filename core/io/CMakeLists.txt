@@ -1,3 +1,3 @@
 chiro_add_module(io
-  SOURCES dltdv_points.cpp triangulate_tracks.cpp
+  SOURCES dltdv_points.cpp
   DEPS chiro::camera chiro::util Eigen3::Eigen)

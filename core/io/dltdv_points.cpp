@@ -1,7 +1,6 @@
 #include "core/io/dltdv_points.h"
 
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "core/util/check.h"
@@ -14,7 +13,6 @@ using util::Expected;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // "pt3_cam12_Y" -> ("pt3", 12, 'Y').
 bool SplitXyptsName(const std::string& name, std::string& point, int& camera, char& axis) {
@@ -75,25 +73,6 @@ std::string FormatTable(const std::vector<std::string>& header, const Eigen::Mat
 }
 
 }  // namespace
-
-Eigen::Vector2d PointTracks2d::Get(int frame, int point, int camera) const {
-  const Eigen::Index c = Column(point, camera);
-  return {values(frame, c), values(frame, c + 1)};
-}
-
-void PointTracks2d::Set(int frame, int point, int camera, const Eigen::Vector2d& px) {
-  const Eigen::Index c = Column(point, camera);
-  values(frame, c) = px.x();
-  values(frame, c + 1) = px.y();
-}
-
-PointTracks2d PointTracks2d::Empty(std::vector<std::string> point_names, int num_cameras, int num_frames) {
-  PointTracks2d tracks;
-  tracks.point_names = std::move(point_names);
-  tracks.num_cameras = num_cameras;
-  tracks.values = Eigen::MatrixXd::Constant(num_frames, 2 * tracks.num_points() * num_cameras, kNaN);
-  return tracks;
-}
 
 Expected<PointTracks2d> ReadXypts(const std::string& path) {
   auto text = util::ReadTextFile(path);

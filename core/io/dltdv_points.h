@@ -12,28 +12,13 @@
 #include <vector>
 
 #include "core/camera/calibration.h"
+#include "core/camera/point_tracks.h"
 #include "core/util/expected.h"
 
 namespace chiro::io {
 
-struct PointTracks2d {
-  std::vector<std::string> point_names;  // as in the header ("pt1", ...)
-  int num_cameras = 0;
-  Eigen::MatrixXd values;  // frames x (2 * points * cameras), DLTdv column order
-
-  int num_points() const { return static_cast<int>(point_names.size()); }
-  int num_frames() const { return static_cast<int>(values.rows()); }
-  Eigen::Index Column(int point, int camera) const { return 2 * (static_cast<Eigen::Index>(point) * num_cameras + camera); }
-  Eigen::Vector2d Get(int frame, int point, int camera) const;
-  void Set(int frame, int point, int camera, const Eigen::Vector2d& px);
-  static PointTracks2d Empty(std::vector<std::string> point_names, int num_cameras, int num_frames);
-};
-
-struct PointTracks3d {
-  std::vector<std::string> point_names;
-  Eigen::MatrixXd xyz;       // frames x (3 * points), NaN where missing
-  Eigen::MatrixXd residual;  // frames x points (DLTdv's residual), NaN where missing
-};
+using camera::PointTracks2d;
+using camera::PointTracks3d;
 
 util::Expected<PointTracks2d> ReadXypts(const std::string& path);
 util::Status WriteXypts(const std::string& path, const PointTracks2d& tracks);
