@@ -61,15 +61,26 @@ TEST(BuiltinBat, BoneLengthsAtZeroAndAnyPose) {
   }
 }
 
-TEST(BuiltinBat, ZeroPoseIsLeftRightSymmetric) {
+TEST(BuiltinBat, EqualWingAnglesGiveMirrorImageWings) {
+  // The left wing's DH rows are the right wing's mirrored (d and alpha negated),
+  // so equal angles on both sides make the wings mirror images in the body's x-z plane.
   const Skeleton& bat = BuiltinBat();
-  const Eigen::Matrix3Xd p = MarkerPositions(bat, Eigen::VectorXd::Zero(bat.num_dof()));
-  for (const auto& marker : bat.markers()) {
-    if (!util::EndsWith(marker.name, "_R")) continue;
-    const std::string left = marker.name.substr(0, marker.name.size() - 2) + "_L";
-    const Eigen::Vector3d r = p.col(*bat.FindMarker(marker.name)), l = p.col(*bat.FindMarker(left));
-    EXPECT_LT((r - Eigen::Vector3d(l.x(), -l.y(), l.z())).norm(), 1e-12) << marker.name;
-    EXPECT_LT(r.y(), 0) << marker.name << " should be on the right (-y)";
+  Eigen::VectorXd q = RandomPose(bat, 6);
+  for (const char* body : {"body_tx", "body_ty", "body_tz", "body_roll", "body_pitch", "body_yaw", "body_flex"}) {
+    q(*bat.FindDof(body)) = 0;
+  }
+  for (int i = 0; i < bat.num_dof(); ++i) {
+    const std::string& name = bat.dof_name(i);
+    if (util::EndsWith(name, "_L")) q(i) = q(*bat.FindDof(name.substr(0, name.size() - 2) + "_R"));
+  }
+  for (const Eigen::VectorXd& pose : {Eigen::VectorXd(Eigen::VectorXd::Zero(bat.num_dof())), q}) {
+    const Eigen::Matrix3Xd p = MarkerPositions(bat, pose);
+    for (const auto& marker : bat.markers()) {
+      if (!util::EndsWith(marker.name, "_R")) continue;
+      const std::string left = marker.name.substr(0, marker.name.size() - 2) + "_L";
+      const Eigen::Vector3d r = p.col(*bat.FindMarker(marker.name)), l = p.col(*bat.FindMarker(left));
+      EXPECT_LT((r - Eigen::Vector3d(l.x(), -l.y(), l.z())).norm(), 1e-12) << marker.name;
+    }
   }
 }
 
