@@ -1,0 +1,159 @@
+#include "core/filter/estimator.h"
+
+#include <cmath>
+#include <numeric>
+
+#include "core/util/check.h"
+
+namespace chiro::filter {
+
+std::optional<Method> ParseMethod(const std::string& text) {
+  if (text == "std" || text == "standard") return Method::kStandard;
+  if (text == "ci") return Method::kCi;
+  if (text == "isc") return Method::kIsc;
+  return std::nullopt;
+}
+
+const char* MethodName(Method method) {
+  switch (method) {
+    case Method::kStandard: return "std";
+    case Method::kCi: return "ci";
+    case Method::kIsc: return "isc";
+  }
+  return "?";
+}
+
+SkeletonEstimator::SkeletonEstimator(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras,
+                                     EstimatorOptions options)
+    : skeleton_(skeleton), projector_(skeleton, cameras), options_(std::move(options)) {
+  CHIRO_CHECK(options_.pixel_noise_px > 0, "pixel noise must be positive");
+  process_variance_ = ProcessSigma(skeleton_, options_.process).array().square();
+  BuildStacks();
+}
+
+void SkeletonEstimator::BuildStacks() {
+  const size_t markers = skeleton_.markers().size();
+  auto markers_of = [&](int first_group, int last_group) {
+    std::vector<bool> mask(markers, false);
+    for (int g = first_group; g <= last_group; ++g)
+      for (int m : skeleton_.GroupMarkers(g)) mask[static_cast<size_t>(m)] = true;
+    return mask;
+  };
+  const int groups = skeleton_.num_groups();
+  if (options_.method == Method::kStandard) {
+    std::vector<int> all(static_cast<size_t>(skeleton_.num_dof()));
+    std::iota(all.begin(), all.end(), 0);
+    stacks_.push_back({0, all, {skeleton_.num_dof()}, markers_of(1, groups)});
+    return;
+  }
+  std::vector<int> inboard;
+  for (int g = 1; g <= groups; ++g) {
+    const std::vector<int> own = skeleton_.GroupDofs(g);
+    if (own.empty()) continue;
+    if (options_.method == Method::kCi) {
+      stacks_.push_back({g, own, {static_cast<int>(own.size())}, markers_of(g, g)});
+    } else {
+      Stack stack{g, inboard, {}, markers_of(1, g)};
+      if (!inboard.empty()) stack.blocks.push_back(static_cast<int>(inboard.size()));
+      stack.blocks.push_back(static_cast<int>(own.size()));
+      stack.dofs.insert(stack.dofs.end(), own.begin(), own.end());
+      stacks_.push_back(stack);
+    }
+    inboard.insert(inboard.end(), own.begin(), own.end());
+  }
+}
+
+void SkeletonEstimator::Initialize(const Eigen::VectorXd& q0) {
+  CHIRO_CHECK(q0.size() == skeleton_.num_dof() && q0.allFinite(), "initial pose must be finite, one value per DOF");
+  mean_ = q0;
+  previous_mean_ = q0;
+  cov_ = process_variance_.asDiagonal();
+  started_ = false;
+  events_.clear();
+}
+
+FrameEstimate SkeletonEstimator::PredictNext() const {
+  FrameEstimate next;
+  next.mean = PredictMean(skeleton_, mean_, previous_mean_, options_.process.translation_model);
+  next.cov = cov_;
+  next.cov.diagonal() += process_variance_;
+  return next;
+}
+
+double SkeletonEstimator::Correct(int frame, const Stack& stack, const FrameMeasurements& all, int& rows) {
+  const FrameMeasurements measured = SelectMarkers(all, stack.markers);
+  if (measured.rows.empty()) return 0;
+  const Eigen::Index n = static_cast<Eigen::Index>(stack.dofs.size());
+  Eigen::VectorXd x(n);
+  for (Eigen::Index i = 0; i < n; ++i) x(i) = mean_(stack.dofs[static_cast<size_t>(i)]);
+  // Stack covariance: diagonal blocks only (ISC resets the inboard-to-new cross-covariance).
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
+  Eigen::Index start = 0;
+  for (int size : stack.blocks) {
+    for (Eigen::Index i = start; i < start + size; ++i)
+      for (Eigen::Index j = start; j < start + size; ++j)
+        P(i, j) = cov_(stack.dofs[static_cast<size_t>(i)], stack.dofs[static_cast<size_t>(j)]);
+    start += size;
+  }
+  const Eigen::VectorXd base = mean_;
+  const BatchMeasurement h = [&](const Eigen::MatrixXd& sigma, Eigen::MatrixXd& predicted) {
+    Eigen::VectorXd q = base;
+    for (Eigen::Index c = 0; c < sigma.cols(); ++c) {
+      for (Eigen::Index i = 0; i < n; ++i) q(stack.dofs[static_cast<size_t>(i)]) = sigma(i, c);
+      projector_.Predict(q, measured.rows, predicted.col(c));
+    }
+  };
+  const Eigen::VectorXd r = Eigen::VectorXd::Constant(measured.z.size(), options_.pixel_noise_px * options_.pixel_noise_px);
+  const UpdateResult result = UnscentedUpdate(x, P, h, measured.z, r, options_.sigma, options_.form);
+  if (!result.ok) {
+    events_.push_back({frame, stack.group, result.failure + "; the prediction is kept"});
+    return 0;
+  }
+  const double per_row = result.nis / static_cast<double>(measured.z.size());
+  if (per_row > options_.divergence_nis_per_row) {
+    events_.push_back({frame, stack.group,
+                       "innovation too large: NIS per row " + std::to_string(per_row) + " (labels or calibration wrong, or the filter lost track)"});
+  }
+  // Write the stack back; its cross-covariance with the other DOFs is reset.
+  std::vector<bool> in_stack(static_cast<size_t>(skeleton_.num_dof()), false);
+  for (int d : stack.dofs) in_stack[static_cast<size_t>(d)] = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int di = stack.dofs[static_cast<size_t>(i)];
+    mean_(di) = result.mean(i);
+    for (int other = 0; other < skeleton_.num_dof(); ++other) {
+      if (!in_stack[static_cast<size_t>(other)]) cov_(di, other) = cov_(other, di) = 0;
+    }
+    for (Eigen::Index j = 0; j < n; ++j) cov_(di, stack.dofs[static_cast<size_t>(j)]) = result.cov(i, j);
+  }
+  rows += static_cast<int>(measured.z.size());
+  return result.nis;
+}
+
+FrameEstimate SkeletonEstimator::Step(int frame, const FrameMeasurements& measurements) {
+  CHIRO_CHECK(mean_.size() == skeleton_.num_dof(), "Initialize the estimator first");
+  if (started_) {
+    const FrameEstimate prior = PredictNext();
+    previous_mean_ = mean_;
+    mean_ = prior.mean;
+    cov_ = prior.cov;
+  }
+  started_ = true;
+  FrameEstimate estimate;
+  for (const Stack& stack : stacks_) {
+    int rows = 0;
+    const double nis = Correct(frame, stack, measurements, rows);
+    // ISC's last stack sees every marker: its NIS is the frame's. CI's rows are disjoint: add up.
+    if (options_.method == Method::kCi) {
+      estimate.nis += nis;
+      estimate.rows += rows;
+    } else if (rows > 0) {
+      estimate.nis = nis;
+      estimate.rows = rows;
+    }
+  }
+  estimate.mean = mean_;
+  estimate.cov = cov_;
+  return estimate;
+}
+
+}  // namespace chiro::filter

@@ -1,0 +1,97 @@
+// The three skeleton estimators of the paper, one unscented update scheme each.
+//
+// A frame: predict with the random walk (process_model.h), then correct with the
+// frame's undistorted marker pixels (marker_measurement.h). Groups g = 1..G are
+// the skeleton's estimation groups, root first.
+//   kStandard: one update over all DOFs with all markers.
+//   kCi (conditionally independent): for g = 1..G, an update over group g's DOFs
+//     alone with the markers on group g's links; the inboard groups stay at their
+//     values corrected this frame and are not touched again; cross-covariances
+//     between groups are zero.
+//   kIsc (inboard state correction): for g = 1..G, stack the groups 1..g-1 already
+//     corrected this frame with the predicted group g, covariance
+//     blkdiag(P_1..g-1, P_g) (cross-covariance reset to zero), update the stack
+//     with the markers of groups 1..g, and write all of groups 1..g back.
+// (../shared/reference/bat-model-and-filters.md; paper Sect. 4.2.)
+// A failed or implausible update (non-finite, or NIS per row above a threshold)
+// is reported with its frame and group; a failed one leaves the prior in place,
+// so no NaN ever leaves the estimator.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera/camera.h"
+#include "core/filter/marker_measurement.h"
+#include "core/filter/process_model.h"
+#include "core/filter/sigma_points.h"
+#include "core/filter/unscented_update.h"
+#include "core/kinematics/skeleton.h"
+
+namespace chiro::filter {
+
+enum class Method { kStandard, kCi, kIsc };
+std::optional<Method> ParseMethod(const std::string& text);  // "std" | "ci" | "isc"
+const char* MethodName(Method method);
+
+struct EstimatorOptions {
+  Method method = Method::kIsc;
+  SigmaPointOptions sigma;
+  ProcessNoiseOptions process;
+  double pixel_noise_px = 3;  // the paper's figure; the authors' code used sqrt(5)
+  UpdateForm form = UpdateForm::kAuto;
+  double divergence_nis_per_row = 100;  // report an update whose NIS / rows exceeds this
+};
+
+struct DivergenceEvent {
+  int frame = 0;
+  int group = 0;  // 0: the whole state (standard filter)
+  std::string reason;
+};
+
+struct FrameEstimate {
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd cov;
+  double nis = 0;      // of the last update (std, ISC) or summed over groups (CI)
+  int rows = 0;        // measurement rows used (2 per labelled marker and camera)
+};
+
+class SkeletonEstimator {
+ public:
+  SkeletonEstimator(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras,
+                    EstimatorOptions options);
+
+  // Starts at q0 with the process noise as initial covariance.
+  void Initialize(const Eigen::VectorXd& q0);
+  // Predicts from the previous frame (not before the first), then corrects.
+  FrameEstimate Step(int frame, const FrameMeasurements& measurements);
+  // The prediction for the next frame: the labelling guidance's input.
+  FrameEstimate PredictNext() const;
+
+  const std::vector<DivergenceEvent>& events() const { return events_; }
+  const EstimatorOptions& options() const { return options_; }
+
+ private:
+  struct Stack {
+    int group;                 // 0 for the standard filter's single stack
+    std::vector<int> dofs;     // state indices updated
+    std::vector<int> blocks;   // sizes of the diagonal blocks of the stack covariance
+    std::vector<bool> markers; // markers whose rows correct the stack
+  };
+  void BuildStacks();
+  double Correct(int frame, const Stack& stack, const FrameMeasurements& measurements, int& rows);
+
+  const kinematics::Skeleton& skeleton_;
+  MarkerProjector projector_;
+  EstimatorOptions options_;
+  Eigen::VectorXd process_variance_;
+  std::vector<Stack> stacks_;
+  Eigen::VectorXd mean_, previous_mean_;
+  Eigen::MatrixXd cov_;
+  bool started_ = false;
+  std::vector<DivergenceEvent> events_;
+};
+
+}  // namespace chiro::filter

@@ -1,0 +1,54 @@
+#include "core/filter/marker_measurement.h"
+
+#include "core/kinematics/forward_kinematics.h"
+
+namespace chiro::filter {
+
+std::vector<FrameMeasurements> PrepareMeasurements(const camera::PointTracks2d& tracks,
+                                                   const std::vector<camera::Camera>& cameras) {
+  std::vector<FrameMeasurements> frames(static_cast<size_t>(tracks.num_frames()));
+  for (int f = 0; f < tracks.num_frames(); ++f) {
+    std::vector<double> values;
+    FrameMeasurements& frame = frames[static_cast<size_t>(f)];
+    for (int m = 0; m < tracks.num_points(); ++m) {
+      for (int k = 0; k < tracks.num_cameras; ++k) {
+        const Eigen::Vector2d raw = tracks.Get(f, m, k);
+        if (!raw.allFinite()) continue;
+        const Eigen::Vector2d linear = cameras[static_cast<size_t>(k)].Undistort(raw);
+        if (!linear.allFinite()) continue;
+        frame.rows.push_back({m, k});
+        values.push_back(linear.x());
+        values.push_back(linear.y());
+      }
+    }
+    frame.z = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  }
+  return frames;
+}
+
+FrameMeasurements SelectMarkers(const FrameMeasurements& all, const std::vector<bool>& markers) {
+  FrameMeasurements selected;
+  std::vector<double> values;
+  for (size_t r = 0; r < all.rows.size(); ++r) {
+    if (!markers[static_cast<size_t>(all.rows[r].marker)]) continue;
+    selected.rows.push_back(all.rows[r]);
+    values.push_back(all.z(static_cast<Eigen::Index>(2 * r)));
+    values.push_back(all.z(static_cast<Eigen::Index>(2 * r + 1)));
+  }
+  selected.z = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  return selected;
+}
+
+MarkerProjector::MarkerProjector(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras)
+    : skeleton_(skeleton), cameras_(cameras) {}
+
+void MarkerProjector::Predict(const Eigen::VectorXd& q, const std::vector<MeasurementRow>& rows,
+                              Eigen::Ref<Eigen::VectorXd> out) const {
+  const Eigen::Matrix3Xd x = kinematics::MarkerPositions(skeleton_, q);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const Eigen::Vector3d h = cameras_[static_cast<size_t>(rows[r].camera)].P() * x.col(rows[r].marker).homogeneous();
+    out.segment<2>(static_cast<Eigen::Index>(2 * r)) = h.head<2>() / h.z();
+  }
+}
+
+}  // namespace chiro::filter

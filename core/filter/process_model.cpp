@@ -1,0 +1,69 @@
+#include "core/filter/process_model.h"
+
+#include <numbers>
+
+#include "core/util/text.h"
+
+namespace chiro::filter {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+bool Contains(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
+
+double AuthorsCodeSigmaDeg(const kinematics::Skeleton& s, int dof) {
+  const std::string& name = s.dof_name(dof);
+  if (Contains(name, "body_roll") || Contains(name, "body_pitch")) return 1;
+  if (s.dof_group(dof) <= 2) return 10;  // humerus, radius, body yaw and flex
+  return 5;                              // metacarpals and phalanges
+}
+
+}  // namespace
+
+Eigen::VectorXd ProcessSigma(const kinematics::Skeleton& s, const ProcessNoiseOptions& o) {
+  Eigen::VectorXd sigma(s.num_dof());
+  for (int i = 0; i < s.num_dof(); ++i) {
+    if (s.dof_row(i).type == kinematics::JointType::kPrismatic) {
+      const double mm = o.translation_sigma_mm ? *o.translation_sigma_mm : (o.preset == NoisePreset::kPaper ? 15 : 5);
+      sigma(i) = mm * 1e-3;
+      continue;
+    }
+    double deg = o.preset == NoisePreset::kPaper ? 12 : AuthorsCodeSigmaDeg(s, i);
+    if (auto it = o.group_sigma_deg.find(s.dof_group(i)); it != o.group_sigma_deg.end()) deg = it->second;
+    sigma(i) = deg * kDeg;
+  }
+  return sigma;
+}
+
+util::Status ParseProcessNoiseOverrides(const std::string& text, ProcessNoiseOptions& options) {
+  for (const std::string& item : util::SplitFields(text, ',')) {
+    if (item.empty()) continue;
+    const size_t equals = item.find('=');
+    const auto value = equals == std::string::npos ? std::nullopt : util::ParseDouble(item.substr(equals + 1));
+    if (!value || !(*value > 0)) {
+      return util::Error{"--process-noise '" + item + "': expected GROUP=DEGREES or translation=MM with a positive value"};
+    }
+    const std::string key = util::Trim(item.substr(0, equals));
+    if (key == "translation") {
+      options.translation_sigma_mm = *value;
+    } else if (const auto group = util::ParseInt(key); group && *group >= 1) {
+      options.group_sigma_deg[*group] = *value;
+    } else {
+      return util::Error{"--process-noise '" + item + "': '" + key + "' is neither a group number nor 'translation'"};
+    }
+  }
+  return util::Ok{};
+}
+
+Eigen::VectorXd PredictMean(const kinematics::Skeleton& s, const Eigen::VectorXd& q, const Eigen::VectorXd& q_previous,
+                            TranslationModel model) {
+  Eigen::VectorXd predicted = q;
+  if (model == TranslationModel::kDampedVelocity) {
+    for (int i = 0; i < s.num_dof(); ++i) {
+      if (s.dof_row(i).type == kinematics::JointType::kPrismatic) predicted(i) = 1.9 * q(i) - 0.9 * q_previous(i);
+    }
+  }
+  return predicted;
+}
+
+}  // namespace chiro::filter

@@ -1,0 +1,45 @@
+// The motion model: a random walk q_k+1 = q_k + w, w ~ N(0, Q), Q diagonal.
+//
+// Noise presets (standard deviations per frame), from
+// ../shared/reference/bat-model-and-filters.md:
+//   kPaper:      15 mm body translation, 12 degrees for every rotational DOF;
+//   kAuthorsCode: 5 mm translation, 1 degree body roll and pitch, 10 degrees for
+//                the humerus, radius, body yaw and flex, 5 degrees for the
+//                metacarpals and phalanges.
+// The same values are the initial covariance. Option: the body translation
+// predicted by the authors' damped constant velocity x_k = 1.9 x_k-1 - 0.9 x_k-2.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "core/kinematics/skeleton.h"
+#include "core/util/expected.h"
+
+namespace chiro::filter {
+
+enum class NoisePreset { kPaper, kAuthorsCode };
+enum class TranslationModel { kRandomWalk, kDampedVelocity };
+
+struct ProcessNoiseOptions {
+  NoisePreset preset = NoisePreset::kPaper;
+  // Overrides: rotational DOFs of a group (degrees), and the translations (mm).
+  std::map<int, double> group_sigma_deg;
+  std::optional<double> translation_sigma_mm;
+  TranslationModel translation_model = TranslationModel::kRandomWalk;
+};
+
+// Per-DOF standard deviation (metres or radians) for one frame.
+Eigen::VectorXd ProcessSigma(const kinematics::Skeleton& skeleton, const ProcessNoiseOptions& options);
+
+// "2=8,3=4,translation=10" -> overrides; errors name the bad item.
+util::Status ParseProcessNoiseOverrides(const std::string& text, ProcessNoiseOptions& options);
+
+// The predicted mean: q (random walk), or 1.9 q - 0.9 q_previous for the
+// translations with kDampedVelocity (q_previous: the estimate a frame earlier).
+Eigen::VectorXd PredictMean(const kinematics::Skeleton& skeleton, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& q_previous, TranslationModel model);
+
+}  // namespace chiro::filter

@@ -1,0 +1,49 @@
+// The unscented Kalman measurement update, in a fast information form and the
+// dense textbook form.
+//
+// Sigma points X (n x L, L = 2n + 1) with weights wm, wc; predicted measurements
+// Z = h(X) (m x L); z_hat = Z wm; deviations Xd = X - x, Zd = Z - z_hat; C = diag(wc);
+// R = diag(r) the measurement noise; r_z = z - z_hat.
+//
+// Dense (reference): Pzz = Zd C Zd^T + R (m x m), Pxz = Xd C Zd^T,
+//   K = Pxz Pzz^-1,  x+ = x + K r_z,  P+ = P - K Pzz K^T,  NIS = r_z^T Pzz^-1 r_z.
+// Information form (Woodbury on Pzz = R + Zd C Zd^T): with
+//   G = Zd^T R^-1 Zd (L x L),  y = Zd^T R^-1 r_z,  M = C^-1 + G,
+//   x+ = x + Xd M^-1 y,
+//   P+ = P - Xd (C - M^-1) Xd^T,
+//   NIS = r_z^T R^-1 r_z - y^T M^-1 y.
+// It never forms the m x m matrix: its cost is m L^2 / 2 for G, where the dense
+// form costs m^3 / 3 to factor Pzz. Both are exact; tests check they agree.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "core/filter/sigma_points.h"
+
+namespace chiro::filter {
+
+// Writes h(X) for sigma points X (n x L) into predicted (m x L).
+using BatchMeasurement = std::function<void(const Eigen::MatrixXd& sigma_points, Eigen::MatrixXd& predicted)>;
+
+enum class UpdateForm {
+  kAuto,         // information form when m exceeds L, dense otherwise
+  kInformation,
+  kDense,
+};
+
+struct UpdateResult {
+  bool ok = false;
+  std::string failure;
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd cov;
+  double nis = 0;                     // normalised innovation squared
+  Eigen::VectorXd predicted_measurement;
+};
+
+UpdateResult UnscentedUpdate(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const BatchMeasurement& h,
+                             const Eigen::VectorXd& z, const Eigen::VectorXd& r_variance,
+                             const SigmaPointOptions& sigma, UpdateForm form = UpdateForm::kAuto);
+
+}  // namespace chiro::filter
