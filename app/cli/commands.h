@@ -18,5 +18,6 @@ void AddSkeletonCommand(CLI::App& app);
 void AddCalibCommand(CLI::App& app);
 void AddTriangulateCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
+void AddExperimentCommand(CLI::App& app);
 
 }  // namespace chiro::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   chiro::cli::AddCalibCommand(app);
   chiro::cli::AddTriangulateCommand(app);
   chiro::cli::AddDemoCommand(app);
+  chiro::cli::AddExperimentCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
