@@ -2,6 +2,14 @@
 add_library(chiro_warnings INTERFACE)
 target_compile_options(chiro_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
+if(CHIRO_NATIVE AND EXISTS /proc/cpuinfo)
+  # AVX2 + FMA only when this CPU has them (AVX-512 code paths of Eigen 3.4 trip
+  # g++ 12 warnings and were not faster here).
+  file(READ /proc/cpuinfo CHIRO_CPUINFO)
+  if(CHIRO_CPUINFO MATCHES " avx2 " AND CHIRO_CPUINFO MATCHES " fma ")
+    target_compile_options(chiro_warnings INTERFACE -mavx2 -mfma)
+  endif()
+endif()
 if(CHIRO_WERROR)
   target_compile_options(chiro_warnings INTERFACE -Werror)
 endif()

@@ -6,8 +6,10 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/version.h"
+#include "core/util/allocator.h"
 
 int main(int argc, char** argv) {
+  chiro::util::KeepLargeAllocationsInHeap();
   CLI::App app{"chiro: ChiroTrack on the command line (bat flight: cameras, skeleton, triangulation)", "chiro"};
   app.set_version_flag("--version", std::string("chiro ") + chiro::cli::kVersion);
   app.require_subcommand(1);

@@ -95,16 +95,11 @@ double SkeletonEstimator::Correct(int frame, const Stack& stack, const FrameMeas
         P(i, j) = cov_(stack.dofs[static_cast<size_t>(i)], stack.dofs[static_cast<size_t>(j)]);
     start += size;
   }
-  const Eigen::VectorXd base = mean_;
   const BatchMeasurement h = [&](const Eigen::MatrixXd& sigma, Eigen::MatrixXd& predicted) {
-    Eigen::VectorXd q = base;
-    for (Eigen::Index c = 0; c < sigma.cols(); ++c) {
-      for (Eigen::Index i = 0; i < n; ++i) q(stack.dofs[static_cast<size_t>(i)]) = sigma(i, c);
-      projector_.Predict(q, measured.rows, predicted.col(c));
-    }
+    projector_.PredictSigmaPoints(mean_, stack.dofs, sigma, measured.rows, predicted);
   };
   const Eigen::VectorXd r = Eigen::VectorXd::Constant(measured.z.size(), options_.pixel_noise_px * options_.pixel_noise_px);
-  const UpdateResult result = UnscentedUpdate(x, P, h, measured.z, r, options_.sigma, options_.form);
+  const UpdateResult result = UnscentedUpdate(x, P, h, measured.z, r, options_.sigma, options_.form, stack.blocks);
   if (!result.ok) {
     events_.push_back({frame, stack.group, result.failure + "; the prediction is kept"});
     return 0;

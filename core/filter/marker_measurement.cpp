@@ -1,6 +1,5 @@
 #include "core/filter/marker_measurement.h"
 
-#include "core/kinematics/forward_kinematics.h"
 
 namespace chiro::filter {
 
@@ -40,14 +39,29 @@ FrameMeasurements SelectMarkers(const FrameMeasurements& all, const std::vector<
 }
 
 MarkerProjector::MarkerProjector(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras)
-    : skeleton_(skeleton), cameras_(cameras) {}
+    : skeleton_(skeleton), cameras_(cameras), kinematics_(skeleton) {}
 
-void MarkerProjector::Predict(const Eigen::VectorXd& q, const std::vector<MeasurementRow>& rows,
-                              Eigen::Ref<Eigen::VectorXd> out) const {
-  const Eigen::Matrix3Xd x = kinematics::MarkerPositions(skeleton_, q);
-  for (size_t r = 0; r < rows.size(); ++r) {
-    const Eigen::Vector3d h = cameras_[static_cast<size_t>(rows[r].camera)].P() * x.col(rows[r].marker).homogeneous();
-    out.segment<2>(static_cast<Eigen::Index>(2 * r)) = h.head<2>() / h.z();
+void MarkerProjector::PredictSigmaPoints(const Eigen::VectorXd& base, const std::vector<int>& dofs,
+                                         const Eigen::MatrixXd& sigma, const std::vector<MeasurementRow>& rows,
+                                         Eigen::MatrixXd& predicted) const {
+  std::vector<bool> markers(skeleton_.markers().size(), false);
+  for (const MeasurementRow& row : rows) markers[static_cast<size_t>(row.marker)] = true;
+  const std::vector<bool> needed = kinematics_.LinksFor(markers);
+  Eigen::VectorXd q = base;
+  for (Eigen::Index c = 0; c < sigma.cols(); ++c) {
+    for (size_t i = 0; i < dofs.size(); ++i) q(dofs[i]) = sigma(static_cast<Eigen::Index>(i), c);
+    kinematics_.LinkPoses(q, needed, link_poses_);
+    int last_marker = -1;
+    Eigen::Vector4d x_in_world;
+    for (size_t r = 0; r < rows.size(); ++r) {
+      if (rows[r].marker != last_marker) {  // rows come marker by marker
+        last_marker = rows[r].marker;
+        const kinematics::Marker& marker = skeleton_.markers()[static_cast<size_t>(last_marker)];
+        x_in_world << link_poses_[static_cast<size_t>(marker.link)] * marker.x_in_link, 1.0;
+      }
+      const Eigen::Vector3d h = cameras_[static_cast<size_t>(rows[r].camera)].P() * x_in_world;
+      predicted.block<2, 1>(static_cast<Eigen::Index>(2 * r), c) = h.head<2>() / h.z();
+    }
   }
 }
 

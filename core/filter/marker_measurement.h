@@ -12,6 +12,7 @@
 
 #include "core/camera/camera.h"
 #include "core/camera/point_tracks.h"
+#include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton.h"
 
 namespace chiro::filter {
@@ -38,8 +39,10 @@ class MarkerProjector {
  public:
   MarkerProjector(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras);
 
-  // Predicted linear pixels (2 per row) for the full joint vector q.
-  void Predict(const Eigen::VectorXd& q, const std::vector<MeasurementRow>& rows, Eigen::Ref<Eigen::VectorXd> out) const;
+  // Predicted linear pixels (2 per row) for every sigma point: column c of
+  // `predicted` for the joint vector base with q(dofs[i]) = sigma(i, c).
+  void PredictSigmaPoints(const Eigen::VectorXd& base, const std::vector<int>& dofs, const Eigen::MatrixXd& sigma,
+                          const std::vector<MeasurementRow>& rows, Eigen::MatrixXd& predicted) const;
 
   const kinematics::Skeleton& skeleton() const { return skeleton_; }
   const std::vector<camera::Camera>& cameras() const { return cameras_; }
@@ -47,6 +50,8 @@ class MarkerProjector {
  private:
   const kinematics::Skeleton& skeleton_;
   const std::vector<camera::Camera>& cameras_;
+  kinematics::FastKinematics kinematics_;
+  mutable std::vector<Eigen::Isometry3d> link_poses_;  // reused buffer: one projector per thread
 };
 
 }  // namespace chiro::filter

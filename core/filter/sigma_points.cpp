@@ -30,7 +30,8 @@ Eigen::MatrixXd SquareRoot(const Eigen::MatrixXd& P, MatrixSquareRoot kind) {
   return SymmetricRoot(P);
 }
 
-SigmaPoints MakeSigmaPoints(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const SigmaPointOptions& o) {
+SigmaPoints MakeSigmaPoints(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const SigmaPointOptions& o,
+                            const std::vector<int>& blocks) {
   const Eigen::Index n = mean.size();
   CHIRO_CHECK(cov.rows() == n && cov.cols() == n, "covariance size does not match the mean");
   const double nd = static_cast<double>(n);
@@ -41,7 +42,18 @@ SigmaPoints MakeSigmaPoints(const Eigen::VectorXd& mean, const Eigen::MatrixXd& 
   s.wc = s.wm;
   s.wm(0) = lambda / (nd + lambda);
   s.wc(0) = s.wm(0) + 1 - o.alpha * o.alpha + o.beta;
-  const Eigen::MatrixXd spread = std::sqrt(nd + lambda) * SquareRoot(cov, o.square_root);
+  Eigen::MatrixXd root = Eigen::MatrixXd::Zero(n, n);
+  if (blocks.empty()) {
+    root = SquareRoot(cov, o.square_root);
+  } else {
+    Eigen::Index start = 0;
+    for (int size : blocks) {
+      root.block(start, start, size, size) = SquareRoot(cov.block(start, start, size, size), o.square_root);
+      start += size;
+    }
+    CHIRO_CHECK(start == n, "covariance blocks must cover the state");
+  }
+  const Eigen::MatrixXd spread = std::sqrt(nd + lambda) * root;
   s.points.resize(n, 2 * n + 1);
   s.points.col(0) = mean;
   s.points.middleCols(1, n) = spread.colwise() + mean;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace chiro::filter {
 
@@ -36,6 +37,9 @@ struct SigmaPoints {
 // A square root of a symmetric positive semi-definite matrix, as chosen.
 Eigen::MatrixXd SquareRoot(const Eigen::MatrixXd& P, MatrixSquareRoot kind);
 
-SigmaPoints MakeSigmaPoints(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const SigmaPointOptions& options);
+// blocks: sizes of the diagonal blocks of a block-diagonal cov (empty: one block);
+// each block gets its own square root, which is the root of the whole.
+SigmaPoints MakeSigmaPoints(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const SigmaPointOptions& options,
+                            const std::vector<int>& blocks = {});
 
 }  // namespace chiro::filter

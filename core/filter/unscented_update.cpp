@@ -36,7 +36,23 @@ void Information(const Eigen::MatrixXd& Xd, const Eigen::MatrixXd& Zd, const Eig
   M = M.selfadjointView<Eigen::Lower>();
   M.diagonal() += wc.cwiseInverse();
   const Eigen::VectorXd y = W.transpose() * w_rz;
-  // M is positive definite for positive weights; a negative wc_0 (Merwe) needs LU.
+  if ((wc.array() > 0).all()) {
+    // M is positive definite: with M = L L^T and B = L^-1 Xd^T,
+    // x+ = x + B^T L^-1 y and P+ = P - Xd C Xd^T + B^T B (P = Xd C Xd^T up to rounding).
+    const Eigen::LLT<Eigen::MatrixXd> llt(M);
+    if (llt.info() != Eigen::Success) {
+      result.failure = "the information matrix is not positive definite";
+      return;
+    }
+    const Eigen::MatrixXd B = llt.matrixL().solve(Xd.transpose());
+    const Eigen::VectorXd v = llt.matrixL().solve(y);
+    result.mean += B.transpose() * v;
+    result.cov += B.transpose() * B - Xd * wc.asDiagonal() * Xd.transpose();
+    result.nis = w_rz.squaredNorm() - v.squaredNorm();
+    result.ok = true;
+    return;
+  }
+  // A negative wc_0 (Merwe's set with small alpha) makes M indefinite: use LU.
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
   const Eigen::VectorXd M_inverse_y = lu.solve(y);
   const Eigen::MatrixXd M_inverse = lu.inverse();
@@ -56,12 +72,12 @@ void Information(const Eigen::MatrixXd& Xd, const Eigen::MatrixXd& Zd, const Eig
 
 UpdateResult UnscentedUpdate(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const BatchMeasurement& h,
                              const Eigen::VectorXd& z, const Eigen::VectorXd& r_variance,
-                             const SigmaPointOptions& sigma, UpdateForm form) {
+                             const SigmaPointOptions& sigma, UpdateForm form, const std::vector<int>& blocks) {
   CHIRO_CHECK(z.size() == r_variance.size(), "one noise variance per measurement row");
   UpdateResult result;
   result.mean = mean;
   result.cov = cov;
-  const SigmaPoints s = MakeSigmaPoints(mean, cov, sigma);
+  const SigmaPoints s = MakeSigmaPoints(mean, cov, sigma, blocks);
   const Eigen::Index L = s.points.cols();
   Eigen::MatrixXd Z(z.size(), L);
   h(s.points, Z);

@@ -12,13 +12,16 @@
 //   x+ = x + Xd M^-1 y,
 //   P+ = P - Xd (C - M^-1) Xd^T,
 //   NIS = r_z^T R^-1 r_z - y^T M^-1 y.
-// It never forms the m x m matrix: its cost is m L^2 / 2 for G, where the dense
-// form costs m^3 / 3 to factor Pzz. Both are exact; tests check they agree.
+// With positive weights M is factored as L L^T and P+ = P - Xd C Xd^T + B^T B
+// with B = L^-1 Xd^T. It never forms the m x m matrix: its cost is m L^2 / 2 for
+// G, where the dense form costs m^3 / 3 to factor Pzz. Both are exact; tests
+// check they agree.
 #pragma once
 
 #include <Eigen/Core>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/filter/sigma_points.h"
 
@@ -44,6 +47,7 @@ struct UpdateResult {
 
 UpdateResult UnscentedUpdate(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const BatchMeasurement& h,
                              const Eigen::VectorXd& z, const Eigen::VectorXd& r_variance,
-                             const SigmaPointOptions& sigma, UpdateForm form = UpdateForm::kAuto);
+                             const SigmaPointOptions& sigma, UpdateForm form = UpdateForm::kAuto,
+                             const std::vector<int>& blocks = {});
 
 }  // namespace chiro::filter

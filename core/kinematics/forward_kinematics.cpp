@@ -45,6 +45,55 @@ KinematicState ForwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd
   return state;
 }
 
+FastKinematics::FastKinematics(const Skeleton& skeleton) : skeleton_(skeleton) {
+  for (const Link& link : skeleton.links()) {
+    std::vector<Row> rows;
+    for (const DhRow& row : link.rows) {
+      DhRow constant = row;
+      constant.type = JointType::kFixed;
+      if (row.type == JointType::kRevolute) constant.theta0 = 0;  // Rz(theta0 + q) is applied per call
+      rows.push_back({row.type, row.theta0, DhTransform(constant, 0)});
+    }
+    rows_.push_back(std::move(rows));
+  }
+}
+
+std::vector<bool> FastKinematics::LinksFor(const std::vector<bool>& markers) const {
+  std::vector<bool> needed(skeleton_.links().size(), false);
+  for (size_t m = 0; m < markers.size(); ++m) {
+    if (!markers[m]) continue;
+    for (int l = skeleton_.markers()[m].link; l >= 0 && !needed[static_cast<size_t>(l)];
+         l = skeleton_.links()[static_cast<size_t>(l)].parent) {
+      needed[static_cast<size_t>(l)] = true;
+    }
+  }
+  return needed;
+}
+
+void FastKinematics::LinkPoses(const Eigen::VectorXd& q, const std::vector<bool>& needed_links,
+                               std::vector<Eigen::Isometry3d>& world_from_link) const {
+  const auto& links = skeleton_.links();
+  world_from_link.resize(links.size());
+  for (size_t l = 0; l < links.size(); ++l) {
+    if (!needed_links[l]) continue;
+    Eigen::Isometry3d frame = links[l].parent < 0 ? Eigen::Isometry3d::Identity()
+                                                  : world_from_link[static_cast<size_t>(links[l].parent)];
+    int dof = skeleton_.first_dof(static_cast<int>(l));
+    for (const Row& row : rows_[l]) {
+      if (row.type == JointType::kRevolute) {
+        const double angle = row.theta0 + q(dof++), c = std::cos(angle), s = std::sin(angle);
+        const Eigen::Vector3d x = frame.linear().col(0), y = frame.linear().col(1);
+        frame.linear().col(0) = c * x + s * y;
+        frame.linear().col(1) = c * y - s * x;
+      } else if (row.type == JointType::kPrismatic) {
+        frame.translation() += q(dof++) * frame.linear().col(2);
+      }
+      frame = frame * row.constant;
+    }
+    world_from_link[l] = frame;
+  }
+}
+
 Eigen::Matrix3Xd MarkerPositions(const Skeleton& skeleton, const KinematicState& state) {
   const auto& markers = skeleton.markers();
   Eigen::Matrix3Xd positions(3, markers.size());

@@ -26,6 +26,28 @@ struct KinematicState {
 KinematicState ForwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd& q,
                                  const Eigen::Isometry3d& world_from_root = Eigen::Isometry3d::Identity());
 
+// Link poses only, fast, for evaluating many sigma points. Each row's constant
+// factor is precomputed: revolute A = Rz(theta0 + q) C with C = Tz(d) Tx(a) Rx(alpha),
+// prismatic A = Tz(q) C with C = Rz(theta0) Tz(d) Tx(a) Rx(alpha), fixed A = C;
+// and only the links flagged as needed are computed.
+class FastKinematics {
+ public:
+  explicit FastKinematics(const Skeleton& skeleton);
+  // The links holding the given markers, and their ancestors.
+  std::vector<bool> LinksFor(const std::vector<bool>& markers) const;
+  void LinkPoses(const Eigen::VectorXd& q, const std::vector<bool>& needed_links,
+                 std::vector<Eigen::Isometry3d>& world_from_link) const;
+
+ private:
+  struct Row {
+    JointType type;
+    double theta0;
+    Eigen::Isometry3d constant;
+  };
+  const Skeleton& skeleton_;
+  std::vector<std::vector<Row>> rows_;  // per link
+};
+
 // 3 x num_markers, world coordinates (m).
 Eigen::Matrix3Xd MarkerPositions(const Skeleton& skeleton, const KinematicState& state);
 Eigen::Matrix3Xd MarkerPositions(const Skeleton& skeleton, const Eigen::VectorXd& q);
