@@ -5,6 +5,7 @@ include(GoogleTest)
 # ctest still sees every test case.
 add_executable(chiro_tests
   support/scene.cpp
+  support/test_main.cpp
   util/natural_sort_test.cpp
   camera/lens_distortion_test.cpp
   camera/camera_test.cpp
@@ -13,10 +14,11 @@ add_executable(chiro_tests
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
   filter/unscented_update_test.cpp
+  filter/estimator_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::io chiro::filter chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
-  GTest::gtest GTest::gtest_main chiro_warnings)
+  GTest::gtest chiro_warnings)
 # The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>")
 add_dependencies(chiro_tests chiro)

@@ -19,5 +19,7 @@ void AddCalibCommand(CLI::App& app);
 void AddTriangulateCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);
+void AddSynthCommand(CLI::App& app);
+void AddTrackCommand(CLI::App& app);
 
 }  // namespace chiro::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   chiro::cli::AddTriangulateCommand(app);
   chiro::cli::AddDemoCommand(app);
   chiro::cli::AddExperimentCommand(app);
+  chiro::cli::AddSynthCommand(app);
+  chiro::cli::AddTrackCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

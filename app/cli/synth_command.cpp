@@ -1,0 +1,90 @@
+// chiro synth: a synthetic flight in a synthetic rig, written as a user's files.
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/cli_support.h"
+#include "core/io/dltdv_points.h"
+#include "core/kinematics/skeleton_file.h"
+#include "core/synth/camera_rig.h"
+#include "core/synth/flight.h"
+#include "core/synth/observations.h"
+#include "core/util/text.h"
+
+namespace chiro::cli {
+namespace {
+
+struct SynthOptions {
+  std::string out;
+  double fps = 120;
+  int cameras = 21;
+  double seconds = 1;
+  double noise_px = 0;
+  double dropout = 0;
+  unsigned seed = 1;
+};
+
+// frame, time, then every DOF with its unit in the column name.
+std::string TruthCsv(const kinematics::Skeleton& s, const synth::Flight& flight) {
+  std::ostringstream out;
+  out << "frame,time_s";
+  for (int d = 0; d < s.num_dof(); ++d) {
+    out << "," << s.dof_name(d) << (s.dof_row(d).type == kinematics::JointType::kPrismatic ? "_m" : "_rad");
+  }
+  out << "\n";
+  for (int f = 0; f < flight.num_frames(); ++f) {
+    out << f << "," << util::FormatDouble(flight.times_s[static_cast<size_t>(f)]);
+    for (int d = 0; d < s.num_dof(); ++d) out << "," << util::FormatDouble(flight.q(f, d));
+    out << "\n";
+  }
+  return out.str();
+}
+
+void Run(const SynthOptions& o) {
+  if (o.cameras < 2) throw CommandError("--cameras must be at least 2");
+  if (o.dropout < 0 || o.dropout >= 1) throw CommandError("--dropout must be in [0, 1)");
+  if (o.noise_px < 0) throw CommandError("--noise-px must not be negative");
+  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
+  synth::RigOptions rig;
+  rig.num_cameras = o.cameras;
+  const std::vector<camera::Camera> cameras = synth::MakeCameraRig(rig);
+  synth::FlightOptions flight_options;
+  flight_options.fps = o.fps;
+  flight_options.seconds = o.seconds;
+  flight_options.seed = o.seed;
+  const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
+  synth::ObservationOptions observe;
+  observe.noise_px = o.noise_px;
+  observe.dropout = o.dropout;
+  observe.seed = o.seed;
+  const camera::PointTracks2d tracks = synth::ObserveFlight(bat, flight, cameras, observe);
+
+  std::filesystem::create_directories(o.out);
+  std::vector<std::string> notes;
+  OrThrow(util::WriteTextFile(o.out + "/calibration.toml", OrThrow(camera::FormatAniposeToml({cameras, {}}, notes))));
+  OrThrow(io::WriteXypts(o.out + "/xypts.csv", tracks));
+  OrThrow(util::WriteTextFile(o.out + "/truth.csv", TruthCsv(bat, flight)));
+  OrThrow(util::WriteTextFile(o.out + "/skeleton.json", kinematics::FormatSkeletonJson(bat)));
+  const Eigen::Index labels = (tracks.values.array() == tracks.values.array()).count() / 2;
+  fmt::print(stderr, "{} frames at {} fps, {} cameras: {} labels of {} possible; wrote {}/calibration.toml, xypts.csv, truth.csv, skeleton.json\n",
+             flight.num_frames(), o.fps, o.cameras, labels, tracks.values.size() / 2, o.out);
+}
+
+}  // namespace
+
+void AddSynthCommand(CLI::App& app) {
+  auto o = std::make_shared<SynthOptions>();
+  CLI::App* synth = app.add_subcommand("synth", "Synthesise a bat flight filmed by a camera rig");
+  synth->add_option("--out", o->out, "Output folder")->required();
+  synth->add_option("--fps", o->fps, "Frame rate")->capture_default_str()->check(CLI::PositiveNumber);
+  synth->add_option("--cameras", o->cameras, "Number of cameras")->capture_default_str();
+  synth->add_option("--seconds", o->seconds, "Duration")->capture_default_str()->check(CLI::PositiveNumber);
+  synth->add_option("--noise-px", o->noise_px, "Gaussian pixel noise (standard deviation)")->capture_default_str();
+  synth->add_option("--dropout", o->dropout, "Probability that a label is missing")->capture_default_str();
+  synth->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  synth->callback([o] { Run(*o); });
+}
+
+}  // namespace chiro::cli
