@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/filter/guidance.h"
 #include "core/filter/track.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
@@ -154,6 +155,38 @@ TEST(Estimator, ProcessNoiseOverridesParse) {
   EXPECT_NEAR(sigma(*kinematics::BuiltinBat().FindDof("body_tx")), 0.010, 1e-12);
   EXPECT_FALSE(ParseProcessNoiseOverrides("wing=3", options).ok());
   EXPECT_FALSE(ParseProcessNoiseOverrides("2=-1", options).ok());
+}
+
+}  // namespace
+}  // namespace chiro::filter
+
+namespace chiro::filter {
+namespace {
+
+TEST(Guidance, PredictedPixelsMatchTheLinearisationForASmallCovariance) {
+  // For a small covariance the unscented transform equals J P J^T, with J the
+  // chain of the camera and marker Jacobians (an independent computation).
+  const auto& bat = kinematics::BuiltinBat();
+  const auto cameras = synth::MakeCameraRig({});
+  synth::FlightOptions options;
+  options.seconds = 0.02;
+  const Eigen::VectorXd q = synth::SynthesiseFlight(bat, options).q.row(1).transpose();
+  FrameEstimate prediction;
+  prediction.mean = q;
+  prediction.cov = Eigen::VectorXd::Constant(bat.num_dof(), 1e-8).asDiagonal();
+  const PixelPredictions pixels = PredictMarkerPixels(bat, cameras, prediction);
+  const Eigen::MatrixXd J = kinematics::MarkerJacobian(bat, q);
+  const Eigen::Matrix3Xd x = kinematics::MarkerPositions(bat, q);
+  for (int m : {*bat.FindMarker("nose"), *bat.FindMarker("D3_tip_R")}) {
+    for (size_t k = 0; k < cameras.size(); k += 5) {
+      const Eigen::MatrixXd Jpx = cameras[k].ProjectJacobian(x.col(m)) * J.middleRows(3 * m, 3);
+      const Eigen::Matrix2d expected = Jpx * prediction.cov * Jpx.transpose();
+      const PixelPrediction& p = pixels[static_cast<size_t>(m)][k];
+      EXPECT_TRUE(p.in_front);
+      EXPECT_LT((p.mean_px - cameras[k].Project(x.col(m))).norm(), 1e-3);
+      EXPECT_LT((p.cov_px2 - expected).norm() / expected.norm(), 1e-3);
+    }
+  }
 }
 
 }  // namespace
