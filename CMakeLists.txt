@@ -46,3 +46,7 @@ if(CHIRO_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(CHIRO_BENCH)
+  add_subdirectory(tests/bench)
+endif()

@@ -1,0 +1,66 @@
+// Google Benchmark: the per-frame estimator update at 17 and 21 cameras with all
+// 34 markers visible in every camera, for std, CI and ISC, and the dense
+// textbook update of std and ISC at the same sizes.
+//   build/bin/chiro_bench --benchmark_format=json
+#include <benchmark/benchmark.h>
+
+#include "core/filter/estimator.h"
+#include "core/kinematics/skeleton_file.h"
+#include "core/synth/camera_rig.h"
+#include "core/synth/flight.h"
+#include "core/synth/observations.h"
+#include "core/util/allocator.h"
+
+namespace chiro {
+namespace {
+
+void BM_FrameUpdate(benchmark::State& state, filter::Method method, filter::UpdateForm form) {
+  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
+  synth::RigOptions rig;
+  rig.num_cameras = static_cast<int>(state.range(0));
+  const std::vector<camera::Camera> cameras = synth::MakeCameraRig(rig);
+  synth::FlightOptions flight_options;
+  flight_options.seconds = 0.5;
+  const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
+  synth::ObservationOptions observe;
+  observe.drop_outside_image = false;  // all 34 markers in every camera
+  const camera::PointTracks2d tracks = synth::ObserveFlight(bat, flight, cameras, observe);
+  const std::vector<filter::FrameMeasurements> frames = filter::PrepareMeasurements(tracks, cameras);
+  filter::EstimatorOptions options;
+  options.method = method;
+  options.form = form;
+  options.process.preset = filter::NoisePreset::kAuthorsCode;
+  filter::SkeletonEstimator estimator(bat, cameras, options);
+  estimator.Initialize(flight.q.row(0).transpose());
+  int f = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(estimator.Step(f, frames[static_cast<size_t>(f)]));
+    if (++f == static_cast<int>(frames.size())) {
+      f = 0;
+      estimator.Initialize(flight.q.row(0).transpose());
+    }
+  }
+  state.counters["rows"] = static_cast<double>(frames[0].z.size());
+}
+
+using filter::Method;
+using filter::UpdateForm;
+BENCHMARK_CAPTURE(BM_FrameUpdate, std, Method::kStandard, UpdateForm::kAuto)->Arg(17)->Arg(21)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrameUpdate, ci, Method::kCi, UpdateForm::kAuto)->Arg(17)->Arg(21)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrameUpdate, isc, Method::kIsc, UpdateForm::kAuto)->Arg(17)->Arg(21)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrameUpdate, std_dense, Method::kStandard, UpdateForm::kDense)
+    ->Arg(17)->Arg(21)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK_CAPTURE(BM_FrameUpdate, isc_dense, Method::kIsc, UpdateForm::kDense)
+    ->Arg(17)->Arg(21)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+}  // namespace
+}  // namespace chiro
+
+int main(int argc, char** argv) {
+  chiro::util::KeepLargeAllocationsInHeap();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
