@@ -23,6 +23,8 @@ struct SynthOptions {
   double seconds = 1;
   double noise_px = 0;
   double dropout = 0;
+  double speed = 2.5;
+  double wingbeat = 8;
   unsigned seed = 1;
 };
 
@@ -54,6 +56,8 @@ void Run(const SynthOptions& o) {
   flight_options.fps = o.fps;
   flight_options.seconds = o.seconds;
   flight_options.seed = o.seed;
+  flight_options.speed_m_per_s = o.speed;
+  flight_options.wingbeat_hz = o.wingbeat;
   const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
   synth::ObservationOptions observe;
   observe.noise_px = o.noise_px;
@@ -83,6 +87,8 @@ void AddSynthCommand(CLI::App& app) {
   synth->add_option("--seconds", o->seconds, "Duration")->capture_default_str()->check(CLI::PositiveNumber);
   synth->add_option("--noise-px", o->noise_px, "Gaussian pixel noise (standard deviation)")->capture_default_str();
   synth->add_option("--dropout", o->dropout, "Probability that a label is missing")->capture_default_str();
+  synth->add_option("--speed", o->speed, "Flight speed, m/s (the flight is centred on the rig)")->capture_default_str();
+  synth->add_option("--wingbeat-hz", o->wingbeat, "Wingbeat frequency")->capture_default_str()->check(CLI::PositiveNumber);
   synth->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   synth->callback([o] { Run(*o); });
 }
