@@ -158,3 +158,41 @@ TEST(ChiroCli, SkeletonInfoAndCalibConvert) {
 
 }  // namespace
 }  // namespace chiro
+
+namespace chiro {
+namespace {
+
+TEST(ChiroCli, SynthThenTrack) {
+  const std::string dir = test::MakeTempDir();
+  CliRun run = Chiro("synth --out " + dir + "/flight --seconds 0.1 --cameras 8 --noise-px 0.5 --dropout 0.05", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* file : {"calibration.toml", "xypts.csv", "truth.csv", "skeleton.json"}) {
+    EXPECT_FALSE(test::ReadFile(dir + "/flight/" + file).empty()) << file;
+  }
+  EXPECT_EQ(util::SplitLines(test::ReadFile(dir + "/flight/truth.csv"))[0].substr(0, 33), "frame,time_s,body_tz_m,body_ty_m,");
+  run = Chiro("track --calibration " + dir + "/flight/calibration.toml --points " + dir +
+                  "/flight/xypts.csv --method isc --out " + dir + "/states.csv --summary " + dir + "/summary.json",
+              dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto lines = util::SplitLines(test::ReadFile(dir + "/states.csv"));
+  ASSERT_EQ(lines.size(), 13u);  // header + 12 frames
+  EXPECT_EQ(util::SplitFields(lines[0], ',').size(), 2u + 2u * 51u);
+  const std::string summary = test::ReadFile(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"method\": \"isc\""), std::string::npos);
+  EXPECT_NE(summary.find("\"divergence_events\": []"), std::string::npos) << summary;
+  // The estimate explains the labels to about their noise (0.5 px).
+  const size_t at = summary.find("\"reprojection_rmse_px\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double rmse = std::stod(summary.substr(at + 24));
+  EXPECT_GT(rmse, 0.2);
+  EXPECT_LT(rmse, 1.0);
+
+  run = Chiro("track --calibration " + dir + "/flight/calibration.toml --points " + dir +
+                  "/flight/xypts.csv --process-noise wing=3 --out " + dir + "/x.csv",
+              dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("--process-noise 'wing=3'"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace chiro
