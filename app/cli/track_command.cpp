@@ -26,6 +26,7 @@ struct TrackOptions {
   std::string process_noise;
   std::string noise_preset = "code";
   std::string sigma_points = "authors";
+  std::string square_root = "symmetric";
   std::string translation = "random-walk";
   std::string out;
   std::string summary;
@@ -69,14 +70,14 @@ std::string StatesCsv(const kinematics::Skeleton& s, const filter::TrackResult& 
     const char* unit = s.dof_row(d).type == kinematics::JointType::kPrismatic ? "_m" : "_rad";
     out << "," << s.dof_name(d) << unit << "," << s.dof_name(d) << "_sigma" << unit;
   }
-  out << "\n";
+  out << ",nis,rows\n";
   for (size_t f = 0; f < run.frames.size(); ++f) {
     out << f << "," << util::FormatDouble(static_cast<double>(f) / fps);
     for (int d = 0; d < s.num_dof(); ++d) {
       out << "," << util::FormatDouble(run.frames[f].mean(d)) << ","
           << util::FormatDouble(std::sqrt(std::max(0.0, run.frames[f].cov(d, d))));
     }
-    out << "\n";
+    out << "," << util::FormatDouble(run.frames[f].nis) << "," << run.frames[f].rows << "\n";
   }
   return out.str();
 }
@@ -106,6 +107,8 @@ void Run(const TrackOptions& o) {
   OrThrow(filter::ParseProcessNoiseOverrides(o.process_noise, options.process));
   options.sigma.weights = o.sigma_points == "merwe" ? filter::SigmaWeights::kMerwe : filter::SigmaWeights::kAuthors;
   if (options.sigma.weights == filter::SigmaWeights::kMerwe) options.sigma.alpha = 1;
+  options.sigma.square_root =
+      o.square_root == "cholesky" ? filter::MatrixSquareRoot::kCholesky : filter::MatrixSquareRoot::kSymmetric;
 
   Eigen::VectorXd q0;
   const int start = filter::InitialPoseFromLabels(s, calibration.cameras, tracks, q0);
@@ -166,6 +169,8 @@ void AddTrackCommand(CLI::App& app) {
   track->add_option("--process-noise", o->process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
   track->add_option("--sigma-points", o->sigma_points, "authors (lambda 2, alpha 0.25, beta 2) or merwe")
       ->check(CLI::IsMember({"authors", "merwe"}))->capture_default_str();
+  track->add_option("--square-root", o->square_root, "Sigma-point square root: symmetric (the authors') or cholesky")
+      ->check(CLI::IsMember({"symmetric", "cholesky"}))->capture_default_str();
   track->add_option("--translation", o->translation, "Body translation model: random-walk or damped-velocity")
       ->check(CLI::IsMember({"random-walk", "damped-velocity"}))->capture_default_str();
   track->add_option("--out", o->out, "STATES.csv: per frame, every DOF and its sigma")->required();

@@ -176,7 +176,7 @@ TEST(ChiroCli, SynthThenTrack) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = util::SplitLines(test::ReadFile(dir + "/states.csv"));
   ASSERT_EQ(lines.size(), 13u);  // header + 12 frames
-  EXPECT_EQ(util::SplitFields(lines[0], ',').size(), 2u + 2u * 51u);
+  EXPECT_EQ(util::SplitFields(lines[0], ',').size(), 2u + 2u * 51u + 2u);  // + nis, rows
   const std::string summary = test::ReadFile(dir + "/summary.json");
   EXPECT_NE(summary.find("\"method\": \"isc\""), std::string::npos);
   EXPECT_NE(summary.find("\"divergence_events\": []"), std::string::npos) << summary;
