@@ -1,5 +1,11 @@
 #include "app/cli/cli_support.h"
 
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "core/io/dltdv_points.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/util/text.h"
 
@@ -39,6 +45,29 @@ camera::Calibration LoadCalibration(const CalibrationInput& input) {
   options.profile_path = input.profile;
   options.image_size = ParseImageSize(input.image_size);
   return OrThrow(camera::ReadCalibration(input.paths, options));
+}
+
+LabelledCameras LoadCalibrationAndPoints(const CalibrationInput& input, const std::string& points_path,
+                                         const std::string& origin) {
+  LabelledCameras result{LoadCalibration(input), OrThrow(io::ReadXypts(points_path))};
+  if (result.tracks.num_cameras != static_cast<int>(result.calibration.cameras.size())) {
+    throw CommandError(fmt::format("{} has {} cameras but the calibration has {}", points_path,
+                                   result.tracks.num_cameras, result.calibration.cameras.size()));
+  }
+  if (!origin.empty()) {
+    const camera::PixelOrigin pixel_origin = *camera::ParsePixelOrigin(origin);
+    // A DLT acts on the points' convention; other cameras get the points converted.
+    OrThrow(camera::DeclareDltOrigin(result.calibration, pixel_origin, /*require_height=*/false));
+    OrThrow(io::ConvertOrigin(result.tracks, result.calibration.cameras, pixel_origin, camera::PixelOrigin::kTopLeft));
+  }
+  OrThrow(camera::RequireOriginForProfiles(result.calibration));
+  return result;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+  return values[values.size() / 2];
 }
 
 }  // namespace chiro::cli

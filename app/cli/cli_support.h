@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "core/camera/calibration.h"
+#include "core/camera/point_tracks.h"
 #include "core/kinematics/skeleton.h"
 #include "core/util/expected.h"
 
@@ -35,5 +36,18 @@ struct CalibrationInput {
 };
 void AddCalibrationInputOptions(CLI::App& command, CalibrationInput& input, bool positional);
 camera::Calibration LoadCalibration(const CalibrationInput& input);
+
+struct LabelledCameras {
+  camera::Calibration calibration;
+  camera::PointTracks2d tracks;  // in the calibration's top-left pixels
+};
+// A calibration and an xypts.csv that match camera for camera. With an origin
+// ("top-left" | "bottom-left"), DLT cameras are declared in it and the points of
+// top-left cameras are converted; without, both are used as they are.
+LabelledCameras LoadCalibrationAndPoints(const CalibrationInput& input, const std::string& points_path,
+                                         const std::string& origin);
+
+// The median (upper middle element); NaN for no values.
+double Median(std::vector<double> values);
 
 }  // namespace chiro::cli

@@ -33,11 +33,6 @@ struct ExperimentOptions {
   std::string json;
 };
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? std::nan("") : v[v.size() / 2];
-}
-
 nlohmann::json Errors(const kinematics::Skeleton& s, const synth::Flight& flight, const filter::TrackResult& run) {
   nlohmann::json groups = nlohmann::json::array();
   for (int g = 1; g <= s.num_groups(); ++g) {

@@ -9,7 +9,6 @@
 
 #include "app/cli/cli_support.h"
 #include "core/filter/track.h"
-#include "core/io/dltdv_points.h"
 #include "core/util/text.h"
 
 namespace chiro::cli {
@@ -84,19 +83,8 @@ std::string StatesCsv(const kinematics::Skeleton& s, const filter::TrackResult& 
 
 void Run(const TrackOptions& o) {
   const kinematics::Skeleton s = LoadSkeleton(o.skeleton);
-  camera::Calibration calibration = LoadCalibration(o.input);
-  camera::PointTracks2d tracks = OrThrow(io::ReadXypts(o.points));
-  if (tracks.num_cameras != static_cast<int>(calibration.cameras.size())) {
-    throw CommandError(fmt::format("{} has {} cameras but the calibration has {}", o.points, tracks.num_cameras,
-                                   calibration.cameras.size()));
-  }
-  if (!o.origin.empty()) {
-    const camera::PixelOrigin origin = *camera::ParsePixelOrigin(o.origin);
-    OrThrow(camera::DeclareDltOrigin(calibration, origin, /*require_height=*/false));
-    OrThrow(io::ConvertOrigin(tracks, calibration.cameras, origin, camera::PixelOrigin::kTopLeft));
-  }
-  OrThrow(camera::RequireOriginForProfiles(calibration));
-  tracks = AlignToSkeleton(tracks, s, o.points);
+  auto [calibration, labels] = LoadCalibrationAndPoints(o.input, o.points, o.origin);
+  const camera::PointTracks2d tracks = AlignToSkeleton(labels, s, o.points);
 
   filter::EstimatorOptions options;
   options.method = *filter::ParseMethod(o.method);
@@ -122,8 +110,6 @@ void Run(const TrackOptions& o) {
   fmt::print(stderr, "\n");
   OrThrow(util::WriteTextFile(o.out, StatesCsv(s, run, o.fps)));
 
-  std::vector<double> ms = run.frame_ms;
-  std::sort(ms.begin(), ms.end());
   const filter::ReprojectionStats reprojection = filter::Reprojection(s, calibration.cameras, tracks, run.frames);
   nlohmann::json cameras = nlohmann::json::array();  // in calibration order (natural), not sorted as text
   for (size_t k = 0; k < calibration.cameras.size(); ++k) {
@@ -136,7 +122,7 @@ void Run(const TrackOptions& o) {
   const nlohmann::json summary = {{"method", filter::MethodName(options.method)},
                                   {"frames", run.frames.size()},
                                   {"start_pose_frame", start},
-                                  {"median_ms_per_frame", ms.empty() ? 0.0 : ms[ms.size() / 2]},
+                                  {"median_ms_per_frame", Median(run.frame_ms)},
                                   {"reprojection_rmse_px", reprojection.rmse_px},
                                   {"reprojection_rmse_px_per_camera", cameras},
                                   {"labels", reprojection.labels},

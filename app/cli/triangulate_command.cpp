@@ -19,26 +19,8 @@ struct TriangulateOptions {
   std::string out;
 };
 
-double Median(std::vector<double> values) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
-  return values[values.size() / 2];
-}
-
 void Run(const TriangulateOptions& options) {
-  camera::Calibration calibration = LoadCalibration(options.input);
-  camera::PointTracks2d tracks = OrThrow(io::ReadXypts(options.points));
-  if (tracks.num_cameras != static_cast<int>(calibration.cameras.size())) {
-    throw CommandError(fmt::format("{} has {} cameras but the calibration has {}", options.points, tracks.num_cameras,
-                                   calibration.cameras.size()));
-  }
-  if (!options.origin.empty()) {
-    const camera::PixelOrigin origin = *camera::ParsePixelOrigin(options.origin);
-    // The DLT acts on the points' convention; other cameras get the points converted.
-    OrThrow(camera::DeclareDltOrigin(calibration, origin, /*require_height=*/false));
-    OrThrow(io::ConvertOrigin(tracks, calibration.cameras, origin, camera::PixelOrigin::kTopLeft));
-  }
-  OrThrow(camera::RequireOriginForProfiles(calibration));
+  auto [calibration, tracks] = LoadCalibrationAndPoints(options.input, options.points, options.origin);
 
   camera::TriangulationOptions triangulation;
   triangulation.method = options.method == "dltdv" ? camera::TriangulationMethod::kDltdv
