@@ -15,9 +15,10 @@ add_executable(chiro_tests
   io/dltdv_points_test.cpp
   filter/unscented_update_test.cpp
   filter/estimator_test.cpp
+  gpdm/objective_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(chiro_tests PRIVATE chiro::io chiro::filter chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
+target_link_libraries(chiro_tests PRIVATE chiro::io chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
   GTest::gtest chiro_warnings)
 # The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>")

@@ -1,0 +1,3 @@
+chiro_add_module(gpdm
+  SOURCES model.cpp objective.cpp
+  DEPS chiro::util Eigen3::Eigen)

@@ -1,0 +1,100 @@
+#include "core/gpdm/objective.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace chiro::gpdm {
+namespace {
+
+Model RandomModel(int N, int D, int q, DynamicsOrder order, bool difference, unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal;
+  Model m;
+  m.Y = Eigen::MatrixXd(N, D);
+  m.X = Eigen::MatrixXd(N, q);
+  for (Eigen::Index i = 0; i < m.Y.size(); ++i) m.Y(i) = normal(random);
+  for (Eigen::Index i = 0; i < m.X.size(); ++i) m.X(i) = normal(random);
+  m.mean = Eigen::RowVectorXd::Zero(D);
+  m.w = (Eigen::VectorXd::Random(D).array() * 0.3 + 1).matrix();
+  m.theta << 1.3, 1, 20;
+  m.thetad << 0.7, 0.8, 0.4, 50;
+  m.segments = {0, N / 2};
+  m.order = order;
+  m.difference_outputs = difference;
+  m.balance = 1.7;
+  return m;
+}
+
+TEST(GpdmObjective, GradientMatchesFiniteDifferences) {
+  for (DynamicsOrder order : {DynamicsOrder::kFirst, DynamicsOrder::kSecond}) {
+    for (bool difference : {false, true}) {
+      Model m = RandomModel(12, 5, 3, order, difference, 7);
+      const Objective analytic = EvaluateObjective(m, true);
+      ASSERT_TRUE(analytic.ok);
+      const Eigen::VectorXd p = PackParameters(m);
+      double worst = 0;
+      for (Eigen::Index i = 0; i < p.size(); ++i) {
+        const double h = 1e-6;
+        Model plus = m, minus = m;
+        Eigen::VectorXd pp = p, pm = p;
+        pp(i) += h;
+        pm(i) -= h;
+        UnpackParameters(pp, plus);
+        UnpackParameters(pm, minus);
+        const double numeric =
+            (EvaluateObjective(plus, false).terms.total() - EvaluateObjective(minus, false).terms.total()) / (2 * h);
+        worst = std::max(worst, std::abs(numeric - analytic.gradient(i)) / (1 + std::abs(numeric)));
+      }
+      EXPECT_LT(worst, 1e-6) << "order " << static_cast<int>(order) << " difference " << difference;
+    }
+  }
+}
+
+TEST(GpdmObjective, TinyCaseByHand) {
+  // N = 2 frames, D = 1, q = 1, first order: one dynamics pair x1 -> x2.
+  Model m;
+  m.Y = Eigen::MatrixXd(2, 1);
+  m.Y << 0.5, -0.5;
+  m.X = Eigen::MatrixXd(2, 1);
+  m.X << 0.3, -0.4;
+  m.mean = Eigen::RowVectorXd::Zero(1);
+  m.w = Eigen::VectorXd::Constant(1, 2.0);
+  m.theta << 1.5, 1, 10;
+  m.thetad << 0.9, 1, 0.1, 20;
+  const double pi = std::numbers::pi, kappa2 = 1e6;
+  const double x1 = 0.3, x2 = -0.4, y1 = 0.5, y2 = -0.5, w = 2;
+  const double k12 = std::exp(-1.5 / 2 * (x1 - x2) * (x1 - x2)), k11 = 1 + 0.1;  // th2 = 1, 1/th3 = 0.1
+  const double det = k11 * k11 - k12 * k12;
+  const double quad = w * w * (k11 * y1 * y1 - 2 * k12 * y1 * y2 + k11 * y2 * y2) / det;
+  const double mapping = 1 * 2 / 2.0 * std::log(2 * pi) + 0.5 * std::log(det) + 0.5 * quad - 2 * std::log(w) -
+                         (std::log(2.0) - 0.5 * std::log(2 * pi * kappa2) - w * w / (2 * kappa2));
+  const double kx = 0.9 * x1 * x1 + 0.1 + 1 / 20.0;
+  const double dynamics = 0.5 * std::log(2 * pi) + 0.5 * std::log(kx) + 0.5 * x2 * x2 / kx +
+                          0.5 * std::log(2 * pi) + 0.5 * x1 * x1;
+  const double hyper = std::log(1.5) + std::log(10.0) + std::log(0.9) + std::log(0.1) + std::log(20.0);
+  const Objective o = EvaluateObjective(m, false);
+  ASSERT_TRUE(o.ok);
+  EXPECT_NEAR(o.terms.mapping, mapping, 1e-12);
+  EXPECT_NEAR(o.terms.dynamics, dynamics, 1e-12);
+  EXPECT_NEAR(o.terms.hyperprior, hyper, 1e-12);
+}
+
+TEST(GpdmObjective, OptimalWeightsZeroTheWeightGradient) {
+  // w is refreshed in closed form: at the optimum dE/dw_d = 0.
+  Model m = RandomModel(10, 4, 2, DynamicsOrder::kFirst, false, 3);
+  m.w = OptimalWeights(m);
+  for (int d = 0; d < m.D(); ++d) {
+    const double h = 1e-6;
+    Model plus = m, minus = m;
+    plus.w(d) += h;
+    minus.w(d) -= h;
+    const double slope = (EvaluateObjective(plus, false).terms.total() - EvaluateObjective(minus, false).terms.total()) / (2 * h);
+    EXPECT_NEAR(slope, 0, 1e-5);
+  }
+}
+
+}  // namespace
+}  // namespace chiro::gpdm
