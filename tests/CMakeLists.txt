@@ -16,6 +16,7 @@ add_executable(chiro_tests
   filter/unscented_update_test.cpp
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
+  gpdm/trainer_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::io chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util

@@ -1,0 +1,59 @@
+#include "core/gpdm/prediction.h"
+
+#include <algorithm>
+
+#include "core/util/check.h"
+
+namespace chiro::gpdm {
+
+Predictor::Predictor(const Model& model) : model_(model), pairs_(MakeDynamicsPairs(model)) {
+  Xin_ = DynamicsInputs(model, pairs_, model.X);
+  llt_x_.compute(DynamicsKernel(Xin_, Xin_, model.thetad, true));
+  llt_y_.compute(MappingKernel(model.X, model.X, model.theta, true));
+  CHIRO_CHECK(llt_x_.info() == Eigen::Success && llt_y_.info() == Eigen::Success, "kernel matrices must be positive definite");
+  KX_inv_Xout_ = llt_x_.solve(DynamicsOutputs(model, pairs_, model.X));
+  KY_inv_Y_ = llt_y_.solve(model.Y);
+}
+
+Eigen::RowVectorXd Predictor::NextLatent(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& x_previous,
+                                         double* variance) const {
+  Eigen::RowVectorXd u = x;
+  if (model_.order == DynamicsOrder::kSecond) {
+    u.resize(2 * x.size());
+    u << x, x_previous;
+  }
+  const Eigen::MatrixXd k = DynamicsKernel(u, Xin_, model_.thetad, false);  // 1 x P
+  Eigen::RowVectorXd next = k * KX_inv_Xout_;
+  if (model_.difference_outputs) next += x;
+  if (variance) {
+    const double kuu = DynamicsKernel(u, u, model_.thetad, true)(0, 0);
+    *variance = std::max(0.0, kuu - (k * llt_x_.solve(k.transpose()))(0, 0));
+  }
+  return next;
+}
+
+Eigen::MatrixXd Predictor::Simulate(int steps, int from) const {
+  CHIRO_CHECK(from >= 0 && from < model_.N(), "the start row must be a training frame");
+  Eigen::MatrixXd path(steps, model_.q());
+  Eigen::RowVectorXd current = model_.X.row(from);
+  Eigen::RowVectorXd previous = model_.X.row(std::max(0, from - 1));
+  for (int s = 0; s < steps; ++s) {
+    const Eigen::RowVectorXd next = NextLatent(current, previous);
+    path.row(s) = next;
+    previous = current;
+    current = next;
+  }
+  return path;
+}
+
+Eigen::RowVectorXd Predictor::Project(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* variance) const {
+  const Eigen::MatrixXd k = MappingKernel(x, model_.X, model_.theta, false);  // 1 x N
+  if (variance) {
+    const double kxx = MappingKernel(x, x, model_.theta, true)(0, 0);
+    const double v = std::max(0.0, kxx - (k * llt_y_.solve(k.transpose()))(0, 0));
+    *variance = (v / model_.w.array().square()).transpose();
+  }
+  return k * KY_inv_Y_ + model_.mean;
+}
+
+}  // namespace chiro::gpdm

@@ -1,0 +1,35 @@
+// Using a fitted GPDM: latent dynamics, simulation and projection to poses.
+//
+//   mean dynamics  mu_X(u) = Xout' KX^-1 kX(u),  variance kX(u, u) - kX(u)' KX^-1 kX(u)
+//   projection     mu_Y(x) = Y' KY^-1 kY(x) + mean, variance (kY(x, x) - kY(x)' KY^-1 kY(x)) / w_d^2
+// (difference outputs add the input back; second order feeds [x_t, x_t-1]).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "core/gpdm/model.h"
+
+namespace chiro::gpdm {
+
+class Predictor {
+ public:
+  explicit Predictor(const Model& model);  // the model must outlive the predictor
+
+  // The next latent point after x (and the one before it, for second order).
+  Eigen::RowVectorXd NextLatent(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& x_previous,
+                                double* variance = nullptr) const;
+  // steps latent points continuing the mean dynamics from training row `from`.
+  Eigen::MatrixXd Simulate(int steps, int from) const;
+  // The pose (data units, mean added back) at latent x, and its variance per dimension.
+  Eigen::RowVectorXd Project(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* variance = nullptr) const;
+
+ private:
+  const Model& model_;
+  DynamicsPairs pairs_;
+  Eigen::MatrixXd Xin_;
+  Eigen::LLT<Eigen::MatrixXd> llt_x_, llt_y_;
+  Eigen::MatrixXd KX_inv_Xout_, KY_inv_Y_;
+};
+
+}  // namespace chiro::gpdm

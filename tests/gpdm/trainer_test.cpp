@@ -1,0 +1,113 @@
+#include "core/gpdm/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/gpdm/prediction.h"
+#include "core/kinematics/skeleton_file.h"
+#include "core/synth/flight.h"
+
+namespace chiro::gpdm {
+namespace {
+
+// The dominant period (in frames) of a signal matrix (frames x channels), by autocorrelation.
+int DominantPeriod(const Eigen::MatrixXd& signal, int min_lag, int max_lag) {
+  const Eigen::MatrixXd centred = signal.rowwise() - signal.colwise().mean();
+  int best = min_lag;
+  double best_score = -1e300;
+  for (int lag = min_lag; lag <= max_lag; ++lag) {
+    const Eigen::Index n = centred.rows() - lag;
+    const double score = (centred.topRows(n).cwiseProduct(centred.bottomRows(n))).sum() / static_cast<double>(n);
+    if (score > best_score) {
+      best_score = score;
+      best = lag;
+    }
+  }
+  return best;
+}
+
+TEST(GpdmTrainer, RotationInTenDimensionsGivesAClosedLoop) {
+  // y_t = A [cos(w t), sin(w t)]: a 2-D rotation embedded in 10-D, period 20 frames.
+  const int N = 60, period = 20;
+  std::mt19937 random(4);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd A(2, 10);
+  for (Eigen::Index i = 0; i < A.size(); ++i) A(i) = normal(random);
+  Eigen::MatrixXd Y(N, 10);
+  for (int t = 0; t < N; ++t) {
+    const double phase = 2 * std::numbers::pi * t / period;
+    Y.row(t) = Eigen::RowVector2d(std::cos(phase), std::sin(phase)) * A;
+  }
+  TrainOptions options;
+  options.latent_dim = 2;
+  TrainSummary summary;
+  const auto model = Train(Y, {0}, options, summary);
+  ASSERT_TRUE(model.ok()) << model.error().message;
+  EXPECT_LT(summary.final.total(), summary.initial.total());
+  const Predictor predictor(*model);
+  const Eigen::MatrixXd path = predictor.Simulate(3 * period, N - 1);
+  Eigen::MatrixXd poses(path.rows(), 10);
+  for (Eigen::Index s = 0; s < path.rows(); ++s) poses.row(s) = predictor.Project(path.row(s));
+  // The mean prediction keeps going round the loop: same period, same amplitude, on the data.
+  EXPECT_NEAR(DominantPeriod(poses, 10, 30), period, 2);
+  const double scale = Y.cwiseAbs().maxCoeff();
+  for (Eigen::Index s = 0; s < poses.rows(); ++s) {
+    const double nearest = (Y.rowwise() - poses.row(s)).rowwise().norm().minCoeff();
+    EXPECT_LT(nearest, 0.1 * scale) << "step " << s;
+  }
+  EXPECT_GT(poses.col(0).maxCoeff() - poses.col(0).minCoeff(), 0.8 * (Y.col(0).maxCoeff() - Y.col(0).minCoeff()));
+}
+
+TEST(GpdmTrainer, SyntheticBatFlightIsPeriodicWithTheWingbeat) {
+  // 80 frames (5 wingbeats at 8 Hz, 120 fps), the 48 DOF without the body translations.
+  const auto& bat = kinematics::BuiltinBat();
+  synth::FlightOptions flight_options;
+  flight_options.seconds = 80 / 120.0;
+  const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
+  Eigen::MatrixXd Y(flight.num_frames(), 48);
+  int column = 0;
+  for (int d = 0; d < bat.num_dof(); ++d) {
+    if (bat.dof_row(d).type == kinematics::JointType::kPrismatic) continue;
+    Y.col(column++) = flight.q.col(d);
+  }
+  ASSERT_EQ(column, 48);
+  TrainOptions options;  // q = 3, balanced
+  TrainSummary summary;
+  const auto model = Train(Y, {0}, options, summary);
+  ASSERT_TRUE(model.ok()) << model.error().message;
+  const Predictor predictor(*model);
+  const Eigen::MatrixXd path = predictor.Simulate(90, model->N() - 1);
+  Eigen::MatrixXd poses(path.rows(), 48);
+  for (Eigen::Index s = 0; s < path.rows(); ++s) poses.row(s) = predictor.Project(path.row(s));
+  const double wingbeat_frames = 120.0 / 8;
+  EXPECT_NEAR(DominantPeriod(poses, 8, 25), wingbeat_frames, 0.1 * wingbeat_frames);
+  // Projected poses stay near the training poses: within 3 degrees RMS of the nearest one.
+  for (Eigen::Index s = 0; s < poses.rows(); ++s) {
+    const double nearest = (Y.rowwise() - poses.row(s)).rowwise().norm().minCoeff() / std::sqrt(48.0);
+    EXPECT_LT(nearest, 3 * std::numbers::pi / 180) << "step " << s;
+  }
+}
+
+TEST(GpdmTrainer, BadInputsAreRefusedWithAMessage) {
+  TrainSummary summary;
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Random(10, 4);
+  Y(3, 2) = std::nan("");
+  auto model = Train(Y, {0}, {}, summary);
+  ASSERT_FALSE(model.ok());
+  EXPECT_NE(model.error().message.find("row 4, column 3"), std::string::npos) << model.error().message;
+  model = Train(Eigen::MatrixXd::Random(3, 4), {0}, {}, summary);
+  ASSERT_FALSE(model.ok());
+  EXPECT_NE(model.error().message.find("more frames"), std::string::npos);
+  model = Train(Eigen::MatrixXd::Random(10, 4), {0, 9}, {}, summary);
+  ASSERT_FALSE(model.ok());
+  EXPECT_NE(model.error().message.find("segment 2"), std::string::npos);
+  TrainOptions bad;
+  bad.latent_dim = 0;
+  EXPECT_FALSE(Train(Eigen::MatrixXd::Random(10, 4), {0}, bad, summary).ok());
+}
+
+}  // namespace
+}  // namespace chiro::gpdm
