@@ -1,5 +1,7 @@
 #include "core/gpdm/objective.h"
 
+#include "core/gpdm/model_file.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,6 +96,37 @@ TEST(GpdmObjective, OptimalWeightsZeroTheWeightGradient) {
     const double slope = (EvaluateObjective(plus, false).terms.total() - EvaluateObjective(minus, false).terms.total()) / (2 * h);
     EXPECT_NEAR(slope, 0, 1e-5);
   }
+}
+
+}  // namespace
+}  // namespace chiro::gpdm
+
+
+namespace chiro::gpdm {
+namespace {
+
+TEST(GpdmModelFile, SaveThenLoadKeepsTheObjective) {
+  Model m = RandomModel(9, 3, 2, DynamicsOrder::kSecond, true, 11);
+  const auto loaded = ParseModelJson(FormatModelJson(m), "model.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->segments, m.segments);
+  EXPECT_EQ(loaded->order, DynamicsOrder::kSecond);
+  EXPECT_TRUE(loaded->difference_outputs);
+  EXPECT_DOUBLE_EQ(EvaluateObjective(*loaded, false).terms.total(), EvaluateObjective(m, false).terms.total());
+}
+
+TEST(GpdmModelFile, BadFilesNameTheField) {
+  Model m = RandomModel(6, 2, 2, DynamicsOrder::kFirst, false, 12);
+  std::string text = FormatModelJson(m);
+  EXPECT_FALSE(ParseModelJson("{", "m.json").ok());
+  const auto wrong = ParseModelJson(R"({"format": "chirotrack-gpdm", "version": 1, "X": [[1, 2], [3]]})", "m.json");
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_NE(wrong.error().message.find("m.json: field 'X[1]'"), std::string::npos) << wrong.error().message;
+  const size_t at = text.find("\"thetad\"");
+  text.replace(at, 8, "\"thetax\"");
+  const auto missing = ParseModelJson(text, "m.json");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("'thetad'"), std::string::npos) << missing.error().message;
 }
 
 }  // namespace
