@@ -21,5 +21,6 @@ void AddDemoCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);
 void AddSynthCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);
+void AddGpdmCommand(CLI::App& app);
 
 }  // namespace chiro::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   chiro::cli::AddExperimentCommand(app);
   chiro::cli::AddSynthCommand(app);
   chiro::cli::AddTrackCommand(app);
+  chiro::cli::AddGpdmCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace chiro::gpdm {
@@ -30,6 +31,7 @@ struct Model {
   bool difference_outputs = false;
   double balance = 1;         // lambda: 1 plain GPDM, D / q balanced
   double kappa = 1000;        // half-normal prior on w: kappa^2 = 1e6
+  std::vector<std::string> columns;  // names of the D pose columns (may be empty)
 
   int N() const { return static_cast<int>(Y.rows()); }
   int D() const { return static_cast<int>(Y.cols()); }

@@ -72,6 +72,7 @@ std::string FormatModelJson(const Model& m) {
   root["thetad"] = {m.thetad(0), m.thetad(1), m.thetad(2), m.thetad(3)};
   root["w"] = std::vector<double>(m.w.data(), m.w.data() + m.w.size());
   root["mean"] = std::vector<double>(m.mean.data(), m.mean.data() + m.mean.size());
+  root["columns"] = m.columns;
   root["X"] = Rows(m.X);
   root["Y"] = Rows(m.Y);
   return root.dump(1) + "\n";
@@ -115,6 +116,12 @@ util::Expected<Model> ParseModelJson(const std::string& text, const std::string&
   if (dynamics != "first" && dynamics != "second") return Error::InField(source, "dynamics", "expected \"first\" or \"second\"");
   m.order = dynamics == "second" ? DynamicsOrder::kSecond : DynamicsOrder::kFirst;
   m.difference_outputs = root.value("difference_outputs", false);
+  if (root.contains("columns") && root["columns"].is_array() && !root["columns"].empty()) {
+    if (root["columns"].size() != static_cast<size_t>(m.D())) {
+      return Error::InField(source, "columns", "expected one name per column of Y");
+    }
+    for (const json& name : root["columns"]) m.columns.push_back(name.is_string() ? name.get<std::string>() : "");
+  }
   m.balance = root.value("balance", 1.0);
   m.kappa = root.value("kappa", 1000.0);
   m.segments.clear();

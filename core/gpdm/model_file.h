@@ -4,8 +4,8 @@
 // X (N x q), Y (N x D, centred), mean (D), w (D), theta [th1, th2, th3],
 // thetad [thd1, thd2, thd3, thd4], segments (1-based first frames, as the
 // reference code's `segments`), dynamics ("first" | "second"),
-// difference_outputs, balance (lambda) and kappa. Matrices are row-major lists
-// of rows.
+// difference_outputs, balance (lambda), kappa, and the pose column names.
+// Matrices are row-major lists of rows.
 #pragma once
 
 #include <string>
