@@ -13,6 +13,7 @@ add_executable(chiro_tests
   camera/calibration_formats_test.cpp
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
+  io/mocap_amc_test.cpp
   filter/unscented_update_test.cpp
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
@@ -22,6 +23,7 @@ target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::io chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
   GTest::gtest chiro_warnings)
 # The CLI tests run the real chiro executable.
-target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>")
+target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"
+  CHIRO_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 add_dependencies(chiro_tests chiro)
 gtest_discover_tests(chiro_tests DISCOVERY_TIMEOUT 60)

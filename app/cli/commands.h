@@ -22,5 +22,6 @@ void AddExperimentCommand(CLI::App& app);
 void AddSynthCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);
 void AddGpdmCommand(CLI::App& app);
+void AddMocapCommand(CLI::App& app);
 
 }  // namespace chiro::cli

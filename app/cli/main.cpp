@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   chiro::cli::AddSynthCommand(app);
   chiro::cli::AddTrackCommand(app);
   chiro::cli::AddGpdmCommand(app);
+  chiro::cli::AddMocapCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -196,3 +196,33 @@ TEST(ChiroCli, SynthThenTrack) {
 
 }  // namespace
 }  // namespace chiro
+
+namespace chiro {
+namespace {
+
+TEST(ChiroCli, GpdmTrainEvaluateSimulate) {
+  const std::string dir = test::MakeTempDir();
+  ASSERT_EQ(Chiro("synth --out " + dir + "/flight --seconds 0.25 --cameras 2", dir).exit_code, 0);
+  CliRun run = Chiro("gpdm train --input " + dir + "/flight/truth.csv --max-iterations 200 --out " + dir +
+                         "/model.json --summary " + dir + "/summary.json",
+                     dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(test::ReadFile(dir + "/summary.json").find("\"dimensions\": 48"), std::string::npos);
+  run = Chiro("gpdm evaluate --model " + dir + "/model.json", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("\"objective\""), std::string::npos);
+  run = Chiro("gpdm simulate --model " + dir + "/model.json --steps 20 --out " + dir + "/traj.csv", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto lines = util::SplitLines(test::ReadFile(dir + "/traj.csv"));
+  ASSERT_EQ(lines.size(), 21u);
+  EXPECT_EQ(util::SplitFields(lines[0], ',').size(), 1u + 3u + 2u * 48u);
+  run = Chiro("gpdm simulate --model " + dir + "/model.json --from 999 --out " + dir + "/x.csv", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("--from '999'"), std::string::npos) << run.err;
+  run = Chiro("gpdm train --input " + dir + "/flight/truth.csv --columns nope --out " + dir + "/m2.json", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("no column named 'nope'"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace chiro
