@@ -49,9 +49,67 @@ Eigen::VectorXd OptimalWeights(const Model& m) {
   return w;
 }
 
+DynamicsTerm EvaluateDynamics(const Model& m, bool with_gradient) {
+  DynamicsTerm result;
+  const double q = m.q();
+  const DynamicsPairs pairs = MakeDynamicsPairs(m);
+  const Eigen::MatrixXd Xin = DynamicsInputs(m, pairs, m.X), Xout = DynamicsOutputs(m, pairs, m.X);
+  const double P = static_cast<double>(Xin.rows()), S = static_cast<double>(m.segments.size());
+  const Eigen::MatrixXd r2_in = SquaredDistances(Xin);
+  const Eigen::MatrixXd rbf_in = (-0.5 * m.thetad(1) * r2_in).array().exp();
+  Eigen::MatrixXd KX = m.thetad(0) * Xin * Xin.transpose() + m.thetad(2) * rbf_in;
+  KX.diagonal().array() += 1 / m.thetad(3);
+  const Eigen::LLT<Eigen::MatrixXd> llt_x(KX);
+  if (P > 0 && llt_x.info() != Eigen::Success) return result;
+  const Eigen::MatrixXd KinvXout = P > 0 ? Eigen::MatrixXd(llt_x.solve(Xout)) : Eigen::MatrixXd(0, m.q());
+  const double logdet_x = P > 0 ? 2 * llt_x.matrixL().toDenseMatrix().diagonal().array().log().sum() : 0;
+  double first = 0, first_step = 0;
+  for (int s : m.segments) {
+    first += m.X.row(s).squaredNorm();
+    if (m.order == DynamicsOrder::kSecond) first_step += (m.X.row(s + 1) - m.X.row(s)).squaredNorm();
+  }
+  double energy = q * P / 2 * kLog2Pi + q / 2 * logdet_x + 0.5 * Xout.cwiseProduct(KinvXout).sum() +
+                  S * q / 2 * kLog2Pi + 0.5 * first;
+  if (m.order == DynamicsOrder::kSecond) energy += S * q / 2 * kLog2Pi + 0.5 * first_step;
+  result.energy = m.balance * energy;
+  result.ok = std::isfinite(result.energy);
+  if (!with_gradient || !result.ok) return result;
+
+  result.dX = Eigen::MatrixXd::Zero(m.N(), m.q());
+  result.d_ln_thetad = Eigen::Vector4d::Zero();
+  if (P > 0) {
+    const Eigen::MatrixXd KXinv = llt_x.solve(Eigen::MatrixXd::Identity(Xin.rows(), Xin.rows()));
+    const Eigen::MatrixXd GX = m.balance * (q / 2 * KXinv - 0.5 * KinvXout * KinvXout.transpose());
+    const Eigen::MatrixXd GX_rbf = GX.cwiseProduct(rbf_in) * m.thetad(2);
+    const Eigen::MatrixXd dXin = 2 * m.thetad(0) * GX * Xin + RbfGradient(GX_rbf, Xin, m.thetad(1));
+    const Eigen::MatrixXd dXout = m.balance * KinvXout;
+    result.d_ln_thetad(0) = m.thetad(0) * GX.cwiseProduct(Xin * Xin.transpose()).sum();
+    result.d_ln_thetad(1) = m.thetad(1) * GX_rbf.cwiseProduct(-0.5 * r2_in).sum();
+    result.d_ln_thetad(2) = GX_rbf.sum();
+    result.d_ln_thetad(3) = -GX.trace() / m.thetad(3);
+    const Eigen::Index qi = m.q();
+    for (size_t i = 0; i < pairs.input_rows.size(); ++i) {
+      const Eigen::Index r = static_cast<Eigen::Index>(i);
+      result.dX.row(pairs.input_rows[i]) += dXin.row(r).head(qi);
+      if (m.order == DynamicsOrder::kSecond) result.dX.row(pairs.previous_rows[i]) += dXin.row(r).tail(qi);
+      result.dX.row(pairs.output_rows[i]) += dXout.row(r);
+      if (m.difference_outputs) result.dX.row(pairs.input_rows[i]) -= dXout.row(r);
+    }
+  }
+  for (int s : m.segments) {
+    result.dX.row(s) += m.balance * m.X.row(s);
+    if (m.order == DynamicsOrder::kSecond) {
+      const Eigen::RowVectorXd step = m.balance * (m.X.row(s + 1) - m.X.row(s));
+      result.dX.row(s + 1) += step;
+      result.dX.row(s) -= step;
+    }
+  }
+  return result;
+}
+
 Objective EvaluateObjective(const Model& m, bool with_gradient) {
   Objective result;
-  const double N = m.N(), D = m.D(), q = m.q();
+  const double N = m.N(), D = m.D();
   const double kappa2 = m.kappa * m.kappa;
 
   // Mapping: Y | X.
@@ -69,27 +127,9 @@ Objective EvaluateObjective(const Model& m, bool with_gradient) {
                          (D * std::log(2.0) - D / 2 * std::log(2 * std::numbers::pi * kappa2) -
                           m.w.squaredNorm() / (2 * kappa2));
 
-  // Dynamics: X.
-  const DynamicsPairs pairs = MakeDynamicsPairs(m);
-  const Eigen::MatrixXd Xin = DynamicsInputs(m, pairs, m.X), Xout = DynamicsOutputs(m, pairs, m.X);
-  const double P = static_cast<double>(Xin.rows()), S = static_cast<double>(m.segments.size());
-  const Eigen::MatrixXd r2_in = SquaredDistances(Xin);
-  const Eigen::MatrixXd rbf_in = (-0.5 * m.thetad(1) * r2_in).array().exp();
-  Eigen::MatrixXd KX = m.thetad(0) * Xin * Xin.transpose() + m.thetad(2) * rbf_in;
-  KX.diagonal().array() += 1 / m.thetad(3);
-  const Eigen::LLT<Eigen::MatrixXd> llt_x(KX);
-  if (P > 0 && llt_x.info() != Eigen::Success) return result;
-  const Eigen::MatrixXd KinvXout = P > 0 ? Eigen::MatrixXd(llt_x.solve(Xout)) : Eigen::MatrixXd(0, m.q());
-  const double logdet_x = P > 0 ? 2 * llt_x.matrixL().toDenseMatrix().diagonal().array().log().sum() : 0;
-  double first = 0, first_step = 0;
-  for (int s : m.segments) {
-    first += m.X.row(s).squaredNorm();
-    if (m.order == DynamicsOrder::kSecond) first_step += (m.X.row(s + 1) - m.X.row(s)).squaredNorm();
-  }
-  double dynamics = q * P / 2 * kLog2Pi + q / 2 * logdet_x + 0.5 * Xout.cwiseProduct(KinvXout).sum() +
-                    S * q / 2 * kLog2Pi + 0.5 * first;
-  if (m.order == DynamicsOrder::kSecond) dynamics += S * q / 2 * kLog2Pi + 0.5 * first_step;
-  result.terms.dynamics = m.balance * dynamics;
+  const DynamicsTerm dynamics = EvaluateDynamics(m, with_gradient);
+  if (!dynamics.ok) return result;
+  result.terms.dynamics = dynamics.energy;
   result.terms.hyperprior = m.theta.array().log().sum() + m.thetad.array().log().sum();
   result.ok = std::isfinite(result.terms.total());
   if (!with_gradient || !result.ok) return result;
@@ -102,35 +142,8 @@ Objective EvaluateObjective(const Model& m, bool with_gradient) {
   const double d_ln_th1 = m.theta(0) * (GY_rbf.cwiseProduct(-0.5 * r2)).sum() + 1;
   const double d_ln_th3 = -GY.trace() / m.theta(2) + 1;
 
-  // dE/dKX, chained to the dynamics inputs and outputs, then scattered into X.
-  Eigen::Vector4d d_ln_thd = Eigen::Vector4d::Ones();
-  if (P > 0) {
-    const Eigen::MatrixXd KXinv = llt_x.solve(Eigen::MatrixXd::Identity(Xin.rows(), Xin.rows()));
-    const Eigen::MatrixXd GX = m.balance * (q / 2 * KXinv - 0.5 * KinvXout * KinvXout.transpose());
-    const Eigen::MatrixXd GX_rbf = GX.cwiseProduct(rbf_in) * m.thetad(2);
-    const Eigen::MatrixXd dXin = 2 * m.thetad(0) * GX * Xin + RbfGradient(GX_rbf, Xin, m.thetad(1));
-    const Eigen::MatrixXd dXout = m.balance * KinvXout;
-    d_ln_thd(0) += m.thetad(0) * GX.cwiseProduct(Xin * Xin.transpose()).sum();
-    d_ln_thd(1) += m.thetad(1) * GX_rbf.cwiseProduct(-0.5 * r2_in).sum();
-    d_ln_thd(2) += GX_rbf.sum();
-    d_ln_thd(3) += -GX.trace() / m.thetad(3);
-    const Eigen::Index qi = m.q();
-    for (size_t i = 0; i < pairs.input_rows.size(); ++i) {
-      const Eigen::Index r = static_cast<Eigen::Index>(i);
-      dX.row(pairs.input_rows[i]) += dXin.row(r).head(qi);
-      if (m.order == DynamicsOrder::kSecond) dX.row(pairs.previous_rows[i]) += dXin.row(r).tail(qi);
-      dX.row(pairs.output_rows[i]) += dXout.row(r);
-      if (m.difference_outputs) dX.row(pairs.input_rows[i]) -= dXout.row(r);
-    }
-  }
-  for (int s : m.segments) {
-    dX.row(s) += m.balance * m.X.row(s);
-    if (m.order == DynamicsOrder::kSecond) {
-      const Eigen::RowVectorXd step = m.balance * (m.X.row(s + 1) - m.X.row(s));
-      dX.row(s + 1) += step;
-      dX.row(s) -= step;
-    }
-  }
+  dX += dynamics.dX;
+  const Eigen::Vector4d d_ln_thd = dynamics.d_ln_thetad + Eigen::Vector4d::Ones();
   result.gradient.resize(m.X.size() + 6);
   result.gradient.head(m.X.size()) = Eigen::Map<const Eigen::VectorXd>(dX.data(), dX.size());
   result.gradient.tail(6) << d_ln_th1, d_ln_th3, d_ln_thd;

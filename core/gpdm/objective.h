@@ -36,6 +36,16 @@ struct Objective {
 
 Objective EvaluateObjective(const Model& model, bool with_gradient);
 
+// The dynamics part alone (lambda times the X terms), with its gradient in X and
+// the log dynamics hyperparameters (without their prior): the HMC target.
+struct DynamicsTerm {
+  bool ok = false;
+  double energy = 0;
+  Eigen::MatrixXd dX;            // N x q
+  Eigen::Vector4d d_ln_thetad;   // ln thd1..4
+};
+DynamicsTerm EvaluateDynamics(const Model& model, bool with_gradient);
+
 // Packs X and the free log hyperparameters into one vector, and back.
 Eigen::VectorXd PackParameters(const Model& model);
 void UnpackParameters(const Eigen::VectorXd& parameters, Model& model);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/gpdm/prediction.h"
+#include "core/gpdm/sampling.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/flight.h"
 
@@ -107,6 +108,84 @@ TEST(GpdmTrainer, BadInputsAreRefusedWithAMessage) {
   TrainOptions bad;
   bad.latent_dim = 0;
   EXPECT_FALSE(Train(Eigen::MatrixXd::Random(10, 4), {0}, bad, summary).ok());
+}
+
+}  // namespace
+}  // namespace chiro::gpdm
+
+
+namespace chiro::gpdm {
+namespace {
+
+Model RotationModel() {
+  const int N = 40, period = 20;
+  std::mt19937 random(9);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd A(2, 6);
+  for (Eigen::Index i = 0; i < A.size(); ++i) A(i) = normal(random);
+  Eigen::MatrixXd Y(N, 6);
+  for (int t = 0; t < N; ++t) {
+    const double phase = 2 * std::numbers::pi * t / period;
+    Y.row(t) = Eigen::RowVector2d(std::cos(phase), std::sin(phase)) * A + Eigen::RowVectorXd::Constant(6, 3.0);
+  }
+  TrainOptions options;
+  options.latent_dim = 2;
+  options.max_iterations = 500;
+  TrainSummary summary;
+  return Train(Y, {0}, options, summary).value();
+}
+
+TEST(GpdmSampling, DynamicsGradientMatchesFiniteDifferences) {
+  // At the start values (a well-conditioned KX), so differences are accurate.
+  Model m = RotationModel();
+  m.thetad << 0.9, 1, 0.1, std::exp(1.0);
+  m.X = PcaLatents(m.Y, 2);
+  const DynamicsTerm term = EvaluateDynamics(m, true);
+  ASSERT_TRUE(term.ok);
+  for (Eigen::Index i = 0; i < m.X.size(); i += 7) {
+    Model plus = m, minus = m;
+    plus.X(i) += 1e-6;
+    minus.X(i) -= 1e-6;
+    const double numeric = (EvaluateDynamics(plus, false).energy - EvaluateDynamics(minus, false).energy) / 2e-6;
+    EXPECT_NEAR(term.dX(i), numeric, 1e-5 * (1 + std::abs(numeric)));
+  }
+}
+
+TEST(GpdmSampling, HmcSamplesStayOnTheManifold) {
+  const Model m = RotationModel();
+  HmcOptions options;
+  options.length = 15;
+  options.samples = 8;
+  options.burn_in = 4;
+  options.leapfrog_steps = 20;
+  options.adaptation_block = 5;
+  options.max_adaptation_blocks = 20;
+  const auto result = SampleTrajectories(m, options);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_EQ(result->samples.size(), 8u);
+  EXPECT_GT(result->acceptance_rate, 0.0);
+  const Predictor predictor(m);
+  const Eigen::MatrixXd data = m.Y.rowwise() + m.mean;
+  const double scale = m.Y.cwiseAbs().maxCoeff();
+  for (const Eigen::MatrixXd& z : result->samples) {
+    ASSERT_TRUE(z.allFinite());
+    for (Eigen::Index s = 0; s < z.rows(); ++s) {
+      const double nearest = (data.rowwise() - predictor.Project(z.row(s))).rowwise().norm().minCoeff();
+      EXPECT_LT(nearest, 0.3 * scale);
+    }
+  }
+}
+
+TEST(GpdmSampling, InferredLatentsReproduceThePoses) {
+  const Model m = RotationModel();
+  const Eigen::MatrixXd poses = (m.Y.topRows(10).rowwise() + m.mean);
+  const auto latents = InferLatents(m, poses);
+  ASSERT_TRUE(latents.ok()) << latents.error().message;
+  const Predictor predictor(m);
+  for (Eigen::Index r = 0; r < poses.rows(); ++r) {
+    EXPECT_LT((predictor.Project(latents->row(r)) - poses.row(r)).norm(), 0.05 * m.Y.cwiseAbs().maxCoeff()) << r;
+  }
+  EXPECT_FALSE(InferLatents(m, Eigen::MatrixXd::Zero(2, 3)).ok()) << "wrong column count";
 }
 
 }  // namespace
