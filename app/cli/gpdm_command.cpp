@@ -7,6 +7,7 @@
 #include "app/cli/cli_support.h"
 #include "core/gpdm/model_file.h"
 #include "core/gpdm/prediction.h"
+#include "core/gpdm/sampling.h"
 #include "core/gpdm/trainer.h"
 #include "core/io/csv_matrix.h"
 #include "core/util/text.h"
@@ -15,10 +16,21 @@ namespace chiro::cli {
 namespace {
 
 struct GpdmOptions {
-  std::string input, columns, balance = "auto", dynamics = "first", out, summary, model, from = "last";
-  int latent_dim = 3, max_iterations = 2000, steps = 256;
+  std::string input, columns, balance = "auto", dynamics = "first", out, summary, model, from = "last", poses;
+  int latent_dim = 3, max_iterations = 2000, steps = 256, samples = 60, burn_in = 20, length = 0;
+  unsigned seed = 1;
   bool difference_outputs = false;
 };
+
+// Latent columns x1..xq, then the projected pose under the model's column names.
+std::vector<std::string> LatentAndPoseNames(const gpdm::Model& model) {
+  std::vector<std::string> names;
+  for (int j = 0; j < model.q(); ++j) names.push_back("x" + std::to_string(j + 1));
+  for (int d = 0; d < model.D(); ++d) {
+    names.push_back(d < static_cast<int>(model.columns.size()) ? model.columns[static_cast<size_t>(d)] : "y" + std::to_string(d + 1));
+  }
+  return names;
+}
 
 bool EndsWith(const std::string& s, const char* suffix) { return util::EndsWith(s, suffix); }
 
@@ -110,10 +122,7 @@ void Simulate(const GpdmOptions& o) {
   const Eigen::MatrixXd path = predictor.Simulate(o.steps, from);
   io::CsvMatrix table;
   table.names.push_back("step");
-  for (int j = 0; j < model.q(); ++j) table.names.push_back("x" + std::to_string(j + 1));
-  for (int d = 0; d < model.D(); ++d) {
-    table.names.push_back(d < static_cast<int>(model.columns.size()) ? model.columns[static_cast<size_t>(d)] : "y" + std::to_string(d + 1));
-  }
+  for (const std::string& name : LatentAndPoseNames(model)) table.names.push_back(name);
   for (int d = 0; d < model.D(); ++d) table.names.push_back(table.names[static_cast<size_t>(1 + model.q() + d)] + "_variance");
   table.values.resize(o.steps, 1 + model.q() + 2 * model.D());
   for (int s = 0; s < o.steps; ++s) {
@@ -126,6 +135,62 @@ void Simulate(const GpdmOptions& o) {
   }
   OrThrow(io::WriteCsvMatrix(o.out, table));
   fmt::print(stderr, "simulated {} steps from frame {}; wrote {}\n", o.steps, from + 1, o.out);
+}
+
+void Sample(const GpdmOptions& o) {
+  const gpdm::Model model = OrThrow(gpdm::ReadModelFile(o.model));
+  gpdm::HmcOptions options;
+  options.samples = o.samples;
+  options.burn_in = o.burn_in;
+  options.length = o.length;
+  options.seed = o.seed;
+  const gpdm::HmcResult result = OrThrow(gpdm::SampleTrajectories(model, options, [](double fraction, const std::string& m) {
+    fmt::print(stderr, "\rsampling: {} ({:.0f}%)   ", m, 100 * fraction);
+  }));
+  fmt::print(stderr, "\n");
+  const gpdm::Predictor predictor(model);
+  io::CsvMatrix table;
+  table.names = {"sample", "step"};
+  for (const std::string& name : LatentAndPoseNames(model)) table.names.push_back(name);
+  const Eigen::Index T = result.samples.front().rows();
+  table.values.resize(static_cast<Eigen::Index>(result.samples.size()) * T, 2 + model.q() + model.D());
+  for (size_t s = 0; s < result.samples.size(); ++s) {
+    for (Eigen::Index t = 0; t < T; ++t) {
+      const Eigen::Index r = static_cast<Eigen::Index>(s) * T + t;
+      table.values(r, 0) = static_cast<double>(s + 1);
+      table.values(r, 1) = static_cast<double>(t + 1);
+      table.values.row(r).segment(2, model.q()) = result.samples[s].row(t);
+      table.values.row(r).tail(model.D()) = predictor.Project(result.samples[s].row(t));
+    }
+  }
+  OrThrow(io::WriteCsvMatrix(o.out, table));
+  fmt::print(stderr, "{} samples of {} frames, acceptance rate {:.2f}, step size {:.3g}; wrote {}\n", result.samples.size(), T,
+             result.acceptance_rate, result.step_size, o.out);
+}
+
+void Infer(const GpdmOptions& o) {
+  const gpdm::Model model = OrThrow(gpdm::ReadModelFile(o.model));
+  const io::CsvMatrix table = OrThrow(io::ReadCsvMatrix(o.poses));
+  Eigen::MatrixXd poses(table.values.rows(), model.D());
+  for (int d = 0; d < model.D(); ++d) {
+    const std::string& name = d < static_cast<int>(model.columns.size()) ? model.columns[static_cast<size_t>(d)] : "";
+    const auto it = std::find(table.names.begin(), table.names.end(), name);
+    if (it == table.names.end()) {
+      throw CommandError(o.poses + ": no column '" + name + "' (the model's pose columns must all be there)");
+    }
+    poses.col(d) = table.values.col(it - table.names.begin());
+  }
+  const Eigen::MatrixXd latents = OrThrow(gpdm::InferLatents(model, poses));
+  io::CsvMatrix out;
+  out.names = {"frame"};
+  for (int j = 0; j < model.q(); ++j) out.names.push_back("x" + std::to_string(j + 1));
+  out.values.resize(latents.rows(), 1 + model.q());
+  for (Eigen::Index r = 0; r < latents.rows(); ++r) {
+    out.values(r, 0) = static_cast<double>(r + 1);
+    out.values.row(r).tail(model.q()) = latents.row(r);
+  }
+  OrThrow(io::WriteCsvMatrix(o.out, out));
+  fmt::print(stderr, "inferred {} latent points; wrote {}\n", latents.rows(), o.out);
 }
 
 }  // namespace
@@ -156,6 +221,21 @@ void AddGpdmCommand(CLI::App& app) {
   simulate->add_option("--from", o->from, "last, or the training frame (1-based) to start from")->capture_default_str();
   simulate->add_option("--out", o->out, "TRAJ.csv: latent points, projected poses, variances")->required();
   simulate->callback([o] { Simulate(*o); });
+
+  CLI::App* sample = gpdm->add_subcommand("sample", "HMC samples of new latent trajectories (paper fig. 12)");
+  sample->add_option("--model", o->model, "MODEL.json")->required();
+  sample->add_option("--samples", o->samples, "Samples to keep")->capture_default_str();
+  sample->add_option("--burn-in", o->burn_in, "Samples dropped first")->capture_default_str();
+  sample->add_option("--length", o->length, "Frames per trajectory (0: as many as the training data)")->capture_default_str();
+  sample->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  sample->add_option("--out", o->out, "SAMPLES.csv: sample, step, latent point, projected pose")->required();
+  sample->callback([o] { Sample(*o); });
+
+  CLI::App* infer = gpdm->add_subcommand("infer", "Latent points for new poses");
+  infer->add_option("--model", o->model, "MODEL.json")->required();
+  infer->add_option("--poses", o->poses, "CSV with the model's pose columns")->required();
+  infer->add_option("--out", o->out, "LATENT.csv")->required();
+  infer->callback([o] { Infer(*o); });
 }
 
 }  // namespace chiro::cli

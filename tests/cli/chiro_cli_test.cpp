@@ -216,6 +216,13 @@ TEST(ChiroCli, GpdmTrainEvaluateSimulate) {
   const auto lines = util::SplitLines(test::ReadFile(dir + "/traj.csv"));
   ASSERT_EQ(lines.size(), 21u);
   EXPECT_EQ(util::SplitFields(lines[0], ',').size(), 1u + 3u + 2u * 48u);
+  run = Chiro("gpdm sample --model " + dir + "/model.json --samples 3 --burn-in 2 --length 10 --out " + dir + "/s.csv", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(util::SplitLines(test::ReadFile(dir + "/s.csv")).size(), 1u + 3u * 10u);
+  EXPECT_NE(run.err.find("acceptance rate"), std::string::npos);
+  run = Chiro("gpdm infer --model " + dir + "/model.json --poses " + dir + "/flight/truth.csv --out " + dir + "/latent.csv", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(util::SplitLines(test::ReadFile(dir + "/latent.csv")).size(), 1u + 30u);  // 0.25 s at 120 fps
   run = Chiro("gpdm simulate --model " + dir + "/model.json --from 999 --out " + dir + "/x.csv", dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("--from '999'"), std::string::npos) << run.err;
