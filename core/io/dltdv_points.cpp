@@ -1,9 +1,9 @@
 #include "core/io/dltdv_points.h"
 
-#include <cmath>
-#include <sstream>
+#include "core/io/csv_matrix.h"
 
-#include "core/util/check.h"
+#include <cmath>
+
 #include "core/util/text.h"
 
 namespace chiro::io {
@@ -29,57 +29,12 @@ bool SplitXyptsName(const std::string& name, std::string& point, int& camera, ch
   return true;
 }
 
-Expected<std::vector<std::vector<double>>> ReadNumericRows(const std::string& path, const std::vector<std::string>& lines,
-                                                           const std::vector<std::string>& header) {
-  std::vector<std::vector<double>> rows;
-  for (size_t l = 1; l < lines.size(); ++l) {
-    if (util::Trim(lines[l]).empty()) continue;
-    const int line_number = static_cast<int>(l + 1);
-    const std::vector<std::string> fields = util::SplitFields(lines[l], ',');
-    if (fields.size() != header.size()) {
-      return Error::At(path, line_number, "expected " + std::to_string(header.size()) + " values (as in the header), found " +
-                                              std::to_string(fields.size()));
-    }
-    std::vector<double> row(fields.size());
-    for (size_t c = 0; c < fields.size(); ++c) {
-      const auto value = util::ParseDouble(fields[c], /*allow_nan=*/true);
-      if (!value) {
-        return Error::At(path, line_number, "column " + std::to_string(c + 1) + " (" + header[c] + "): '" + fields[c] +
-                                                "' is not a number or NaN");
-      }
-      row[c] = *value;
-    }
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-Eigen::MatrixXd ToMatrix(const std::vector<std::vector<double>>& rows, size_t columns) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(columns));
-  for (size_t r = 0; r < rows.size(); ++r)
-    for (size_t c = 0; c < columns; ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
-  return m;
-}
-
-std::string FormatTable(const std::vector<std::string>& header, const Eigen::MatrixXd& values) {
-  std::ostringstream out;
-  for (size_t c = 0; c < header.size(); ++c) out << (c ? "," : "") << header[c];
-  out << "\n";
-  for (Eigen::Index r = 0; r < values.rows(); ++r) {
-    for (Eigen::Index c = 0; c < values.cols(); ++c) out << (c ? "," : "") << util::FormatDouble(values(r, c));
-    out << "\n";
-  }
-  return out.str();
-}
-
 }  // namespace
 
 Expected<PointTracks2d> ReadXypts(const std::string& path) {
-  auto text = util::ReadTextFile(path);
-  if (!text) return text.error();
-  const std::vector<std::string> lines = util::SplitLines(*text);
-  if (lines.empty()) return Error::At(path, 1, "empty file; expected a header pt1_cam1_X,pt1_cam1_Y,...");
-  const std::vector<std::string> header = util::SplitFields(lines[0], ',');
+  auto table = ReadCsvMatrix(path);
+  if (!table) return table.error();
+  const std::vector<std::string>& header = table->names;
   // The first point's columns tell the number of cameras.
   int cameras = 0;
   std::vector<std::string> points;
@@ -116,12 +71,10 @@ Expected<PointTracks2d> ReadXypts(const std::string& path) {
       }
     }
   }
-  auto rows = ReadNumericRows(path, lines, header);
-  if (!rows) return rows.error();
   PointTracks2d tracks;
   tracks.point_names = std::move(points);
   tracks.num_cameras = cameras;
-  tracks.values = ToMatrix(*rows, header.size());
+  tracks.values = std::move(table->values);
   return tracks;
 }
 
@@ -130,47 +83,40 @@ util::Status WriteXypts(const std::string& path, const PointTracks2d& tracks) {
   for (const std::string& point : tracks.point_names)
     for (int k = 1; k <= tracks.num_cameras; ++k)
       for (const char* axis : {"X", "Y"}) header.push_back(point + "_cam" + std::to_string(k) + "_" + axis);
-  return util::WriteTextFile(path, FormatTable(header, tracks.values));
+  return WriteCsvMatrix(path, {header, tracks.values});
 }
 
 util::Status WriteXyzpts(const std::string& path, const PointTracks3d& tracks) {
   std::vector<std::string> header;
   for (const std::string& point : tracks.point_names)
     for (const char* axis : {"_X", "_Y", "_Z"}) header.push_back(point + axis);
-  return util::WriteTextFile(path, FormatTable(header, tracks.xyz));
+  return WriteCsvMatrix(path, {header, tracks.xyz});
 }
 
 util::Status WriteXyzres(const std::string& path, const PointTracks3d& tracks) {
   std::vector<std::string> header;
   for (const std::string& point : tracks.point_names) header.push_back(point + "_dltres");
-  return util::WriteTextFile(path, FormatTable(header, tracks.residual));
+  return WriteCsvMatrix(path, {header, tracks.residual});
 }
 
 Expected<Eigen::MatrixXi> ReadOffsets(const std::string& path) {
-  auto text = util::ReadTextFile(path);
-  if (!text) return text.error();
-  const std::vector<std::string> lines = util::SplitLines(*text);
-  if (lines.empty()) return Error::At(path, 1, "empty file; expected a header cam1_offset,cam2_offset,...");
-  const std::vector<std::string> header = util::SplitFields(lines[0], ',');
-  for (size_t c = 0; c < header.size(); ++c) {
+  auto table = ReadCsvMatrix(path);
+  if (!table) return table.error();
+  for (size_t c = 0; c < table->names.size(); ++c) {
     const std::string expected = "cam" + std::to_string(c + 1) + "_offset";
-    if (header[c] != expected) {
-      return Error::At(path, 1, "header column " + std::to_string(c + 1) + " is '" + header[c] + "', expected '" + expected + "'");
+    if (table->names[c] != expected) {
+      return Error::At(path, 1, "header column " + std::to_string(c + 1) + " is '" + table->names[c] + "', expected '" + expected + "'");
     }
   }
-  auto rows = ReadNumericRows(path, lines, header);
-  if (!rows) return rows.error();
-  Eigen::MatrixXi offsets(static_cast<Eigen::Index>(rows->size()), static_cast<Eigen::Index>(header.size()));
-  for (size_t r = 0; r < rows->size(); ++r) {
-    for (size_t c = 0; c < header.size(); ++c) {
-      const double value = (*rows)[r][c];
-      if (!std::isfinite(value) || value != std::round(value)) {
+  const Eigen::MatrixXd& values = table->values;
+  for (Eigen::Index r = 0; r < values.rows(); ++r) {
+    for (Eigen::Index c = 0; c < values.cols(); ++c) {
+      if (!std::isfinite(values(r, c)) || values(r, c) != std::round(values(r, c))) {
         return Error::At(path, static_cast<int>(r + 2), "column " + std::to_string(c + 1) + ": offsets must be whole frame counts");
       }
-      offsets(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = static_cast<int>(value);
     }
   }
-  return offsets;
+  return Eigen::MatrixXi(values.cast<int>());
 }
 
 util::Status ConvertOrigin(PointTracks2d& tracks, const std::vector<camera::Camera>& cameras, camera::PixelOrigin from,
