@@ -29,7 +29,7 @@ struct ExperimentOptions {
   double seconds = 1;
   double noise_px = 0;
   unsigned seed = 1;
-  std::string noise_preset = "paper";
+  std::string noise_preset = "code";
   std::string json;
 };
 
@@ -120,7 +120,7 @@ void AddExperimentCommand(CLI::App& app) {
   filters->add_option("--noise-px", options->noise_px, "Gaussian pixel noise")->capture_default_str();
   filters->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   filters->add_option("--noise-preset", options->noise_preset,
-                      "Process noise: paper (15 mm, 12 deg) or code (the authors' script)")
+                      "Process noise: code (the authors' script) or paper (15 mm, 12 deg)")
       ->check(CLI::IsMember({"paper", "code"}))
       ->capture_default_str();
   filters->add_option("--json", options->json, "Write the results as JSON");
