@@ -1,4 +1,4 @@
-// Google Benchmark: the per-frame estimator update at 17 and 21 cameras with all
+// Google Benchmark (with gpdm_bench.cpp): the per-frame estimator update at 17 and 21 cameras with all
 // 34 markers visible in every camera, for std, CI and ISC, and the dense
 // textbook update of std and ISC at the same sizes.
 //   build/bin/chiro_bench --benchmark_format=json

@@ -1,0 +1,53 @@
+// Google Benchmark: GPDM training to the iteration budget, with the final objective.
+//   80 x 48 (the paper's size: 5 wingbeats of the synthetic flight, q = 3) and the
+//   reference walking data, 130 x 50 (../shared/data/cmu), q = 3.
+#include <benchmark/benchmark.h>
+
+#include "core/gpdm/trainer.h"
+#include "core/io/mocap_amc.h"
+#include "core/kinematics/skeleton_file.h"
+#include "core/synth/flight.h"
+
+namespace chiro {
+namespace {
+
+Eigen::MatrixXd SyntheticFlight() {
+  const auto& bat = kinematics::BuiltinBat();
+  synth::FlightOptions options;
+  options.seconds = 80 / 120.0;
+  const synth::Flight flight = synth::SynthesiseFlight(bat, options);
+  Eigen::MatrixXd Y(flight.num_frames(), 48);
+  int column = 0;
+  for (int d = 0; d < bat.num_dof(); ++d)
+    if (bat.dof_row(d).type != kinematics::JointType::kPrismatic) Y.col(column++) = flight.q.col(d);
+  return Y;
+}
+
+Eigen::MatrixXd Walking() {
+  const std::string cmu = std::string(CHIRO_SHARED_DIR) + "/data/cmu";
+  const auto skeleton = io::ReadAsf(cmu + "/07-walk.asf");
+  const auto motion = io::ReadAmc(cmu + "/07_01.amc", skeleton.value());
+  io::MotionSelection selection;
+  (void)io::ParseFrameRange("1:2:260", selection);
+  selection.exclude = {"rhand", "rfingers", "rthumb", "lhand", "lfingers", "lthumb", "rtoes", "ltoes"};
+  selection.root_differences = true;
+  return io::SelectMotion(motion.value(), selection).value().values;
+}
+
+void BM_Train(benchmark::State& state, Eigen::MatrixXd (*data)()) {
+  const Eigen::MatrixXd Y = data();
+  gpdm::TrainOptions options;
+  options.max_iterations = static_cast<int>(state.range(0));
+  gpdm::TrainSummary summary;
+  for (auto _ : state) benchmark::DoNotOptimize(gpdm::Train(Y, {0}, options, summary));
+  state.counters["objective"] = summary.final.total();
+  state.counters["iterations"] = summary.iterations;
+  state.counters["N"] = static_cast<double>(Y.rows());
+  state.counters["D"] = static_cast<double>(Y.cols());
+}
+
+BENCHMARK_CAPTURE(BM_Train, flight_80x48, SyntheticFlight)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Train, walking_130x50, Walking)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+}  // namespace chiro
