@@ -1,11 +1,11 @@
-// chiro mocap convert: motion capture (Acclaim ASF/AMC) to a pose table for the GPDM.
+// chiro mocap convert: motion capture (Acclaim ASF/AMC, BVH) to a pose table for the GPDM.
 #include <fmt/core.h>
 
 #include <memory>
 
 #include "app/cli/cli_support.h"
 #include "core/io/csv_matrix.h"
-#include "core/io/mocap_amc.h"
+#include "core/io/motion_capture.h"
 #include "core/util/text.h"
 
 namespace chiro::cli {
@@ -17,12 +17,13 @@ struct MocapOptions {
 };
 
 void Run(const MocapOptions& o) {
-  if (!util::EndsWith(o.input, ".amc") && !util::EndsWith(o.input, ".AMC")) {
-    throw CommandError(o.input + ": expected an Acclaim .amc motion (BVH is not read yet)");
+  const bool bvh = util::EndsWith(o.input, ".bvh") || util::EndsWith(o.input, ".BVH");
+  if (!bvh && !util::EndsWith(o.input, ".amc") && !util::EndsWith(o.input, ".AMC")) {
+    throw CommandError(o.input + ": expected an Acclaim .amc motion or a .bvh file");
   }
-  if (o.asf.empty()) throw CommandError("an .amc motion needs its skeleton: pass --asf SKELETON.asf");
-  const io::AsfSkeleton skeleton = OrThrow(io::ReadAsf(o.asf));
-  const io::MotionChannels motion = OrThrow(io::ReadAmc(o.input, skeleton));
+  if (!bvh && o.asf.empty()) throw CommandError("an .amc motion needs its skeleton: pass --asf SKELETON.asf");
+  const io::MotionChannels motion =
+      bvh ? OrThrow(io::ReadBvh(o.input)) : OrThrow(io::ReadAmc(o.input, OrThrow(io::ReadAsf(o.asf))));
   io::MotionSelection selection;
   if (!o.frames.empty()) OrThrow(io::ParseFrameRange(o.frames, selection));
   for (const std::string& e : util::SplitFields(o.exclude, ','))
@@ -40,9 +41,9 @@ void AddMocapCommand(CLI::App& app) {
   CLI::App* mocap = app.add_subcommand("mocap", "Motion capture data");
   mocap->require_subcommand(1);
   auto o = std::make_shared<MocapOptions>();
-  CLI::App* convert = mocap->add_subcommand("convert", "Convert an ASF/AMC motion to a CSV of channels");
-  convert->add_option("input", o->input, "IN.amc")->required();
-  convert->add_option("--asf", o->asf, "The motion's ASF skeleton");
+  CLI::App* convert = mocap->add_subcommand("convert", "Convert an ASF/AMC or BVH motion to a CSV of channels");
+  convert->add_option("input", o->input, "IN.amc or IN.bvh")->required();
+  convert->add_option("--asf", o->asf, "The AMC motion's ASF skeleton");
   convert->add_option("--frames", o->frames, "START:END or START:STEP:END (1-based, inclusive), e.g. 1:2:260");
   convert->add_option("--exclude", o->exclude, "Bones or channels to drop, comma-separated");
   convert->add_flag("--root-differences", o->root_differences, "Replace the root translation by frame differences");

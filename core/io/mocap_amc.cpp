@@ -1,23 +1,14 @@
-#include "core/io/mocap_amc.h"
+// Readers for Acclaim ASF skeletons and AMC motions, and motion selection.
 
 #include <algorithm>
-#include <cctype>
 #include <limits>
 #include <map>
 
+#include "core/io/motion_capture.h"
 #include "core/util/text.h"
 
 namespace chiro::io {
-namespace {
-
 using util::Error;
-
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
-}  // namespace
 
 util::Expected<AsfSkeleton> ReadAsf(const std::string& path) {
   auto text = util::ReadTextFile(path);
@@ -36,7 +27,7 @@ util::Expected<AsfSkeleton> ReadAsf(const std::string& path) {
       continue;
     }
     if (section == ":root" && f[0] == "order") {
-      for (size_t i = 1; i < f.size(); ++i) skeleton.bones[0].dofs.push_back(Lower(f[i]));
+      for (size_t i = 1; i < f.size(); ++i) skeleton.bones[0].dofs.push_back(util::ToLower(f[i]));
     } else if (section == ":bonedata") {
       if (f[0] == "begin") {
         bone = {};
@@ -48,7 +39,7 @@ util::Expected<AsfSkeleton> ReadAsf(const std::string& path) {
       } else if (f[0] == "name" && f.size() > 1) {
         bone.name = f[1];
       } else if (f[0] == "dof") {
-        for (size_t i = 1; i < f.size(); ++i) bone.dofs.push_back(Lower(f[i]));
+        for (size_t i = 1; i < f.size(); ++i) bone.dofs.push_back(util::ToLower(f[i]));
       }
     }
   }
@@ -151,9 +142,11 @@ util::Expected<MotionChannels> SelectMotion(const MotionChannels& motion, const 
     }
   }
   if (s.root_differences && out.values.rows() >= 2) {
+    const std::string& first = motion.names.front();
+    const std::string root = first.substr(0, first.rfind('_'));
     for (size_t c = 0; c < out.names.size(); ++c) {
       const std::string& n = out.names[c];
-      if (n != "root_tx" && n != "root_ty" && n != "root_tz") continue;
+      if (n != root + "_tx" && n != root + "_ty" && n != root + "_tz") continue;
       const Eigen::Index col = static_cast<Eigen::Index>(c);
       const Eigen::VectorXd p = out.values.col(col);
       for (Eigen::Index r = 1; r < p.size(); ++r) out.values(r, col) = p(r) - p(r - 1);

@@ -1,5 +1,7 @@
 #include "core/util/text.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -83,6 +85,12 @@ std::vector<std::string> SplitBlanks(std::string_view line) {
     if (i > start) fields.emplace_back(line.substr(start, i - start));
   }
   return fields;
+}
+
+std::string ToLower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
 }
 
 bool EndsWith(std::string_view s, std::string_view suffix) {

@@ -22,6 +22,7 @@ std::vector<std::string> SplitFields(std::string_view line, char separator);
 std::vector<std::string> SplitBlanks(std::string_view line);
 std::string Trim(std::string_view s);
 bool EndsWith(std::string_view s, std::string_view suffix);
+std::string ToLower(std::string_view s);  // ASCII
 
 // Parses a whole field as a double; "NaN", "nan" and an empty field give NaN
 // only when allow_nan is set. Returns nullopt when the field is not a number.

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/gpdm/trainer.h"
-#include "core/io/mocap_amc.h"
+#include "core/io/motion_capture.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/flight.h"
 

@@ -1,4 +1,4 @@
-#include "core/io/mocap_amc.h"
+#include "core/io/motion_capture.h"
 
 #include <gtest/gtest.h>
 
@@ -54,6 +54,58 @@ TEST(MocapAmc, BadFilesAreReportedWithTheLine) {
   MotionSelection selection;
   EXPECT_FALSE(ParseFrameRange("5:1", selection).ok());
   EXPECT_FALSE(ParseFrameRange("a:b", selection).ok());
+}
+
+}  // namespace
+}  // namespace chiro::io
+
+namespace chiro::io {
+namespace {
+
+TEST(MocapBvh, ReadsChannelsAndFrames) {
+  const std::string dir = test::MakeTempDir();
+  test::WriteFile(dir + "/walk.bvh", R"(HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT LeftUpLeg
+  {
+    OFFSET 1 0 0
+    CHANNELS 3 Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0 -1 0
+    }
+  }
+}
+MOTION
+Frames: 3
+Frame Time: 0.033333
+0 90 0 0 0 0 10 20 30
+1 90 0 0 0 0 11 21 31
+3 90 0 0 0 0 12 22 32
+)");
+  const auto motion = ReadBvh(dir + "/walk.bvh");
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  ASSERT_EQ(motion->names.size(), 9u);
+  EXPECT_EQ(motion->names[0], "hips_tx");
+  EXPECT_EQ(motion->names[3], "hips_rz");
+  EXPECT_EQ(motion->names[8], "leftupleg_ry");
+  EXPECT_EQ(motion->values.rows(), 3);
+  EXPECT_EQ(motion->values(2, 8), 32);
+  MotionSelection selection;
+  selection.root_differences = true;
+  const auto selected = SelectMotion(*motion, selection);
+  ASSERT_TRUE(selected.ok());
+  EXPECT_EQ(selected->values(2, 0), 2);  // 3 - 1
+  EXPECT_EQ(selected->values(0, 0), 1);  // the first frame repeats the first difference
+  EXPECT_EQ(selected->values(2, 1), 0);  // 90 - 90
+
+  test::WriteFile(dir + "/bad.bvh", "HIERARCHY\nROOT Hips\n{\n CHANNELS 2 Xposition\n}\nMOTION\n");
+  const auto bad = ReadBvh(dir + "/bad.bvh");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("bad.bvh:4:"), std::string::npos) << bad.error().message;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Motion capture in the Acclaim format (CMU library): ASF skeletons and AMC motions.
+// Motion capture: Acclaim ASF skeletons with AMC motions (the CMU library), and BVH.
 //
 // The ASF gives the channels: the root's `order` (e.g. TX TY TZ RX RY RZ) and each
 // bone's `dof` list; the AMC has a frame number line, then "bone v1 v2 ..." per
@@ -29,11 +29,14 @@ struct MotionChannels {
 
 util::Expected<AsfSkeleton> ReadAsf(const std::string& path);
 util::Expected<MotionChannels> ReadAmc(const std::string& path, const AsfSkeleton& skeleton);
+// BVH: the HIERARCHY's CHANNELS (Xposition -> tx, Zrotation -> rz, ...) per joint, then
+// the MOTION rows. Channels are named "<joint>_<dof>" in lower case.
+util::Expected<MotionChannels> ReadBvh(const std::string& path);
 
 struct MotionSelection {
   int first = 1, step = 1, last = -1;  // 1-based frames, inclusive; last -1: to the end
   std::vector<std::string> exclude;    // bones (all their channels) or channel names
-  bool root_differences = false;       // replace root_tx/ty/tz by frame-to-frame differences
+  bool root_differences = false;       // replace the first bone's tx/ty/tz by frame-to-frame differences
 };
 
 // "START:END" or "START:STEP:END" (MATLAB style, 1-based, inclusive).
