@@ -18,10 +18,11 @@ add_executable(chiro_tests
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
   gpdm/trainer_test.cpp
+  labelling/labelling_session_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(chiro_tests PRIVATE chiro::io chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
-  GTest::gtest chiro_warnings)
+target_link_libraries(chiro_tests PRIVATE chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
+  GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)
 # The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"
   CHIRO_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")

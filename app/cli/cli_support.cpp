@@ -70,4 +70,10 @@ double Median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
+util::ProgressCallback StderrProgress(std::string what) {
+  return [what = std::move(what)](double fraction, const std::string& message) {
+    fmt::print(stderr, "\r{}: {} ({:.0f}%)   ", what, message, 100 * fraction);
+  };
+}
+
 }  // namespace chiro::cli

@@ -9,6 +9,7 @@
 #include "core/camera/point_tracks.h"
 #include "core/kinematics/skeleton.h"
 #include "core/util/expected.h"
+#include "core/util/progress.h"
 
 namespace chiro::cli {
 
@@ -49,5 +50,8 @@ LabelledCameras LoadCalibrationAndPoints(const CalibrationInput& input, const st
 
 // The median (upper middle element); NaN for no values.
 double Median(std::vector<double> values);
+
+// Prints "\r<what>: <message> (NN%)" on stderr; end the line with fmt::print(stderr, "\n").
+util::ProgressCallback StderrProgress(std::string what);
 
 }  // namespace chiro::cli

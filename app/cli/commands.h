@@ -23,5 +23,6 @@ void AddSynthCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);
 void AddGpdmCommand(CLI::App& app);
 void AddMocapCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
 
 }  // namespace chiro::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   chiro::cli::AddTrackCommand(app);
   chiro::cli::AddGpdmCommand(app);
   chiro::cli::AddMocapCommand(app);
+  chiro::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -27,6 +27,7 @@ struct TrackOptions {
   std::string sigma_points = "authors";
   std::string square_root = "symmetric";
   std::string translation = "random-walk";
+  std::string rotation = "random-walk";
   std::string out;
   std::string summary;
 };
@@ -92,6 +93,8 @@ void Run(const TrackOptions& o) {
   options.process.preset = o.noise_preset == "paper" ? filter::NoisePreset::kPaper : filter::NoisePreset::kAuthorsCode;
   options.process.translation_model =
       o.translation == "damped-velocity" ? filter::TranslationModel::kDampedVelocity : filter::TranslationModel::kRandomWalk;
+  options.process.rotation_model =
+      o.rotation == "constant-velocity" ? filter::RotationModel::kConstantVelocity : filter::RotationModel::kRandomWalk;
   OrThrow(filter::ParseProcessNoiseOverrides(o.process_noise, options.process));
   options.sigma.weights = o.sigma_points == "merwe" ? filter::SigmaWeights::kMerwe : filter::SigmaWeights::kAuthors;
   if (options.sigma.weights == filter::SigmaWeights::kMerwe) options.sigma.alpha = 1;
@@ -104,9 +107,7 @@ void Run(const TrackOptions& o) {
   fmt::print(stderr, "start pose fitted to the markers of frame {}\n", start);
 
   const filter::TrackResult run = filter::RunTracker(
-      s, calibration.cameras, tracks, options, q0, [](double fraction, const std::string& message) {
-        fmt::print(stderr, "\rtracking: {} ({:.0f}%)", message, 100 * fraction);
-      });
+      s, calibration.cameras, tracks, options, q0, StderrProgress("tracking"));
   fmt::print(stderr, "\n");
   OrThrow(util::WriteTextFile(o.out, StatesCsv(s, run, o.fps)));
 
@@ -159,6 +160,8 @@ void AddTrackCommand(CLI::App& app) {
       ->check(CLI::IsMember({"symmetric", "cholesky"}))->capture_default_str();
   track->add_option("--translation", o->translation, "Body translation model: random-walk or damped-velocity")
       ->check(CLI::IsMember({"random-walk", "damped-velocity"}))->capture_default_str();
+  track->add_option("--rotation", o->rotation, "Joint angle model: random-walk (the paper) or constant-velocity")
+      ->check(CLI::IsMember({"random-walk", "constant-velocity"}))->capture_default_str();
   track->add_option("--out", o->out, "STATES.csv: per frame, every DOF and its sigma")->required();
   track->add_option("--summary", o->summary, "SUMMARY.json");
   track->callback([o] { Run(*o); });

@@ -72,9 +72,18 @@ void SkeletonEstimator::Initialize(const Eigen::VectorXd& q0) {
   events_.clear();
 }
 
+void SkeletonEstimator::Restore(const State& state) {
+  CHIRO_CHECK(state.events <= events_.size(), "restore only a state saved from this estimator");
+  mean_ = state.mean;
+  previous_mean_ = state.previous_mean;
+  cov_ = state.cov;
+  started_ = state.started;
+  events_.resize(state.events);
+}
+
 FrameEstimate SkeletonEstimator::PredictNext() const {
   FrameEstimate next;
-  next.mean = PredictMean(skeleton_, mean_, previous_mean_, options_.process.translation_model);
+  next.mean = PredictMean(skeleton_, mean_, previous_mean_, options_.process);
   next.cov = cov_;
   next.cov.diagonal() += process_variance_;
   return next;
@@ -98,7 +107,11 @@ double SkeletonEstimator::Correct(int frame, const Stack& stack, const FrameMeas
   const BatchMeasurement h = [&](const Eigen::MatrixXd& sigma, Eigen::MatrixXd& predicted) {
     projector_.PredictSigmaPoints(mean_, stack.dofs, sigma, measured.rows, predicted);
   };
-  const Eigen::VectorXd r = Eigen::VectorXd::Constant(measured.z.size(), options_.pixel_noise_px * options_.pixel_noise_px);
+  Eigen::VectorXd r(measured.z.size());
+  for (size_t i = 0; i < measured.rows.size(); ++i) {
+    const double sigma = options_.pixel_noise_px * measured.rows[i].noise_scale;
+    r.segment<2>(static_cast<Eigen::Index>(2 * i)).setConstant(sigma * sigma);
+  }
   const UpdateResult result = UnscentedUpdate(x, P, h, measured.z, r, options_.sigma, options_.form, stack.blocks);
   if (!result.ok) {
     events_.push_back({frame, stack.group, result.failure + "; the prediction is kept"});

@@ -70,6 +70,18 @@ class SkeletonEstimator {
   // The prediction for the next frame: the labelling guidance's input.
   FrameEstimate PredictNext() const;
 
+  // The whole filter state, so a caller can re-run a frame with more labels
+  // (the labelling loop corrects the same prior again after every click).
+  struct State {
+    Eigen::VectorXd mean, previous_mean;
+    Eigen::MatrixXd cov;
+    bool started = false;
+    size_t events = 0;
+  };
+  State Save() const { return {mean_, previous_mean_, cov_, started_, events_.size()}; }
+  void Restore(const State& state);
+  bool initialized() const { return mean_.size() == skeleton_.num_dof(); }
+
   const std::vector<DivergenceEvent>& events() const { return events_; }
   const EstimatorOptions& options() const { return options_; }
 

@@ -20,6 +20,7 @@ namespace chiro::filter {
 struct MeasurementRow {
   int marker = 0;
   int camera = 0;
+  double noise_scale = 1;  // this label's pixel noise in units of the estimator's (e.g. accepted predictions)
 };
 
 // One frame's labels, undistorted: rows and the stacked measurement z (2 per row).

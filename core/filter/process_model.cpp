@@ -56,11 +56,14 @@ util::Status ParseProcessNoiseOverrides(const std::string& text, ProcessNoiseOpt
 }
 
 Eigen::VectorXd PredictMean(const kinematics::Skeleton& s, const Eigen::VectorXd& q, const Eigen::VectorXd& q_previous,
-                            TranslationModel model) {
+                            const ProcessNoiseOptions& options) {
   Eigen::VectorXd predicted = q;
-  if (model == TranslationModel::kDampedVelocity) {
-    for (int i = 0; i < s.num_dof(); ++i) {
-      if (s.dof_row(i).type == kinematics::JointType::kPrismatic) predicted(i) = 1.9 * q(i) - 0.9 * q_previous(i);
+  for (int i = 0; i < s.num_dof(); ++i) {
+    const bool translation = s.dof_row(i).type == kinematics::JointType::kPrismatic;
+    if (translation && options.translation_model == TranslationModel::kDampedVelocity) {
+      predicted(i) = 1.9 * q(i) - 0.9 * q_previous(i);
+    } else if (!translation && options.rotation_model == RotationModel::kConstantVelocity) {
+      predicted(i) = 2 * q(i) - q_previous(i);
     }
   }
   return predicted;

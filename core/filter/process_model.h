@@ -6,8 +6,10 @@
 //   kAuthorsCode: 5 mm translation, 1 degree body roll and pitch, 10 degrees for
 //                the humerus, radius, body yaw and flex, 5 degrees for the
 //                metacarpals and phalanges.
-// The same values are the initial covariance. Option: the body translation
-// predicted by the authors' damped constant velocity x_k = 1.9 x_k-1 - 0.9 x_k-2.
+// The same values are the initial covariance. Options: the body translation
+// predicted by the authors' damped constant velocity x_k = 1.9 x_k-1 - 0.9 x_k-2;
+// the joint angles at constant velocity q_k = 2 q_k-1 - q_k-2 (not in the paper;
+// it halves the labelling guidance's prediction error, docs/labelling.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -22,6 +24,7 @@ namespace chiro::filter {
 
 enum class NoisePreset { kPaper, kAuthorsCode };
 enum class TranslationModel { kRandomWalk, kDampedVelocity };
+enum class RotationModel { kRandomWalk, kConstantVelocity };
 
 struct ProcessNoiseOptions {
   NoisePreset preset = NoisePreset::kPaper;
@@ -29,6 +32,7 @@ struct ProcessNoiseOptions {
   std::map<int, double> group_sigma_deg;
   std::optional<double> translation_sigma_mm;
   TranslationModel translation_model = TranslationModel::kRandomWalk;
+  RotationModel rotation_model = RotationModel::kRandomWalk;
 };
 
 // Per-DOF standard deviation (metres or radians) for one frame.
@@ -37,9 +41,10 @@ Eigen::VectorXd ProcessSigma(const kinematics::Skeleton& skeleton, const Process
 // "2=8,3=4,translation=10" -> overrides; errors name the bad item.
 util::Status ParseProcessNoiseOverrides(const std::string& text, ProcessNoiseOptions& options);
 
-// The predicted mean: q (random walk), or 1.9 q - 0.9 q_previous for the
-// translations with kDampedVelocity (q_previous: the estimate a frame earlier).
+// The predicted mean: q (random walk), 1.9 q - 0.9 q_previous for the
+// translations with kDampedVelocity, 2 q - q_previous for the rotations with
+// kConstantVelocity (q_previous: the estimate a frame earlier).
 Eigen::VectorXd PredictMean(const kinematics::Skeleton& skeleton, const Eigen::VectorXd& q,
-                            const Eigen::VectorXd& q_previous, TranslationModel model);
+                            const Eigen::VectorXd& q_previous, const ProcessNoiseOptions& options);
 
 }  // namespace chiro::filter

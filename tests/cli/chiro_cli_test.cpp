@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include "core/camera/calibration.h"
@@ -154,6 +155,28 @@ TEST(ChiroCli, SkeletonInfoAndCalibConvert) {
       EXPECT_LT((read->cameras[k].ProjectLinear(x) - cameras[k].ProjectLinear(x)).norm(), 1e-6);
     }
   }
+}
+
+TEST(ChiroCli, BenchAnnotateCountsActionsPerMode) {
+  const std::string dir = test::MakeTempDir();
+  double median[2];
+  int i = 0;
+  for (const char* guidance : {"none", "reproject"}) {
+    const CliRun run = Chiro(std::string("bench annotate --cameras 6 --seconds 0.05 --guidance ") + guidance + " --json " +
+                                 dir + "/" + guidance + ".json",
+                             dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json out = nlohmann::json::parse(test::ReadFile(dir + "/" + guidance + ".json"));
+    EXPECT_EQ(out["guidance"], guidance);
+    EXPECT_EQ(out["frames"], 6);
+    EXPECT_EQ(out["accuracy"]["missed"], 0);
+    EXPECT_EQ(out["clicks_per_group"].size(), 5u);
+    median[i++] = out["effort"]["median_actions_per_frame"].get<double>();
+  }
+  EXPECT_LT(median[1], median[0]) << "reprojection saves clicks";
+  const CliRun bad = Chiro("bench annotate --guidance magic", dir);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--guidance 'magic'"), std::string::npos) << bad.err;
 }
 
 }  // namespace

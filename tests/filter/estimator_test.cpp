@@ -189,5 +189,20 @@ TEST(Guidance, PredictedPixelsMatchTheLinearisationForASmallCovariance) {
   }
 }
 
+TEST(ProcessModel, PredictsTranslationsAndRotationsByTheirModels) {
+  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(bat.num_dof(), 1.0);
+  const Eigen::VectorXd previous = Eigen::VectorXd::Constant(bat.num_dof(), 0.5);
+  ProcessNoiseOptions options;
+  EXPECT_EQ(PredictMean(bat, q, previous, options), q) << "random walk: the last estimate";
+  options.translation_model = TranslationModel::kDampedVelocity;
+  options.rotation_model = RotationModel::kConstantVelocity;
+  const Eigen::VectorXd predicted = PredictMean(bat, q, previous, options);
+  for (int i = 0; i < bat.num_dof(); ++i) {
+    const bool translation = bat.dof_row(i).type == kinematics::JointType::kPrismatic;
+    EXPECT_DOUBLE_EQ(predicted(i), translation ? 1.9 - 0.45 : 1.5) << bat.dof_name(i);
+  }
+}
+
 }  // namespace
 }  // namespace chiro::filter

@@ -1,0 +1,247 @@
+#include "core/labelling/labelling_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "core/camera/triangulation.h"
+#include "core/filter/track.h"
+#include "core/util/check.h"
+
+namespace chiro::labelling {
+
+std::optional<Guidance> ParseGuidance(const std::string& text) {
+  if (text == "none") return Guidance::kNone;
+  if (text == "reproject") return Guidance::kReproject;
+  if (text == "filter") return Guidance::kFilter;
+  return std::nullopt;
+}
+
+const char* GuidanceName(Guidance guidance) {
+  switch (guidance) {
+    case Guidance::kNone: return "none";
+    case Guidance::kReproject: return "reproject";
+    case Guidance::kFilter: return "filter";
+  }
+  return "?";
+}
+
+filter::EstimatorOptions GuidanceEstimatorDefaults() {
+  filter::EstimatorOptions options;
+  options.process.preset = filter::NoisePreset::kAuthorsCode;
+  options.process.translation_model = filter::TranslationModel::kDampedVelocity;
+  options.process.rotation_model = filter::RotationModel::kConstantVelocity;
+  options.pixel_noise_px = 1;
+  return options;
+}
+
+namespace {
+
+std::vector<std::string> MarkerNames(const kinematics::Skeleton& skeleton) {
+  std::vector<std::string> names;
+  for (const auto& marker : skeleton.markers()) names.push_back(marker.name);
+  return names;
+}
+
+bool InsideImage(const camera::Camera& camera, const Eigen::Vector2d& px) {
+  const camera::ImageSize size = camera.image_size();
+  if (!size.Known()) return true;
+  return px.x() >= 0 && px.y() >= 0 && px.x() < size.width && px.y() < size.height;
+}
+
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total_ms) : total_ms_(total_ms), start_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { total_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+ private:
+  double& total_ms_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+LabellingSession::LabellingSession(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras,
+                                   int num_frames, LabellingOptions options)
+    : skeleton_(skeleton),
+      cameras_(std::move(cameras)),
+      options_(std::move(options)),
+      estimator_(skeleton_, cameras_, options_.estimator),
+      labels_(camera::PointTracks2d::Empty(MarkerNames(skeleton), static_cast<int>(cameras_.size()), num_frames)) {
+  CHIRO_CHECK(num_frames > 0 && !cameras_.empty(), "a labelling session needs frames and cameras");
+  provenance_.assign(static_cast<size_t>(num_frames) * skeleton_.markers().size() * cameras_.size(), Provenance::kNone);
+  predictions_.assign(skeleton_.markers().size() * cameras_.size(), Prediction{});
+}
+
+size_t LabellingSession::Index(int marker, int camera) const {
+  CHIRO_CHECK(marker >= 0 && marker < labels_.num_points() && camera >= 0 && camera < labels_.num_cameras,
+              "marker or camera index out of range");
+  return static_cast<size_t>(marker) * cameras_.size() + static_cast<size_t>(camera);
+}
+
+void LabellingSession::Store(int marker, int camera, const Eigen::Vector2d& px, Provenance provenance) {
+  labels_.Set(frame_, marker, camera, px);
+  provenance_[static_cast<size_t>(frame_) * predictions_.size() + Index(marker, camera)] = provenance;
+}
+
+const Prediction& LabellingSession::prediction(int marker, int camera) const { return predictions_[Index(marker, camera)]; }
+
+Provenance LabellingSession::provenance(int marker, int camera) const {
+  CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
+  return provenance_[static_cast<size_t>(frame_) * predictions_.size() + Index(marker, camera)];
+}
+
+void LabellingSession::BeginFrame(int frame) {
+  CHIRO_CHECK(frame >= 0 && frame < labels_.num_frames(), "frame out of range");
+  // The filter's prior is the previous frame's posterior; after a jump, replay
+  // the labelled frames in between so the prediction is for this frame.
+  if (estimator_.initialized() && committed_frame_ != frame - 1 && frame > start_frame_) {
+    int from = committed_frame_ + 1;
+    if (frame - 1 < committed_frame_) {
+      estimator_.Initialize(start_pose_);
+      from = start_frame_;
+    } else {
+      estimator_.Restore(committed_);
+    }
+    for (int f = from; f < frame; ++f) {
+      frame_ = f;
+      estimator_.Step(f, FrameLabels());
+    }
+    committed_ = estimator_.Save();
+    committed_frame_ = frame - 1;
+  }
+  frame_ = frame;
+  Refresh();
+}
+
+filter::FrameMeasurements LabellingSession::FrameLabels() const {
+  camera::PointTracks2d one = camera::PointTracks2d::Empty(labels_.point_names, labels_.num_cameras, 1);
+  one.values.row(0) = labels_.values.row(frame_);
+  filter::FrameMeasurements measurements = filter::PrepareMeasurements(one, cameras_)[0];
+  for (filter::MeasurementRow& row : measurements.rows)
+    if (provenance(row.marker, row.camera) == Provenance::kAcceptedPrediction) row.noise_scale = options_.accepted_noise_scale;
+  return measurements;
+}
+
+void LabellingSession::Refresh() {
+  Stopwatch watch(guidance_ms_);
+  for (Prediction& p : predictions_) p = Prediction{};
+  if (options_.guidance == Guidance::kNone) return;
+  if (options_.guidance == Guidance::kFilter && estimator_.initialized() && committed_frame_ == frame_ - 1) {
+    estimator_.Restore(committed_);
+    PredictFromFilter(estimator_.Step(frame_, FrameLabels()));
+  } else {
+    PredictByReprojection();
+  }
+}
+
+void LabellingSession::PredictFromFilter(const filter::FrameEstimate& estimate) {
+  const filter::PixelPredictions pixels =
+      filter::PredictMarkerPixels(skeleton_, cameras_, estimate, options_.estimator.sigma);
+  for (int m = 0; m < labels_.num_points(); ++m) {
+    for (int k = 0; k < labels_.num_cameras; ++k) {
+      const filter::PixelPrediction& p = pixels[static_cast<size_t>(m)][static_cast<size_t>(k)];
+      Prediction& out = predictions_[Index(m, k)];
+      out.shown = p.in_front && p.mean_px.allFinite() && InsideImage(cameras_[static_cast<size_t>(k)], p.mean_px);
+      out.mean_px = p.mean_px;
+      out.cov_px2 = p.cov_px2;
+    }
+  }
+}
+
+void LabellingSession::PredictByReprojection() {
+  for (int m = 0; m < labels_.num_points(); ++m) {
+    std::vector<camera::PixelObservation> observations;
+    for (int k = 0; k < labels_.num_cameras; ++k) {
+      const Eigen::Vector2d px = labels_.Get(frame_, m, k);
+      if (px.allFinite()) observations.push_back({k, px});
+    }
+    if (observations.size() < 2) continue;
+    const camera::TriangulatedPoint point = camera::Triangulate(cameras_, observations);
+    if (!point.valid) continue;
+    for (int k = 0; k < labels_.num_cameras; ++k) {
+      const camera::Camera& cam = cameras_[static_cast<size_t>(k)];
+      if (cam.Depth(point.x_in_world) <= 0) continue;
+      Prediction& out = predictions_[Index(m, k)];
+      out.mean_px = cam.Project(point.x_in_world);
+      out.shown = InsideImage(cam, out.mean_px);
+    }
+  }
+}
+
+void LabellingSession::Click(int marker, int camera, const Eigen::Vector2d& px) {
+  CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
+  CHIRO_CHECK(px.allFinite(), "a label must be a finite pixel");
+  Store(marker, camera, px, Provenance::kManual);
+  Refresh();
+}
+
+void LabellingSession::Accept(int marker, int camera) {
+  const Prediction& p = prediction(marker, camera);
+  CHIRO_CHECK(p.shown, "only a shown prediction can be accepted");
+  Store(marker, camera, p.mean_px, Provenance::kAcceptedPrediction);
+  Refresh();
+}
+
+int LabellingSession::AcceptAllPredictions() {
+  CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
+  int accepted = 0;
+  for (int m = 0; m < labels_.num_points(); ++m) {
+    for (int k = 0; k < labels_.num_cameras; ++k) {
+      const Prediction& p = prediction(m, k);
+      if (!p.shown || provenance(m, k) != Provenance::kNone) continue;
+      Store(m, k, p.mean_px, Provenance::kAcceptedPrediction);
+      ++accepted;
+    }
+  }
+  if (accepted) Refresh();
+  return accepted;
+}
+
+void LabellingSession::MarkAbsent(int marker, int camera) {
+  Store(marker, camera, Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()), Provenance::kAbsent);
+  Refresh();
+}
+
+std::vector<std::pair<int, int>> LabellingSession::ReviewOrder() const {
+  std::vector<std::pair<int, int>> order;
+  for (int m = 0; m < labels_.num_points(); ++m)
+    for (int k = 0; k < labels_.num_cameras; ++k)
+      if (prediction(m, k).shown && provenance(m, k) == Provenance::kNone) order.emplace_back(m, k);
+  std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    return prediction(a.first, a.second).cov_px2.trace() > prediction(b.first, b.second).cov_px2.trace();
+  });
+  return order;
+}
+
+void LabellingSession::StartFilterIfReady() {
+  camera::PointTracks2d one = camera::PointTracks2d::Empty(labels_.point_names, labels_.num_cameras, 1);
+  one.values.row(0) = labels_.values.row(frame_);
+  Eigen::VectorXd q0;
+  if (filter::InitialPoseFromLabels(skeleton_, cameras_, one, q0, options_.min_markers_to_start) < 0) return;
+  start_frame_ = frame_;
+  start_pose_ = q0;
+  estimator_.Initialize(q0);
+  estimator_.Step(frame_, FrameLabels());
+  committed_ = estimator_.Save();
+  committed_frame_ = frame_;
+}
+
+void LabellingSession::EndFrame() {
+  CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
+  if (options_.guidance != Guidance::kFilter) return;
+  Stopwatch watch(guidance_ms_);
+  if (!estimator_.initialized()) {
+    StartFilterIfReady();
+    return;
+  }
+  if (committed_frame_ != frame_ - 1) return;  // a revisited frame: the filter replays on the next BeginFrame
+  estimator_.Restore(committed_);
+  estimator_.Step(frame_, FrameLabels());
+  committed_ = estimator_.Save();
+  committed_frame_ = frame_;
+}
+
+}  // namespace chiro::labelling

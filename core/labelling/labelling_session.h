@@ -1,0 +1,113 @@
+// The labelling loop: labels of one sequence, and the guidance that predicts the rest.
+//
+// The workbench's grid and the simulated annotator (annotator.h) drive the same
+// controller. A person works frame by frame:
+//   BeginFrame(f)        the controller predicts every marker in every camera;
+//   Click(m, k, px)      a label by hand; with filter guidance the estimator
+//                        corrects this frame's prior again with every label of
+//                        the frame, and the predictions are refreshed;
+//   Accept(m, k) / AcceptAllPredictions()   take predictions as labels;
+//   MarkAbsent(m, k)     the marker is not visible there (no prediction is taken);
+//   EndFrame()           the frame's labels correct the filter for good; the next
+//                        frame's prediction starts from there.
+// Guidance:
+//   kNone        no predictions;
+//   kReproject   DLTdv / Label3D style: a marker labelled in two or more cameras
+//                this frame is triangulated and reprojected into the others;
+//   kFilter      the estimator's prediction (unscented transform of the state
+//                through each camera, with covariance). Until the filter has a
+//                start pose (the first frame with enough labelled markers, fitted
+//                by inverse kinematics), reprojection guides instead.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera/camera.h"
+#include "core/camera/point_tracks.h"
+#include "core/filter/estimator.h"
+#include "core/filter/guidance.h"
+#include "core/kinematics/skeleton.h"
+
+namespace chiro::labelling {
+
+enum class Guidance { kNone, kReproject, kFilter };
+std::optional<Guidance> ParseGuidance(const std::string& text);  // "none" | "reproject" | "filter"
+const char* GuidanceName(Guidance guidance);
+
+enum class Provenance : std::uint8_t { kNone, kManual, kAcceptedPrediction, kAbsent };
+
+struct Prediction {
+  bool shown = false;  // in front of the camera and inside its image
+  Eigen::Vector2d mean_px = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d cov_px2 = Eigen::Matrix2d::Zero();  // zero for reprojections
+};
+
+// The estimator settings the guidance measured best with (docs/labelling.md):
+// the authors' code noise, damped-velocity translation, constant-velocity joint
+// angles, and 1 px measurement noise (clicks are accurate to about 0.5 px).
+filter::EstimatorOptions GuidanceEstimatorDefaults();
+
+struct LabellingOptions {
+  Guidance guidance = Guidance::kFilter;
+  filter::EstimatorOptions estimator = GuidanceEstimatorDefaults();
+  int min_markers_to_start = 6;  // labelled markers (2+ cameras) before the filter starts
+  // The pixel noise of an accepted prediction, in units of a click's (the
+  // estimator's pixel noise): it is only known to lie within the tolerance,
+  // and its error is the filter's own. 3 measured best (docs/labelling.md).
+  double accepted_noise_scale = 3;
+};
+
+class LabellingSession {
+ public:
+  LabellingSession(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras, int num_frames,
+                   LabellingOptions options);
+
+  void BeginFrame(int frame);
+  void Click(int marker, int camera, const Eigen::Vector2d& px);
+  void Accept(int marker, int camera);  // the shown prediction becomes the label
+  int AcceptAllPredictions();           // every shown prediction not yet labelled; returns how many
+  void MarkAbsent(int marker, int camera);
+  void EndFrame();
+
+  int frame() const { return frame_; }
+  Guidance guidance() const { return options_.guidance; }
+  const Prediction& prediction(int marker, int camera) const;
+  Provenance provenance(int marker, int camera) const;
+  // Unlabelled cameras with a shown prediction, most uncertain first (the order to check them in).
+  std::vector<std::pair<int, int>> ReviewOrder() const;
+
+  const camera::PointTracks2d& labels() const { return labels_; }
+  const std::vector<camera::Camera>& cameras() const { return cameras_; }
+  bool filter_running() const { return estimator_.initialized(); }
+  const std::vector<filter::DivergenceEvent>& events() const { return estimator_.events(); }
+  double guidance_ms() const { return guidance_ms_; }  // time spent computing guidance so far
+
+ private:
+  size_t Index(int marker, int camera) const;
+  void Store(int marker, int camera, const Eigen::Vector2d& px, Provenance provenance);
+  void Refresh();  // re-correct this frame (filter) and recompute the predictions
+  void PredictFromFilter(const filter::FrameEstimate& estimate);
+  void PredictByReprojection();
+  filter::FrameMeasurements FrameLabels() const;
+  void StartFilterIfReady();
+
+  const kinematics::Skeleton& skeleton_;
+  std::vector<camera::Camera> cameras_;
+  LabellingOptions options_;
+  filter::SkeletonEstimator estimator_;
+  filter::SkeletonEstimator::State committed_;  // after the last finished frame
+  int committed_frame_ = -1;
+  int start_frame_ = -1;  // the frame the filter started at, from start_pose_
+  Eigen::VectorXd start_pose_;
+  int frame_ = -1;
+  camera::PointTracks2d labels_;
+  std::vector<Provenance> provenance_;  // this frame, [marker * cameras + camera]
+  std::vector<Prediction> predictions_;  // this frame, same index
+  double guidance_ms_ = 0;
+};
+
+}  // namespace chiro::labelling

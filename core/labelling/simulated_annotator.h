@@ -1,0 +1,72 @@
+// A simulated careful annotator: labels a sequence through a LabellingSession,
+// knowing the true pixels, and counts its actions.
+//
+// Every click lands on the truth plus Gaussian click noise. Actions: one per
+// click, one per "not visible here" mark, one per "accept all shown
+// predictions". The annotator never leaves a prediction further than the
+// tolerance from the truth, so fewer actions never cost accuracy.
+// Per guidance mode (docs/labelling.md):
+//   none       click every visible marker in every camera;
+//   reproject  per marker, click the two cameras whose rays meet closest to a
+//              right angle, then correct the worst reprojection (click, or
+//              mark absent) until all are within tolerance; the good
+//              reprojections fill the other cameras without an action
+//              (Label3D); a marker seen by one camera is clicked;
+//   filter     while some prediction is wrong (off by more than the tolerance,
+//              missing where the marker is visible, or shown where it is not),
+//              correct the worst one; the filter re-corrects the frame and the
+//              annotator looks again; then one action accepts every shown
+//              prediction. Until the filter starts (first frame) it works as
+//              reproject.
+#pragma once
+
+#include <vector>
+
+#include "core/camera/point_tracks.h"
+#include "core/labelling/labelling_session.h"
+#include "core/util/progress.h"
+
+namespace chiro::labelling {
+
+struct AnnotatorOptions {
+  double tolerance_px = 2;
+  double click_noise_px = 0.5;  // standard deviation per coordinate
+  unsigned seed = 1;
+};
+
+struct FrameEffort {
+  int clicks = 0;
+  int absent_marks = 0;
+  int accept_all = 0;
+  double guidance_ms = 0;
+  int actions() const { return clicks + absent_marks + accept_all; }
+};
+
+struct AnnotationResult {
+  std::vector<FrameEffort> frames;
+  std::vector<int> clicks_per_group;  // [g - 1], marker clicks and absent marks
+  // The filter's first look at each frame, before any click, per group [g - 1]:
+  // pixel error of every shown prediction of a visible marker, and its
+  // normalised squared error e' S^-1 e (chi-square with 2 degrees of freedom,
+  // median 1.39, when the predicted covariance S is honest).
+  std::vector<std::vector<double>> first_look_error_px, first_look_nees;
+  // Markers looked at first and those right in every camera: each marker with
+  // a wrong camera costs at least one click, a floor for the filter mode.
+  std::vector<int> first_look_markers, first_look_markers_right;
+  // Final labels against the truth, over every visible marker and camera.
+  double label_rmse_px = 0;
+  double share_beyond_tolerance = 0;
+  int labels = 0;
+  int missed = 0;    // visible but left unlabelled
+  int spurious = 0;  // labelled where the marker is not visible
+  bool cancelled = false;
+};
+
+// truth: the true raw pixels (NaN where a marker is not visible), one row per
+// frame of the session.
+AnnotationResult SimulateAnnotator(LabellingSession& session, const kinematics::Skeleton& skeleton,
+                                   const camera::PointTracks2d& truth, const AnnotatorOptions& options,
+                                   const util::ProgressCallback& progress = {},
+                                   const util::CancelToken* cancel = nullptr);
+
+}  // namespace chiro::labelling

@@ -1,0 +1,157 @@
+#include "core/labelling/labelling_session.h"
+
+#include <gtest/gtest.h>
+
+#include "core/kinematics/skeleton_file.h"
+#include "core/labelling/simulated_annotator.h"
+#include "core/synth/camera_rig.h"
+#include "core/synth/flight.h"
+#include "core/synth/observations.h"
+
+namespace chiro::labelling {
+namespace {
+
+struct Scene {
+  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
+  std::vector<camera::Camera> cameras;
+  camera::PointTracks2d truth;
+};
+
+// distance_m: a far rig sees every marker in every camera (the closed-form tests).
+Scene MakeScene(int num_cameras, double seconds, double distance_m = 2.5) {
+  Scene scene;
+  synth::RigOptions rig;
+  rig.num_cameras = num_cameras;
+  rig.distance_m = distance_m;
+  scene.cameras = synth::MakeCameraRig(rig);
+  synth::FlightOptions flight;
+  flight.seconds = seconds;
+  scene.truth = synth::ObserveFlight(scene.bat, synth::SynthesiseFlight(scene.bat, flight), scene.cameras, {});
+  return scene;
+}
+
+LabellingOptions Options(Guidance guidance) {
+  LabellingOptions options;
+  options.guidance = guidance;
+  return options;
+}
+
+void LabelFrameFromTruth(LabellingSession& session, const Scene& scene, int frame) {
+  session.BeginFrame(frame);
+  for (int m = 0; m < scene.truth.num_points(); ++m)
+    for (int k = 0; k < scene.truth.num_cameras; ++k)
+      if (scene.truth.Get(frame, m, k).allFinite()) session.Click(m, k, scene.truth.Get(frame, m, k));
+  session.EndFrame();
+}
+
+TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
+  const Scene scene = MakeScene(4, 0.05, 6);
+  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kReproject));
+  session.BeginFrame(0);
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(session.prediction(0, k).shown);
+  session.Click(0, 0, scene.truth.Get(0, 0, 0));
+  EXPECT_FALSE(session.prediction(0, 2).shown) << "one view cannot be reprojected";
+  session.Click(0, 1, scene.truth.Get(0, 0, 1));
+  for (int k = 2; k < 4; ++k) {
+    ASSERT_TRUE(session.prediction(0, k).shown);
+    EXPECT_LT((session.prediction(0, k).mean_px - scene.truth.Get(0, 0, k)).norm(), 1e-6);
+  }
+  EXPECT_FALSE(session.prediction(1, 2).shown) << "other markers have no labels yet";
+  EXPECT_EQ(session.ReviewOrder().size(), 2u);
+
+  session.Accept(0, 2);
+  EXPECT_EQ(session.provenance(0, 2), Provenance::kAcceptedPrediction);
+  EXPECT_EQ(session.provenance(0, 0), Provenance::kManual);
+  EXPECT_LT((session.labels().Get(0, 0, 2) - scene.truth.Get(0, 0, 2)).norm(), 1e-6);
+  EXPECT_EQ(session.AcceptAllPredictions(), 1) << "only camera 3 is left";
+  EXPECT_EQ(session.provenance(0, 3), Provenance::kAcceptedPrediction);
+  session.MarkAbsent(1, 0);
+  EXPECT_EQ(session.provenance(1, 0), Provenance::kAbsent);
+  EXPECT_FALSE(session.labels().Get(0, 1, 0).allFinite());
+}
+
+TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
+  const Scene scene = MakeScene(6, 0.05);
+  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  EXPECT_FALSE(session.filter_running());
+  LabelFrameFromTruth(session, scene, 0);
+  ASSERT_TRUE(session.filter_running());
+  session.BeginFrame(1);
+  const std::vector<std::pair<int, int>> order = session.ReviewOrder();
+  ASSERT_GT(order.size(), 100u);
+  for (size_t i = 1; i < order.size(); ++i) {
+    EXPECT_GE(session.prediction(order[i - 1].first, order[i - 1].second).cov_px2.trace(),
+              session.prediction(order[i].first, order[i].second).cov_px2.trace());
+  }
+  // A click corrects the frame: the filter's marker moves towards the click.
+  const auto [m, k] = order.front();
+  const Eigen::Vector2d click = scene.truth.Get(1, m, k);
+  const Prediction before = session.prediction(m, k);
+  session.Click(m, k, click);
+  const Prediction after = session.prediction(m, k);
+  EXPECT_LT((after.mean_px - click).norm(), (before.mean_px - click).norm());
+  EXPECT_LT(after.cov_px2.trace(), before.cov_px2.trace());
+  const std::vector<std::pair<int, int>> rest = session.ReviewOrder();
+  EXPECT_EQ(rest.size() + 1, order.size());
+  for (const auto& entry : rest) EXPECT_FALSE(entry == std::make_pair(m, k)) << "labelled cameras leave the review";
+}
+
+TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
+  const Scene scene = MakeScene(6, 0.05);
+  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  LabelFrameFromTruth(session, scene, 0);
+  LabelFrameFromTruth(session, scene, 1);
+  session.BeginFrame(2);
+  const Prediction first = session.prediction(33, 4);
+  session.BeginFrame(0);
+  session.BeginFrame(2);
+  const Prediction again = session.prediction(33, 4);
+  ASSERT_TRUE(first.shown && again.shown);
+  EXPECT_LT((first.mean_px - again.mean_px).norm(), 1e-9);
+  EXPECT_LT((first.cov_px2 - again.cov_px2).norm(), 1e-9);
+}
+
+TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVisible) {
+  const Scene scene = MakeScene(5, 0.03, 6);
+  ASSERT_TRUE(scene.truth.values.allFinite()) << "the far rig must see every marker in every camera";
+  const int markers = scene.truth.num_points();
+  AnnotatorOptions exact;
+  exact.click_noise_px = 0;
+  for (Guidance guidance : {Guidance::kNone, Guidance::kReproject}) {
+    LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(guidance));
+    const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.truth, exact);
+    ASSERT_EQ(static_cast<int>(result.frames.size()), scene.truth.num_frames());
+    const int expected = guidance == Guidance::kNone ? markers * 5 : 2 * markers;
+    for (const FrameEffort& frame : result.frames) EXPECT_EQ(frame.actions(), expected) << GuidanceName(guidance);
+    EXPECT_EQ(result.missed, 0);
+    EXPECT_EQ(result.spurious, 0);
+    EXPECT_EQ(result.labels, markers * 5 * scene.truth.num_frames());
+    EXPECT_LT(result.label_rmse_px, 1e-6);
+  }
+}
+
+TEST(SimulatedAnnotator, FilterGuidanceBeatsReprojectionOnAShortFlight) {
+  const Scene scene = MakeScene(8, 0.1);
+  AnnotationResult results[2];
+  int i = 0;
+  for (Guidance guidance : {Guidance::kReproject, Guidance::kFilter}) {
+    LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(guidance));
+    AnnotatorOptions careful;
+    careful.click_noise_px = 0.3;  // no click lands beyond the tolerance by chance
+    results[i++] = SimulateAnnotator(session, scene.bat, scene.truth, careful);
+  }
+  auto actions_after_first = [](const AnnotationResult& r) {
+    int total = 0;
+    for (size_t f = 1; f < r.frames.size(); ++f) total += r.frames[f].actions();
+    return total;
+  };
+  EXPECT_LT(actions_after_first(results[1]), actions_after_first(results[0]));
+  for (const AnnotationResult& r : results) {
+    EXPECT_EQ(r.missed, 0);
+    EXPECT_EQ(r.spurious, 0);
+    EXPECT_EQ(r.share_beyond_tolerance, 0) << "no accepted prediction may be off by more than the tolerance";
+  }
+}
+
+}  // namespace
+}  // namespace chiro::labelling
