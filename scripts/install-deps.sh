@@ -7,8 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   g++ make cmake ninja-build ccache pkg-config
-  # core libraries (see ../shared/reference/platform.md and docs/building.md)
-  libeigen3-dev libopencv-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libfmt-dev liblbfgspp-dev
+  # core libraries (see ../shared/reference/platform.md and docs/architecture.md)
+  libeigen3-dev libopencv-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libfmt-dev liblbfgspp-dev libsqlite3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -24,5 +24,6 @@ void AddTrackCommand(CLI::App& app);
 void AddGpdmCommand(CLI::App& app);
 void AddMocapCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddProjectCommand(CLI::App& app);
 
 }  // namespace chiro::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   chiro::cli::AddGpdmCommand(app);
   chiro::cli::AddMocapCommand(app);
   chiro::cli::AddBenchCommand(app);
+  chiro::cli::AddProjectCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

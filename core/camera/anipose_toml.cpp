@@ -6,6 +6,7 @@
 #include "core/camera/calibration_formats.h"
 #include "core/math/rotation.h"
 #include "core/util/natural_sort.h"
+#include "core/util/text.h"
 
 namespace chiro::camera {
 namespace {
@@ -75,9 +76,15 @@ Expected<Camera> ReadCamera(const toml::table& table, const std::string& key, co
 }  // namespace
 
 util::Expected<Calibration> ReadAniposeToml(const std::string& path) {
+  auto text = util::ReadTextFile(path);
+  if (!text) return text.error();
+  return ParseAniposeToml(*text, path);
+}
+
+util::Expected<Calibration> ParseAniposeToml(const std::string& text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream message;
     message << e.description();

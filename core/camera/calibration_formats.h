@@ -10,6 +10,8 @@ namespace chiro::camera {
 // Anipose: [cam_N] tables with name, size, matrix, distortions (k1 k2 p1 p2 k3),
 // rotation (Rodrigues, world to camera) and translation.
 util::Expected<Calibration> ReadAniposeToml(const std::string& path);
+// The same from text; source names it in messages (a path, or "project file").
+util::Expected<Calibration> ParseAniposeToml(const std::string& text, const std::string& source);
 
 // OpenCV FileStorage: a camera at the top level (camera_matrix / K, distortion
 // coefficients, R or rvec, T or tvec, image size) or several top-level maps that

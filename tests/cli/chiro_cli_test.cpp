@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 #include <sys/wait.h>
 
 #include "core/camera/calibration.h"
@@ -155,6 +156,62 @@ TEST(ChiroCli, SkeletonInfoAndCalibConvert) {
       EXPECT_LT((read->cameras[k].ProjectLinear(x) - cameras[k].ProjectLinear(x)).norm(), 1e-6);
     }
   }
+}
+
+// Small videos, one per camera, of `frames` frames (MPEG-4 Part 2 in .mp4).
+std::vector<std::string> WriteVideos(const std::string& dir, int cameras, int frames) {
+  std::vector<std::string> paths;
+  for (int k = 0; k < cameras; ++k) {
+    paths.push_back(dir + "/cam" + std::to_string(k + 1) + ".mp4");
+    cv::VideoWriter writer(paths.back(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 120, cv::Size(64, 48));
+    EXPECT_TRUE(writer.isOpened());
+    for (int f = 0; f < frames; ++f) writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(20 * f, 0, 0)));
+  }
+  return paths;
+}
+
+TEST(ChiroCli, ProjectNewImportTrackExport) {
+  const std::string dir = test::MakeTempDir();
+  ASSERT_EQ(Chiro("synth --out " + dir + "/flight --cameras 3 --seconds 0.05", dir).exit_code, 0);
+  const std::vector<std::string> videos = WriteVideos(dir, 3, 6);
+  const std::string project = dir + "/bat.chiro";
+  CliRun run = Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " " +
+                         videos[1] + " " + videos[2] + " --out " + project,
+                     dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = Chiro("project import-points " + project + " " + dir + "/flight/xypts.csv", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = Chiro("project track " + project + " --method isc --name first", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = Chiro("project info " + project + " --json", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json info = nlohmann::json::parse(run.out);
+  EXPECT_EQ(info["frames"], 6);
+  EXPECT_EQ(info["cameras"].size(), 3u);
+  EXPECT_EQ(info["cameras"][0]["path"], "cam1.mp4");
+  EXPECT_EQ(info["cameras"][0]["fps"], 120.0);
+  EXPECT_EQ(info["runs"].size(), 1u);
+  EXPECT_EQ(info["runs"][0]["name"], "first");
+
+  // Export gives back the imported labels exactly.
+  run = Chiro("project export-points " + project + " --out " + dir + "/back.csv", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto original = io::ReadXypts(dir + "/flight/xypts.csv");
+  const auto back = io::ReadXypts(dir + "/back.csv");
+  ASSERT_TRUE(original && back);
+  EXPECT_EQ(back->point_names, original->point_names);
+  ASSERT_EQ(back->values.rows(), original->values.rows());
+  EXPECT_TRUE((back->values.array().isNaN() == original->values.array().isNaN()).all());
+  const Eigen::ArrayXXd known = original->values.array().isNaN().select(0, original->values.array());
+  EXPECT_LT((back->values.array().isNaN().select(0, back->values.array()) - known).abs().maxCoeff(), 1e-9);
+  EXPECT_EQ(info["labels"].get<int>(), (original->values.array().isFinite()).count() / 2);
+
+  run = Chiro("project info " + dir + "/flight/xypts.csv", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("not a ChiroTrack project"), std::string::npos) << run.err;
+  run = Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " --out " + dir + "/x.chiro", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("3 cameras but 1 videos"), std::string::npos) << run.err;
 }
 
 TEST(ChiroCli, BenchAnnotateCountsActionsPerMode) {

@@ -1,0 +1,208 @@
+// chiro project: create, inspect and script ChiroTrack project files (.chiro).
+#include <fmt/core.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/cli_support.h"
+#include "app/cli/track_support.h"
+#include "core/io/dltdv_points.h"
+#include "core/session/project.h"
+#include "core/util/text.h"
+#include "core/video/source_probe.h"
+
+namespace chiro::cli {
+namespace {
+
+struct ProjectOptions {
+  std::string project;
+  // new
+  CalibrationInput calibration;
+  std::vector<std::string> videos, images;
+  std::string skeleton;
+  double fps = 0;
+  std::string offsets;
+  std::string origin;
+  std::string out;
+  // info
+  bool json = false;
+  // import-points / export-points
+  std::string points;
+  // track
+  EstimatorFlags estimator;
+  std::string run_name;
+};
+
+session::Project OpenProject(const std::string& path) { return OrThrow(session::Project::Open(path)); }
+
+std::vector<int> ParseOffsets(const std::string& text, size_t cameras) {
+  std::vector<int> offsets(cameras, 0);
+  if (text.empty()) return offsets;
+  const std::vector<std::string> fields = util::SplitFields(text, ',');
+  if (fields.size() != cameras) {
+    throw CommandError(fmt::format("--offsets has {} values for {} cameras", fields.size(), cameras));
+  }
+  for (size_t k = 0; k < cameras; ++k) {
+    const auto value = util::ParseInt(fields[k]);
+    if (!value) throw CommandError("--offsets '" + fields[k] + "': expected a whole number of frames");
+    offsets[k] = *value;
+  }
+  return offsets;
+}
+
+void New(const ProjectOptions& o) {
+  if (o.videos.empty() == o.images.empty()) throw CommandError("give either --videos or --images (one per camera)");
+  session::ProjectSetup setup;
+  setup.calibration = LoadCalibration(o.calibration);
+  if (!o.origin.empty()) {
+    OrThrow(camera::DeclareDltOrigin(setup.calibration, *camera::ParsePixelOrigin(o.origin), /*require_height=*/true));
+  }
+  OrThrow(camera::RequireOriginForProfiles(setup.calibration));
+  if (!o.skeleton.empty()) setup.skeleton_json = OrThrow(util::ReadTextFile(o.skeleton));
+  const bool videos = !o.videos.empty();
+  const std::vector<std::string>& paths = videos ? o.videos : o.images;
+  if (paths.size() != setup.calibration.cameras.size()) {
+    throw CommandError(fmt::format("the calibration has {} cameras but {} {} were given", setup.calibration.cameras.size(),
+                                   paths.size(), videos ? "videos" : "image folders"));
+  }
+  const std::vector<int> offsets = ParseOffsets(o.offsets, paths.size());
+  for (size_t k = 0; k < paths.size(); ++k) {
+    const video::SourceInfo info = OrThrow(videos ? video::ProbeVideo(paths[k]) : video::ProbeImageSequence(paths[k]));
+    const double fps = o.fps > 0 ? o.fps : info.fps;
+    if (fps <= 0) throw CommandError(paths[k] + ": the frame rate is unknown; pass --fps");
+    setup.sources.push_back({setup.calibration.cameras[k].name(),
+                             videos ? session::SourceKind::kVideo : session::SourceKind::kImages, paths[k],
+                             info.frame_count, fps, offsets[k]});
+  }
+  const session::Project project = OrThrow(session::Project::Create(o.out, setup));
+  int shortest = project.sources().front().frame_count, longest = shortest;
+  for (const auto& source : project.sources()) {
+    shortest = std::min(shortest, source.frame_count);
+    longest = std::max(longest, source.frame_count);
+  }
+  if (shortest != longest) {
+    fmt::print(stderr, "warning: the cameras' frame counts disagree ({} to {}); check the offsets\n", shortest, longest);
+  }
+  fmt::print("created {}: {} cameras, {} frames\n", o.out, project.sources().size(), project.num_frames());
+}
+
+void Info(const ProjectOptions& o) {
+  const session::Project project = OpenProject(o.project);
+  const int labels = OrThrow(project.CountLabels());
+  const std::vector<session::SavedRun> runs = OrThrow(project.Runs(false));
+  nlohmann::json cameras = nlohmann::json::array();
+  for (const session::CameraSource& source : project.sources()) {
+    cameras.push_back({{"name", source.camera_name},
+                       {"kind", source.kind == session::SourceKind::kVideo ? "video" : "images"},
+                       {"path", source.path},
+                       {"frames", source.frame_count},
+                       {"fps", source.fps},
+                       {"offset", source.frame_offset}});
+  }
+  nlohmann::json run_list = nlohmann::json::array();
+  for (const auto& run : runs) {
+    run_list.push_back({{"id", run.id}, {"name", run.name}, {"method", run.method}, {"created_at", run.created_at}});
+  }
+  const nlohmann::json out = {{"project", o.project},      {"schema_version", project.schema_version()},
+                              {"frames", project.num_frames()}, {"skeleton", project.skeleton().name()},
+                              {"markers", project.skeleton().markers().size()}, {"labels", labels},
+                              {"cameras", cameras},        {"runs", run_list}};
+  if (o.json) {
+    fmt::print("{}\n", out.dump(2));
+    return;
+  }
+  fmt::print("{}: {} cameras, {} frames, skeleton '{}' ({} markers), {} labels, {} saved runs\n", o.project,
+             cameras.size(), project.num_frames(), project.skeleton().name(), project.skeleton().markers().size(), labels,
+             runs.size());
+  fmt::print("{:<16} {:<7} {:>7} {:>7} {:>7}  {}\n", "camera", "kind", "frames", "fps", "offset", "path");
+  for (const auto& c : cameras) {
+    fmt::print("{:<16} {:<7} {:>7} {:>7.2f} {:>7}  {}\n", c["name"].get<std::string>(), c["kind"].get<std::string>(),
+               c["frames"].get<int>(), c["fps"].get<double>(), c["offset"].get<int>(), c["path"].get<std::string>());
+  }
+  for (const auto& run : runs) fmt::print("run {}: {} ({}), {}\n", run.id, run.name, run.method, run.created_at);
+}
+
+void ImportPoints(const ProjectOptions& o) {
+  session::Project project = OpenProject(o.project);
+  camera::PointTracks2d tracks = OrThrow(io::ReadXypts(o.points));
+  if (tracks.num_cameras != static_cast<int>(project.sources().size())) {
+    throw CommandError(fmt::format("{} has {} cameras but the project has {}", o.points, tracks.num_cameras,
+                                   project.sources().size()));
+  }
+  if (!o.origin.empty()) {
+    OrThrow(io::ConvertOrigin(tracks, project.calibration().cameras, *camera::ParsePixelOrigin(o.origin),
+                              camera::PixelOrigin::kTopLeft));
+  }
+  const camera::PointTracks2d aligned = AlignToSkeleton(tracks, project.skeleton(), o.points);
+  const int imported = OrThrow(project.ImportLabels(aligned, session::LabelProvenance::kImported));
+  fmt::print("imported {} labels from {}\n", imported, o.points);
+}
+
+void ExportPoints(const ProjectOptions& o) {
+  const session::Project project = OpenProject(o.project);
+  const camera::PointTracks2d tracks = OrThrow(project.AllLabels());
+  OrThrow(io::WriteXypts(o.out, tracks));
+  fmt::print("wrote {} ({} frames, {} markers, {} cameras)\n", o.out, tracks.num_frames(), tracks.num_points(),
+             tracks.num_cameras);
+}
+
+void Track(const ProjectOptions& o) {
+  session::Project project = OpenProject(o.project);
+  const camera::PointTracks2d tracks = OrThrow(project.AllLabels());
+  const TrackOutcome outcome =
+      TrackLabels(project.skeleton(), project.calibration().cameras, tracks, ToEstimatorOptions(o.estimator));
+  const double fps = project.sources().front().fps;
+  session::SavedRun run;
+  run.name = o.run_name.empty() ? o.estimator.method : o.run_name;
+  run.method = o.estimator.method;
+  run.settings_json = ToJson(o.estimator).dump();
+  run.summary_json = outcome.summary.dump();
+  run.states_csv = StatesCsv(project.skeleton(), outcome.run, fps);
+  const std::int64_t id = OrThrow(project.SaveRun(run));
+  fmt::print("stored run {} '{}' in {}\n", id, run.name, o.project);
+}
+
+}  // namespace
+
+void AddProjectCommand(CLI::App& app) {
+  CLI::App* project = app.add_subcommand("project", "ChiroTrack project files (.chiro)");
+  project->require_subcommand(1);
+  auto o = std::make_shared<ProjectOptions>();
+
+  CLI::App* create = project->add_subcommand("new", "Create a project from a calibration and one video or image folder per camera");
+  AddCalibrationInputOptions(*create, o->calibration, /*positional=*/false);
+  create->add_option("--videos", o->videos, "One video per camera, in calibration order");
+  create->add_option("--images", o->images, "One image folder per camera, in calibration order");
+  create->add_option("--skeleton", o->skeleton, "Skeleton JSON (default: the built-in bat)");
+  create->add_option("--fps", o->fps, "Frame rate (default: the videos')")->check(CLI::PositiveNumber);
+  create->add_option("--offsets", o->offsets, "Frame offset per camera, comma-separated");
+  create->add_option("--origin", o->origin, "Image origin of DLT coefficients: top-left or bottom-left")
+      ->check(CLI::IsMember({"top-left", "bottom-left"}));
+  create->add_option("--out", o->out, "P.chiro")->required();
+  create->callback([o] { New(*o); });
+
+  CLI::App* info = project->add_subcommand("info", "Cameras, frames, labels and runs of a project");
+  info->add_option("project", o->project, "P.chiro")->required();
+  info->add_flag("--json", o->json, "Print JSON");
+  info->callback([o] { Info(*o); });
+
+  CLI::App* import = project->add_subcommand("import-points", "Import a DLTdv xypts.csv as labels (provenance: imported)");
+  import->add_option("project", o->project, "P.chiro")->required();
+  import->add_option("points", o->points, "XYPTS.csv")->required();
+  import->add_option("--origin", o->origin, "Image origin of the points: top-left or bottom-left")
+      ->check(CLI::IsMember({"top-left", "bottom-left"}));
+  import->callback([o] { ImportPoints(*o); });
+
+  CLI::App* export_points = project->add_subcommand("export-points", "Write the labels as a DLTdv xypts.csv (top-left pixels)");
+  export_points->add_option("project", o->project, "P.chiro")->required();
+  export_points->add_option("--out", o->out, "XYPTS.csv")->required();
+  export_points->callback([o] { ExportPoints(*o); });
+
+  CLI::App* track = project->add_subcommand("track", "Run an estimator over the labels and store the run in the project");
+  track->add_option("project", o->project, "P.chiro")->required();
+  AddEstimatorOptions(*track, o->estimator);
+  track->add_option("--name", o->run_name, "The run's name (default: the method)");
+  track->callback([o] { Track(*o); });
+}
+
+}  // namespace chiro::cli

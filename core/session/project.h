@@ -1,0 +1,106 @@
+// A ChiroTrack project: one SQLite file (.chiro) holding the cameras and their
+// calibration, each camera's video or image sequence, the skeleton, the labels
+// with provenance and time of edit, estimator settings and saved runs.
+//
+// Crash safety: WAL journal; every edit is its own transaction, so a crash
+// loses at most the edit in flight. Schema: PRAGMA user_version, upgraded by
+// the migrations in project_schema.cpp; a file from a newer ChiroTrack is
+// refused. The format is documented in docs/project-format.md.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera/calibration.h"
+#include "core/camera/point_tracks.h"
+#include "core/kinematics/skeleton.h"
+#include "core/kinematics/skeleton_file.h"
+#include "core/session/sqlite_db.h"
+#include "core/util/expected.h"
+
+namespace chiro::session {
+
+inline constexpr int kSchemaVersion = 1;
+
+enum class LabelProvenance { kManual, kAcceptedPrediction, kSnapped, kImported, kInterpolated, kUntrackable };
+const char* ProvenanceName(LabelProvenance provenance);  // "manual", "accepted", "snapped", ...
+std::optional<LabelProvenance> ParseProvenance(const std::string& text);
+
+enum class SourceKind { kVideo, kImages };
+
+struct CameraSource {
+  std::string camera_name;
+  SourceKind kind = SourceKind::kVideo;
+  std::string path;  // as stored: relative to the project file's folder when possible
+  int frame_count = 0;
+  double fps = 0;
+  int frame_offset = 0;  // this camera's frame i shows project frame i - offset
+};
+
+struct ProjectSetup {
+  camera::Calibration calibration;   // top-left pixels (DLT cameras declared)
+  std::vector<CameraSource> sources;  // one per camera, in calibration order; paths as given
+  std::string skeleton_json;          // empty: the built-in bat
+};
+
+struct Label {
+  int frame = 0, camera = 0, marker = 0;
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();  // raw pixels, top-left; unused when untrackable
+  LabelProvenance provenance = LabelProvenance::kManual;
+  std::string edited_at;  // UTC, ISO 8601, set by the store
+};
+
+struct SavedRun {
+  std::int64_t id = 0;
+  std::string name, method;
+  std::string settings_json, summary_json, states_csv;
+  std::string created_at;
+};
+
+class Project {
+ public:
+  // Refuses to overwrite an existing file.
+  static util::Expected<Project> Create(const std::string& path, const ProjectSetup& setup);
+  static util::Expected<Project> Open(const std::string& path);
+
+  const std::string& path() const { return db_.path(); }
+  int schema_version() const { return schema_version_; }
+  const camera::Calibration& calibration() const { return calibration_; }
+  const kinematics::Skeleton& skeleton() const { return skeleton_; }
+  const std::vector<CameraSource>& sources() const { return sources_; }
+  // A source's path resolved against the project file's folder.
+  std::string ResolvedPath(const CameraSource& source) const;
+  // Project frames: the longest camera's frames after its offset.
+  int num_frames() const;
+
+  util::Status SetLabel(const Label& label);
+  util::Status RemoveLabel(int frame, int camera, int marker);
+  util::Expected<std::vector<Label>> LabelsInFrame(int frame) const;
+  util::Expected<int> CountLabels() const;
+  // Every label as point tracks over num_frames() (NaN where none or untrackable).
+  util::Expected<camera::PointTracks2d> AllLabels() const;
+  // Replaces the labels of the given tracks' finite entries, in one transaction.
+  util::Expected<int> ImportLabels(const camera::PointTracks2d& tracks, LabelProvenance provenance);
+
+  util::Status SetSetting(const std::string& key, const std::string& json);
+  util::Expected<std::optional<std::string>> Setting(const std::string& key) const;
+
+  util::Expected<std::int64_t> SaveRun(const SavedRun& run);
+  util::Expected<std::vector<SavedRun>> Runs(bool with_states) const;
+
+ private:
+  Project(Database db, int schema_version) : db_(std::move(db)), schema_version_(schema_version) {}
+  util::Status Load();
+  void CheckIndices(int camera, int marker) const;
+
+  mutable Database db_;
+  int schema_version_;
+  camera::Calibration calibration_;
+  kinematics::Skeleton skeleton_ = kinematics::BuiltinBat();
+  std::vector<CameraSource> sources_;
+};
+
+}  // namespace chiro::session
