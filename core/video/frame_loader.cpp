@@ -1,0 +1,115 @@
+#include "core/video/frame_loader.h"
+
+#include "core/util/check.h"
+
+namespace chiro::video {
+
+FrameLoader::FrameLoader(std::vector<std::unique_ptr<FrameSource>> sources, LoaderOptions options)
+    : options_(options), cache_(options.cache_budget_bytes) {
+  CHIRO_CHECK(options_.threads > 0, "the loader needs at least one thread");
+  for (auto& source : sources) {
+    Camera camera;
+    camera.failed.assign(static_cast<size_t>(source->frame_count()), false);
+    camera.source = std::move(source);
+    cameras_.push_back(std::move(camera));
+  }
+  for (int t = 0; t < options_.threads; ++t) threads_.emplace_back([this] { Work(); });
+}
+
+FrameLoader::~FrameLoader() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  work_.notify_all();
+  for (std::thread& thread : threads_) thread.join();
+}
+
+void FrameLoader::on_ready(ReadyCallback callback) {
+  std::lock_guard lock(mutex_);
+  on_ready_ = std::move(callback);
+}
+
+void FrameLoader::SetCurrentFrame(int frame) {
+  {
+    std::lock_guard lock(mutex_);
+    for (Camera& camera : cameras_) {
+      camera.pending.clear();  // stale requests go: the user has moved on
+      const int count = camera.source->frame_count();
+      auto want = [&](int f) {
+        if (f >= 0 && f < count && !camera.failed[static_cast<size_t>(f)]) camera.pending.push_back(f);
+      };
+      for (int f = frame; f <= frame + options_.prefetch_ahead; ++f) want(f);
+      for (int f = frame - 1; f >= frame - options_.prefetch_behind; --f) want(f);
+    }
+  }
+  work_.notify_all();
+}
+
+std::optional<cv::Mat> FrameLoader::Get(int camera, int frame) { return cache_.Find(camera, frame); }
+
+bool FrameLoader::Settled(int camera, int frame) const {
+  const Camera& c = cameras_[static_cast<size_t>(camera)];
+  if (frame < 0 || frame >= c.source->frame_count()) return true;
+  return c.failed[static_cast<size_t>(frame)] || cache_.Contains(camera, frame);
+}
+
+void FrameLoader::WaitForFrame(int frame) {
+  SetCurrentFrame(frame);
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] {
+    for (int k = 0; k < num_cameras(); ++k)
+      if (!Settled(k, frame)) return false;
+    return true;
+  });
+}
+
+std::vector<std::string> FrameLoader::errors() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> out;
+  for (const Camera& camera : cameras_) out.push_back(camera.error);
+  return out;
+}
+
+void FrameLoader::Work() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    // The next camera (round robin) that has work and no thread decoding it.
+    int chosen = -1;
+    work_.wait(lock, [&] {
+      if (stopping_) return true;
+      for (size_t i = 0; i < cameras_.size(); ++i) {
+        const size_t k = (next_camera_ + i) % cameras_.size();
+        if (!cameras_[k].busy && !cameras_[k].pending.empty()) {
+          chosen = static_cast<int>(k);
+          next_camera_ = k + 1;
+          return true;
+        }
+      }
+      return false;
+    });
+    if (stopping_) return;
+    Camera& camera = cameras_[static_cast<size_t>(chosen)];
+    const int frame = camera.pending.front();
+    camera.pending.pop_front();
+    if (cache_.Contains(chosen, frame)) continue;
+    camera.busy = true;
+    lock.unlock();
+    util::Expected<cv::Mat> image = camera.source->Read(frame);  // only this thread uses this source now
+    if (image) cache_.Insert(chosen, frame, std::move(*image));
+    lock.lock();
+    camera.busy = false;
+    if (!image) {
+      camera.failed[static_cast<size_t>(frame)] = true;
+      camera.error = image.error().message;
+    }
+    const ReadyCallback callback = on_ready_;
+    lock.unlock();
+    if (callback && image) callback(chosen, frame);
+    done_.notify_all();
+    work_.notify_all();
+    lock.lock();
+  }
+}
+
+}  // namespace chiro::video

@@ -1,0 +1,78 @@
+// Background decoding for the camera grid: the UI asks, never waits.
+//
+// SetCurrentFrame(f) queues, for every camera, frame f first, then the frames
+// ahead of it and a few behind (prefetch); worker threads decode them into the
+// shared FrameCache, one camera per thread at a time (a decoder is sequential).
+// Get() returns a cached frame or nothing; on_ready() tells the UI to repaint.
+// Decode errors are kept per camera and reported, never thrown.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/video/frame_cache.h"
+#include "core/video/frame_source.h"
+
+namespace chiro::video {
+
+struct LoaderOptions {
+  size_t cache_budget_bytes = FrameCache::kDefaultBudgetBytes;
+  int threads = 2;
+  int prefetch_ahead = 8;
+  int prefetch_behind = 2;
+};
+
+class FrameLoader {
+ public:
+  using ReadyCallback = std::function<void(int camera, int frame)>;
+
+  FrameLoader(std::vector<std::unique_ptr<FrameSource>> sources, LoaderOptions options = {});
+  ~FrameLoader();
+  FrameLoader(const FrameLoader&) = delete;
+  FrameLoader& operator=(const FrameLoader&) = delete;
+
+  int num_cameras() const { return static_cast<int>(cameras_.size()); }
+  int frame_count(int camera) const { return cameras_[static_cast<size_t>(camera)].source->frame_count(); }
+  // Called from a worker thread after each decoded frame.
+  void on_ready(ReadyCallback callback);
+
+  void SetCurrentFrame(int frame);
+  std::optional<cv::Mat> Get(int camera, int frame);
+  // Makes the frame current and blocks until every camera has it (or failed
+  // on it); for scripted screenshots and benchmarks, not for the UI thread.
+  void WaitForFrame(int frame);
+  // The last decode error of each camera (empty: none).
+  std::vector<std::string> errors() const;
+  const FrameCache& cache() const { return cache_; }
+
+ private:
+  struct Camera {
+    std::unique_ptr<FrameSource> source;
+    std::deque<int> pending;
+    bool busy = false;
+    std::string error;
+    std::vector<bool> failed;  // frames that could not be decoded
+  };
+  void Work();
+  bool Settled(int camera, int frame) const;  // decoded or failed; mutex_ held
+
+  LoaderOptions options_;
+  FrameCache cache_;
+  mutable std::mutex mutex_;
+  std::condition_variable work_, done_;
+  std::vector<Camera> cameras_;
+  ReadyCallback on_ready_;
+  size_t next_camera_ = 0;  // round robin over cameras
+  bool stopping_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace chiro::video
