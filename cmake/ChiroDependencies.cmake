@@ -1,7 +1,7 @@
 # Every dependency comes from Debian 12's packages; scripts/install-deps.sh installs them.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Only the OpenCV modules we use: opencv_highgui links Qt 5 and must never be linked.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -10,6 +10,7 @@
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/camera_rig.h"
 #include "core/synth/flight.h"
+#include "core/synth/flight_video.h"
 #include "core/synth/observations.h"
 #include "core/util/text.h"
 
@@ -26,6 +27,7 @@ struct SynthOptions {
   double speed = 2.5;
   double wingbeat = 8;
   unsigned seed = 1;
+  bool video = false;
 };
 
 // frame, time, then every DOF with its unit in the column name.
@@ -71,6 +73,14 @@ void Run(const SynthOptions& o) {
   OrThrow(io::WriteXypts(o.out + "/xypts.csv", tracks));
   OrThrow(util::WriteTextFile(o.out + "/truth.csv", TruthCsv(bat, flight)));
   OrThrow(util::WriteTextFile(o.out + "/skeleton.json", kinematics::FormatSkeletonJson(bat)));
+  if (o.video) {
+    std::filesystem::create_directories(o.out + "/videos");
+    for (size_t k = 0; k < cameras.size(); ++k) {
+      fmt::print(stderr, "\rrendering videos: {} ({}/{})   ", cameras[k].name(), k + 1, cameras.size());
+      OrThrow(synth::WriteFlightVideo(bat, flight, cameras[k], o.fps, o.out + "/videos/" + cameras[k].name() + ".mp4"));
+    }
+    fmt::print(stderr, "\n");
+  }
   const Eigen::Index labels = (tracks.values.array() == tracks.values.array()).count() / 2;
   fmt::print(stderr, "{} frames at {} fps, {} cameras: {} labels of {} possible; wrote {}/calibration.toml, xypts.csv, truth.csv, skeleton.json\n",
              flight.num_frames(), o.fps, o.cameras, labels, tracks.values.size() / 2, o.out);
@@ -90,6 +100,7 @@ void AddSynthCommand(CLI::App& app) {
   synth->add_option("--speed", o->speed, "Flight speed, m/s (the flight is centred on the rig)")->capture_default_str();
   synth->add_option("--wingbeat-hz", o->wingbeat, "Wingbeat frequency")->capture_default_str()->check(CLI::PositiveNumber);
   synth->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  synth->add_flag("--video", o->video, "Also render one H.264 video per camera to OUT/videos/<camera>.mp4");
   synth->callback([o] { Run(*o); });
 }
 
