@@ -214,6 +214,20 @@ TEST(ChiroCli, ProjectNewImportTrackExport) {
   EXPECT_NE(run.err.find("3 cameras but 1 videos"), std::string::npos) << run.err;
 }
 
+TEST(ChiroCli, BenchVideoReportsStepPlaybackAndJump) {
+  const std::string dir = test::MakeTempDir();
+  const std::vector<std::string> videos = WriteVideos(dir, 3, 20);
+  const CliRun run =
+      Chiro("bench video " + videos[0] + " " + videos[1] + " " + videos[2] + " --steps 10 --jumps 3 --json " + dir + "/v.json", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(test::ReadFile(dir + "/v.json"));
+  EXPECT_EQ(out["cameras"], 3);
+  EXPECT_EQ(out["frames"], 20);
+  EXPECT_GT(out["step_ms_median"].get<double>(), 0);
+  EXPECT_GT(out["playback_fps"].get<double>(), 0);
+  EXPECT_TRUE(out["decode_errors"].empty());
+}
+
 TEST(ChiroCli, BenchAnnotateCountsActionsPerMode) {
   const std::string dir = test::MakeTempDir();
   double median[2];
