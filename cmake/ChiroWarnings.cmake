@@ -14,7 +14,9 @@ if(CHIRO_WERROR)
   target_compile_options(chiro_warnings INTERFACE -Werror)
 endif()
 if(CHIRO_SANITIZE)
+  # -O1: unoptimised Eigen under ASan ran the filter tests 300x slower than a
+  # release build; -O1 keeps the assertions of a Debug build and the suite fast.
   target_compile_options(chiro_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined)
+    -fno-sanitize-recover=undefined -O1)
   target_link_options(chiro_warnings INTERFACE -fsanitize=address,undefined)
 endif()

@@ -34,9 +34,21 @@ void FrameCache::Insert(int camera, int frame, cv::Mat image) {
   while (bytes_ > budget_ && recent_.size() > 1) {  // the newest frame always stays
     const auto oldest = entries_.find(recent_.back());
     bytes_ -= Bytes(oldest->second.image);
+    constexpr size_t kMaxSpares = 8;
+    if (spares_.size() < kMaxSpares) spares_.push_back(std::move(oldest->second.image));
     entries_.erase(oldest);
     recent_.pop_back();
   }
+}
+
+cv::Mat FrameCache::TakeSpare() {
+  std::lock_guard lock(mutex_);
+  while (!spares_.empty()) {
+    cv::Mat spare = std::move(spares_.back());
+    spares_.pop_back();
+    if (spare.u && spare.u->refcount == 1) return spare;  // the UI may still show a frame it got from Find
+  }
+  return {};
 }
 
 size_t FrameCache::bytes() const {

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace chiro::video {
 
@@ -20,6 +21,8 @@ class FrameCache {
   std::optional<cv::Mat> Find(int camera, int frame);  // and marks it recently used
   bool Contains(int camera, int frame) const;
   void Insert(int camera, int frame, cv::Mat image);
+  // An evicted frame's buffer that nobody else holds, to decode into (or an empty image).
+  cv::Mat TakeSpare();
   size_t bytes() const;
   size_t budget() const { return budget_; }
 
@@ -34,6 +37,7 @@ class FrameCache {
   size_t bytes_ = 0;
   std::list<Key> recent_;  // most recent first
   std::map<Key, Entry> entries_;
+  std::vector<cv::Mat> spares_;
 };
 
 }  // namespace chiro::video

@@ -1,5 +1,7 @@
 #include "core/video/frame_loader.h"
 
+#include <algorithm>
+
 #include "core/util/check.h"
 
 namespace chiro::video {
@@ -33,14 +35,23 @@ void FrameLoader::on_ready(ReadyCallback callback) {
 void FrameLoader::SetCurrentFrame(int frame) {
   {
     std::lock_guard lock(mutex_);
+    current_frame_ = frame;
+    // The prefetch window of every camera must fit in half the cache, or its
+    // frames would push each other (and the current frame) out.
+    int ahead = options_.prefetch_ahead, behind = options_.prefetch_behind;
+    if (frame_bytes_ > 0) {
+      const long window = static_cast<long>(cache_.budget() / (2 * frame_bytes_ * cameras_.size()));
+      behind = static_cast<int>(std::clamp<long>(window - 1, 0, behind));
+      ahead = static_cast<int>(std::clamp<long>(window - 1 - behind, 0, ahead));
+    }
     for (Camera& camera : cameras_) {
       camera.pending.clear();  // stale requests go: the user has moved on
       const int count = camera.source->frame_count();
       auto want = [&](int f) {
         if (f >= 0 && f < count && !camera.failed[static_cast<size_t>(f)]) camera.pending.push_back(f);
       };
-      for (int f = frame; f <= frame + options_.prefetch_ahead; ++f) want(f);
-      for (int f = frame - 1; f >= frame - options_.prefetch_behind; --f) want(f);
+      for (int f = frame; f <= frame + ahead; ++f) want(f);
+      for (int f = frame - 1; f >= frame - behind; --f) want(f);
     }
   }
   work_.notify_all();
@@ -73,11 +84,26 @@ std::vector<std::string> FrameLoader::errors() const {
 
 void FrameLoader::Work() {
   std::unique_lock lock(mutex_);
+  int last = -1;  // the camera this thread decoded last
   while (true) {
-    // The next camera (round robin) that has work and no thread decoding it.
+    // First every camera's current frame (round robin); then prefetch, staying
+    // on the same camera while it has work: 21 decoders taking turns frame by
+    // frame thrash the CPU caches and decode three times slower.
     int chosen = -1;
     work_.wait(lock, [&] {
       if (stopping_) return true;
+      for (size_t i = 0; i < cameras_.size(); ++i) {
+        const size_t k = (next_camera_ + i) % cameras_.size();
+        if (!cameras_[k].busy && !cameras_[k].pending.empty() && cameras_[k].pending.front() == current_frame_) {
+          chosen = static_cast<int>(k);
+          next_camera_ = k + 1;
+          return true;
+        }
+      }
+      if (last >= 0 && !cameras_[static_cast<size_t>(last)].busy && !cameras_[static_cast<size_t>(last)].pending.empty()) {
+        chosen = last;
+        return true;
+      }
       for (size_t i = 0; i < cameras_.size(); ++i) {
         const size_t k = (next_camera_ + i) % cameras_.size();
         if (!cameras_[k].busy && !cameras_[k].pending.empty()) {
@@ -89,15 +115,19 @@ void FrameLoader::Work() {
       return false;
     });
     if (stopping_) return;
+    last = chosen;
     Camera& camera = cameras_[static_cast<size_t>(chosen)];
     const int frame = camera.pending.front();
     camera.pending.pop_front();
     if (cache_.Contains(chosen, frame)) continue;
     camera.busy = true;
     lock.unlock();
-    util::Expected<cv::Mat> image = camera.source->Read(frame);  // only this thread uses this source now
-    if (image) cache_.Insert(chosen, frame, std::move(*image));
+    cv::Mat buffer = cache_.TakeSpare();
+    const util::Status image = camera.source->ReadInto(frame, buffer);  // only this thread uses this source now
+    const size_t bytes = buffer.total() * buffer.elemSize();
+    if (image) cache_.Insert(chosen, frame, std::move(buffer));
     lock.lock();
+    if (image) frame_bytes_ = std::max(frame_bytes_, bytes);
     camera.busy = false;
     if (!image) {
       camera.failed[static_cast<size_t>(frame)] = true;

@@ -4,6 +4,7 @@
 // ahead of it and a few behind (prefetch); worker threads decode them into the
 // shared FrameCache, one camera per thread at a time (a decoder is sequential).
 // Get() returns a cached frame or nothing; on_ready() tells the UI to repaint.
+// The prefetch shrinks so every camera's window fits in half the cache budget.
 // Decode errors are kept per camera and reported, never thrown.
 #pragma once
 
@@ -71,6 +72,8 @@ class FrameLoader {
   std::vector<Camera> cameras_;
   ReadyCallback on_ready_;
   size_t next_camera_ = 0;  // round robin over cameras
+  int current_frame_ = 0;
+  size_t frame_bytes_ = 0;  // the largest decoded frame, to fit the prefetch in the cache
   bool stopping_ = false;
   std::vector<std::thread> threads_;
 };

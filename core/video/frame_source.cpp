@@ -8,6 +8,12 @@ namespace chiro::video {
 
 using util::Error;
 
+util::Expected<cv::Mat> FrameSource::Read(int frame) {
+  cv::Mat image;
+  if (auto status = ReadInto(frame, image); !status) return status.error();
+  return image;
+}
+
 util::Expected<std::unique_ptr<VideoFileSource>> VideoFileSource::Open(const std::string& path) {
   auto info = ProbeVideo(path);
   if (!info) return info.error();
@@ -16,7 +22,7 @@ util::Expected<std::unique_ptr<VideoFileSource>> VideoFileSource::Open(const std
   return source;
 }
 
-util::Expected<cv::Mat> VideoFileSource::Read(int frame) {
+util::Status VideoFileSource::ReadInto(int frame, cv::Mat& image) {
   if (frame < 0 || frame >= frame_count_) {
     return Error{path_ + ": frame " + std::to_string(frame) + " is outside 0.." + std::to_string(frame_count_ - 1)};
   }
@@ -28,13 +34,12 @@ util::Expected<cv::Mat> VideoFileSource::Read(int frame) {
       return Error{path_ + ": seeking to frame " + std::to_string(frame) + " landed on frame " + std::to_string(reported)};
     }
   }
-  cv::Mat image;
   if (!capture_.read(image) || image.empty()) {
     next_frame_ = -1;  // unknown: seek on the next read
     return Error{path_ + ": frame " + std::to_string(frame) + " could not be decoded"};
   }
   next_frame_ = frame + 1;
-  return image;
+  return util::Ok{};
 }
 
 util::Expected<std::unique_ptr<ImageSequenceSource>> ImageSequenceSource::Open(const std::string& folder) {
@@ -43,14 +48,14 @@ util::Expected<std::unique_ptr<ImageSequenceSource>> ImageSequenceSource::Open(c
   return std::unique_ptr<ImageSequenceSource>(new ImageSequenceSource(std::move(*paths)));
 }
 
-util::Expected<cv::Mat> ImageSequenceSource::Read(int frame) {
+util::Status ImageSequenceSource::ReadInto(int frame, cv::Mat& image) {
   if (frame < 0 || frame >= frame_count()) {
     return Error{"image folder: frame " + std::to_string(frame) + " is outside 0.." + std::to_string(frame_count() - 1)};
   }
   const std::string& path = paths_[static_cast<size_t>(frame)];
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+  image = cv::imread(path, cv::IMREAD_COLOR);
   if (image.empty()) return Error{path + ": cannot read this image (frame " + std::to_string(frame) + ")"};
-  return image;
+  return util::Ok{};
 }
 
 }  // namespace chiro::video

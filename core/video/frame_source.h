@@ -20,15 +20,18 @@ class FrameSource {
  public:
   virtual ~FrameSource() = default;
   virtual int frame_count() const = 0;
-  // BGR, 8 bits per channel; an error names the file and the frame.
-  virtual util::Expected<cv::Mat> Read(int frame) = 0;
+  // BGR, 8 bits per channel; an error names the file and the frame. Decodes
+  // into image's buffer when it has the right size (no allocation: fresh
+  // 2.7 MB buffers per frame made the grid's decoding 4x slower).
+  virtual util::Status ReadInto(int frame, cv::Mat& image) = 0;
+  util::Expected<cv::Mat> Read(int frame);
 };
 
 class VideoFileSource final : public FrameSource {
  public:
   static util::Expected<std::unique_ptr<VideoFileSource>> Open(const std::string& path);
   int frame_count() const override { return frame_count_; }
-  util::Expected<cv::Mat> Read(int frame) override;
+  util::Status ReadInto(int frame, cv::Mat& image) override;
 
  private:
   VideoFileSource(std::string path, int frame_count) : path_(std::move(path)), frame_count_(frame_count) {}
@@ -42,7 +45,7 @@ class ImageSequenceSource final : public FrameSource {
  public:
   static util::Expected<std::unique_ptr<ImageSequenceSource>> Open(const std::string& folder);
   int frame_count() const override { return static_cast<int>(paths_.size()); }
-  util::Expected<cv::Mat> Read(int frame) override;
+  util::Status ReadInto(int frame, cv::Mat& image) override;
 
  private:
   explicit ImageSequenceSource(std::vector<std::string> paths) : paths_(std::move(paths)) {}
