@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <future>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -124,6 +126,27 @@ TEST(FrameLoader, DecodesTheCurrentFrameOfEveryCameraInTheBackground) {
   loader.WaitForFrame(41);  // only camera 2 has a frame 41; the others settle at once
   EXPECT_TRUE(loader.Get(2, 41));
   for (const std::string& error : loader.errors()) EXPECT_TRUE(error.empty()) << error;
+}
+
+TEST(FrameLoader, SettlesWhenTheCacheHoldsLessThanTheWholePrefetch) {
+  const std::string dir = test::MakeTempDir();
+  std::vector<std::unique_ptr<FrameSource>> sources;
+  for (int k = 0; k < 3; ++k) {
+    const std::string path = WriteVideo(dir, "c" + std::to_string(k) + ".mp4", 30, cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
+    sources.push_back(VideoFileSource::Open(path).value());
+  }
+  LoaderOptions options;
+  options.cache_budget_bytes = 12 * 160 * 96 * 3;  // 12 frames; the default window wants 3 x 11
+  FrameLoader loader(std::move(sources), options);
+  auto stepped = std::async(std::launch::async, [&] {
+    for (int f = 0; f < 30; ++f) loader.WaitForFrame(f);
+  });
+  if (stepped.wait_for(std::chrono::seconds(60)) != std::future_status::ready) {
+    ADD_FAILURE() << "stepping never settled: the prefetch pushed the current frames out";
+    std::_Exit(1);  // the loader's threads cannot be joined
+  }
+  EXPECT_LE(loader.cache().bytes(), options.cache_budget_bytes);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(loader.Get(k, 29));
 }
 
 }  // namespace
