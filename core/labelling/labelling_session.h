@@ -1,6 +1,6 @@
 // The labelling loop: labels of one sequence, and the guidance that predicts the rest.
 //
-// The workbench's grid and the simulated annotator (annotator.h) drive the same
+// The workbench's grid and the simulated annotator (simulated_annotator.h) drive the same
 // controller. A person works frame by frame:
 //   BeginFrame(f)        the controller predicts every marker in every camera;
 //   Click(m, k, px)      a label by hand; with filter guidance the estimator
