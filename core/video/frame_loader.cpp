@@ -84,11 +84,9 @@ std::vector<std::string> FrameLoader::errors() const {
 
 void FrameLoader::Work() {
   std::unique_lock lock(mutex_);
-  int last = -1;  // the camera this thread decoded last
   while (true) {
-    // First every camera's current frame (round robin); then prefetch, staying
-    // on the same camera while it has work: 21 decoders taking turns frame by
-    // frame thrash the CPU caches and decode three times slower.
+    // First every camera's current frame, then the prefetch; round robin over
+    // the cameras, so no camera's tile waits behind another's prefetch.
     int chosen = -1;
     work_.wait(lock, [&] {
       if (stopping_) return true;
@@ -99,10 +97,6 @@ void FrameLoader::Work() {
           next_camera_ = k + 1;
           return true;
         }
-      }
-      if (last >= 0 && !cameras_[static_cast<size_t>(last)].busy && !cameras_[static_cast<size_t>(last)].pending.empty()) {
-        chosen = last;
-        return true;
       }
       for (size_t i = 0; i < cameras_.size(); ++i) {
         const size_t k = (next_camera_ + i) % cameras_.size();
@@ -115,7 +109,6 @@ void FrameLoader::Work() {
       return false;
     });
     if (stopping_) return;
-    last = chosen;
     Camera& camera = cameras_[static_cast<size_t>(chosen)];
     const int frame = camera.pending.front();
     camera.pending.pop_front();
