@@ -1,8 +1,8 @@
 #include "core/session/project.h"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
-#include <limits>
 
 #include "core/camera/calibration_formats.h"
 #include "core/kinematics/skeleton_file.h"

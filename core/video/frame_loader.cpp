@@ -1,6 +1,7 @@
 #include "core/video/frame_loader.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "core/util/check.h"
 
@@ -38,8 +39,11 @@ void FrameLoader::SetCurrentFrame(int frame) {
     current_frame_ = frame;
     // The prefetch window of every camera must fit in half the cache, or its
     // frames would push each other (and the current frame) out.
-    int ahead = options_.prefetch_ahead, behind = options_.prefetch_behind;
+    // Until a frame has been decoded its size is unknown: no prefetch yet.
+    int ahead = 0, behind = 0;
     if (frame_bytes_ > 0) {
+      ahead = options_.prefetch_ahead;
+      behind = options_.prefetch_behind;
       const long window = static_cast<long>(cache_.budget() / (2 * frame_bytes_ * cameras_.size()));
       behind = static_cast<int>(std::clamp<long>(window - 1, 0, behind));
       ahead = static_cast<int>(std::clamp<long>(window - 1 - behind, 0, ahead));
@@ -68,11 +72,22 @@ bool FrameLoader::Settled(int camera, int frame) const {
 void FrameLoader::WaitForFrame(int frame) {
   SetCurrentFrame(frame);
   std::unique_lock lock(mutex_);
-  done_.wait(lock, [&] {
+  auto settled = [&] {
     for (int k = 0; k < num_cameras(); ++k)
       if (!Settled(k, frame)) return false;
     return true;
-  });
+  };
+  while (!done_.wait_for(lock, std::chrono::milliseconds(100), settled)) {
+    // A frame decoded and pushed out again before every camera had its own
+    // (a cache smaller than the cameras' windows): ask for it again.
+    for (int k = 0; k < num_cameras(); ++k) {
+      Camera& camera = cameras_[static_cast<size_t>(k)];
+      if (!Settled(k, frame) && !camera.busy && (camera.pending.empty() || camera.pending.front() != frame)) {
+        camera.pending.push_front(frame);
+      }
+    }
+    work_.notify_all();
+  }
 }
 
 std::vector<std::string> FrameLoader::errors() const {

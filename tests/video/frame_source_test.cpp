@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <thread>
 
 #include "core/video/frame_cache.h"
 #include "core/video/frame_loader.h"
@@ -122,6 +123,8 @@ TEST(FrameLoader, DecodesTheCurrentFrameOfEveryCameraInTheBackground) {
   }
   loader.WaitForFrame(31);  // prefetched after 30: already there or decoded now
   EXPECT_TRUE(SameImage(*loader.Get(2, 31), truth[2][31]));
+  // on_ready runs after the frame is in the cache: give the last calls a moment.
+  for (int i = 0; i < 500 && ready.load() < 6; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_GE(ready.load(), 6);
   loader.WaitForFrame(41);  // only camera 2 has a frame 41; the others settle at once
   EXPECT_TRUE(loader.Get(2, 41));
