@@ -16,7 +16,9 @@ endif()
 if(CHIRO_SANITIZE)
   # -O1: unoptimised Eigen under ASan ran the filter tests 300x slower than a
   # release build; -O1 keeps the assertions of a Debug build and the suite fast.
+  # g++ 12 then warns falsely inside libstdc++'s std::regex / std::function
+  # (maybe-uninitialized under ASan), which -Werror would turn into failures.
   target_compile_options(chiro_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined -O1)
+    -fno-sanitize-recover=undefined -O1 -Wno-maybe-uninitialized)
   target_link_options(chiro_warnings INTERFACE -fsanitize=address,undefined)
 endif()
