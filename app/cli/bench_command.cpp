@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/cli_support.h"
+#include "app/cli/track_support.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/labelling/simulated_annotator.h"
 #include "core/synth/camera_rig.h"
@@ -91,11 +92,8 @@ void Run(const AnnotateOptions& o) {
   options.estimator.method = *method;
   options.estimator.pixel_noise_px = o.filter_pixel_noise_px;
   options.accepted_noise_scale = o.accepted_noise_scale;
-  options.estimator.process.translation_model = o.translation == "damped-velocity"
-                                                    ? filter::TranslationModel::kDampedVelocity
-                                                    : filter::TranslationModel::kRandomWalk;
-  options.estimator.process.rotation_model = o.rotation == "constant-velocity" ? filter::RotationModel::kConstantVelocity
-                                                                             : filter::RotationModel::kRandomWalk;
+  options.estimator.process.translation_model = ParseTranslationModel(o.translation);
+  options.estimator.process.rotation_model = ParseRotationModel(o.rotation);
   if (!o.process_noise.empty()) OrThrow(filter::ParseProcessNoiseOverrides(o.process_noise, options.estimator.process));
   labelling::LabellingSession session(bat, cameras, truth.num_frames(), options);
   labelling::AnnotatorOptions annotator;

@@ -77,15 +77,21 @@ void AddEstimatorOptions(CLI::App& command, EstimatorFlags& f) {
       ->check(CLI::IsMember({"random-walk", "constant-velocity"}))->capture_default_str();
 }
 
+filter::TranslationModel ParseTranslationModel(const std::string& name) {
+  return name == "damped-velocity" ? filter::TranslationModel::kDampedVelocity : filter::TranslationModel::kRandomWalk;
+}
+
+filter::RotationModel ParseRotationModel(const std::string& name) {
+  return name == "constant-velocity" ? filter::RotationModel::kConstantVelocity : filter::RotationModel::kRandomWalk;
+}
+
 filter::EstimatorOptions ToEstimatorOptions(const EstimatorFlags& f) {
   filter::EstimatorOptions options;
   options.method = *filter::ParseMethod(f.method);
   options.pixel_noise_px = f.pixel_noise;
   options.process.preset = f.noise_preset == "paper" ? filter::NoisePreset::kPaper : filter::NoisePreset::kAuthorsCode;
-  options.process.translation_model =
-      f.translation == "damped-velocity" ? filter::TranslationModel::kDampedVelocity : filter::TranslationModel::kRandomWalk;
-  options.process.rotation_model =
-      f.rotation == "constant-velocity" ? filter::RotationModel::kConstantVelocity : filter::RotationModel::kRandomWalk;
+  options.process.translation_model = ParseTranslationModel(f.translation);
+  options.process.rotation_model = ParseRotationModel(f.rotation);
   OrThrow(filter::ParseProcessNoiseOverrides(f.process_noise, options.process));
   options.sigma.weights = f.sigma_points == "merwe" ? filter::SigmaWeights::kMerwe : filter::SigmaWeights::kAuthors;
   if (options.sigma.weights == filter::SigmaWeights::kMerwe) options.sigma.alpha = 1;

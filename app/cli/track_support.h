@@ -33,6 +33,9 @@ struct EstimatorFlags {
   std::string rotation = "random-walk";
 };
 void AddEstimatorOptions(CLI::App& command, EstimatorFlags& flags);
+// "damped-velocity" | "random-walk"; "constant-velocity" | "random-walk" (checked by the options).
+filter::TranslationModel ParseTranslationModel(const std::string& name);
+filter::RotationModel ParseRotationModel(const std::string& name);
 filter::EstimatorOptions ToEstimatorOptions(const EstimatorFlags& flags);
 nlohmann::json ToJson(const EstimatorFlags& flags);
 

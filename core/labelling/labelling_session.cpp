@@ -116,10 +116,14 @@ void LabellingSession::BeginFrame(int frame) {
   Refresh();
 }
 
-filter::FrameMeasurements LabellingSession::FrameLabels() const {
+camera::PointTracks2d LabellingSession::CurrentFrameTracks() const {
   camera::PointTracks2d one = camera::PointTracks2d::Empty(labels_.point_names, labels_.num_cameras, 1);
   one.values.row(0) = labels_.values.row(frame_);
-  filter::FrameMeasurements measurements = filter::PrepareMeasurements(one, cameras_)[0];
+  return one;
+}
+
+filter::FrameMeasurements LabellingSession::FrameLabels() const {
+  filter::FrameMeasurements measurements = filter::PrepareMeasurements(CurrentFrameTracks(), cameras_)[0];
   for (filter::MeasurementRow& row : measurements.rows)
     if (provenance(row.marker, row.camera) == Provenance::kAcceptedPrediction) row.noise_scale = options_.accepted_noise_scale;
   return measurements;
@@ -217,10 +221,8 @@ std::vector<std::pair<int, int>> LabellingSession::ReviewOrder() const {
 }
 
 void LabellingSession::StartFilterIfReady() {
-  camera::PointTracks2d one = camera::PointTracks2d::Empty(labels_.point_names, labels_.num_cameras, 1);
-  one.values.row(0) = labels_.values.row(frame_);
   Eigen::VectorXd q0;
-  if (filter::InitialPoseFromLabels(skeleton_, cameras_, one, q0, options_.min_markers_to_start) < 0) return;
+  if (filter::InitialPoseFromLabels(skeleton_, cameras_, CurrentFrameTracks(), q0, options_.min_markers_to_start) < 0) return;
   start_frame_ = frame_;
   start_pose_ = q0;
   estimator_.Initialize(q0);

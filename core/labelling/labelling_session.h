@@ -92,6 +92,7 @@ class LabellingSession {
   void Refresh();  // re-correct this frame (filter) and recompute the predictions
   void PredictFromFilter(const filter::FrameEstimate& estimate);
   void PredictByReprojection();
+  camera::PointTracks2d CurrentFrameTracks() const;  // this frame's labels as one-frame tracks
   filter::FrameMeasurements FrameLabels() const;
   void StartFilterIfReady();
 

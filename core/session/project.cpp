@@ -20,6 +20,11 @@ constexpr std::array<const char*, 6> kProvenanceNames = {"manual", "accepted", "
                                                          "untrackable"};
 constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 
+// Sets a label (replacing the one of the same frame, camera and marker), stamped now.
+const std::string kUpsertLabel =
+    std::string("INSERT OR REPLACE INTO labels(frame, camera, marker, x, y, provenance, edited_at) "
+                "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ") + kNow + ")";
+
 const char* KindName(SourceKind kind) { return kind == SourceKind::kVideo ? "video" : "images"; }
 
 // Relative to the project's folder when the source lies on the same root.
@@ -149,8 +154,7 @@ void Project::CheckIndices(int camera, int marker) const {
 
 util::Status Project::SetLabel(const Label& label) {
   CheckIndices(label.camera, label.marker);
-  auto statement = db_.Prepare(std::string("INSERT OR REPLACE INTO labels(frame, camera, marker, x, y, provenance, edited_at) "
-                                           "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ") + kNow + ")");
+  auto statement = db_.Prepare(kUpsertLabel);
   if (!statement) return statement.error();
   statement->Bind(1, static_cast<std::int64_t>(label.frame))
       .Bind(2, static_cast<std::int64_t>(label.camera))
@@ -228,8 +232,7 @@ util::Expected<int> Project::ImportLabels(const camera::PointTracks2d& tracks, L
   }
   Transaction transaction(db_);
   if (!transaction.begun()) return transaction.begun().error();
-  auto statement = db_.Prepare(std::string("INSERT OR REPLACE INTO labels(frame, camera, marker, x, y, provenance, edited_at) "
-                                           "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ") + kNow + ")");
+  auto statement = db_.Prepare(kUpsertLabel);
   if (!statement) return statement.error();
   int imported = 0;
   for (int f = 0; f < tracks.num_frames(); ++f) {

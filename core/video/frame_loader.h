@@ -41,7 +41,6 @@ class FrameLoader {
   FrameLoader& operator=(const FrameLoader&) = delete;
 
   int num_cameras() const { return static_cast<int>(cameras_.size()); }
-  int frame_count(int camera) const { return cameras_[static_cast<size_t>(camera)].source->frame_count(); }
   // Called from a worker thread after each decoded frame.
   void on_ready(ReadyCallback callback);
 
