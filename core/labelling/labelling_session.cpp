@@ -84,6 +84,18 @@ size_t LabellingSession::Index(int marker, int camera) const {
 void LabellingSession::Store(int marker, int camera, const Eigen::Vector2d& px, Provenance provenance) {
   labels_.Set(frame_, marker, camera, px);
   provenance_[static_cast<size_t>(frame_) * predictions_.size() + Index(marker, camera)] = provenance;
+  Invalidate(frame_);
+}
+
+void LabellingSession::Put(int frame, int marker, int camera, const Eigen::Vector2d& px, Provenance provenance) {
+  CHIRO_CHECK(frame >= 0 && frame < labels_.num_frames(), "frame out of range");
+  const bool has_pixel = provenance == Provenance::kManual || provenance == Provenance::kAcceptedPrediction;
+  CHIRO_CHECK(!has_pixel || px.allFinite(), "a label must be a finite pixel");
+  const bool filtered_past = estimator_.initialized() && frame < frame_ && frame >= start_frame_;
+  labels_.Set(frame, marker, camera, has_pixel ? px : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  provenance_[static_cast<size_t>(frame) * predictions_.size() + Index(marker, camera)] = provenance;
+  Invalidate(frame);
+  if (frame_ >= 0 && (frame == frame_ || filtered_past)) Refresh();
 }
 
 const Prediction& LabellingSession::prediction(int marker, int camera) const { return predictions_[Index(marker, camera)]; }
@@ -95,25 +107,45 @@ Provenance LabellingSession::provenance(int marker, int camera) const {
 
 void LabellingSession::BeginFrame(int frame) {
   CHIRO_CHECK(frame >= 0 && frame < labels_.num_frames(), "frame out of range");
-  // The filter's prior is the previous frame's posterior; after a jump, replay
-  // the labelled frames in between so the prediction is for this frame.
-  if (estimator_.initialized() && committed_frame_ != frame - 1 && frame > start_frame_) {
-    int from = committed_frame_ + 1;
-    if (frame - 1 < committed_frame_) {
-      estimator_.Initialize(start_pose_);
-      from = start_frame_;
-    } else {
-      estimator_.Restore(committed_);
-    }
-    for (int f = from; f < frame; ++f) {
-      frame_ = f;
-      estimator_.Step(f, FrameLabels());
-    }
-    committed_ = estimator_.Save();
-    committed_frame_ = frame - 1;
-  }
   frame_ = frame;
   Refresh();
+}
+
+void LabellingSession::CatchUp() {
+  const int target = frame_ - 1;
+  if (!estimator_.initialized() || target < start_frame_ || committed_frame_ == target) return;
+  int from = start_frame_;
+  if (committed_frame_ >= start_frame_ && committed_frame_ < target) {
+    estimator_.Restore(committed_);
+    from = committed_frame_ + 1;
+  } else {
+    const auto checkpoint = checkpoints_.upper_bound(target);
+    if (checkpoint == checkpoints_.begin()) {
+      estimator_.Initialize(start_pose_);
+    } else {
+      estimator_.Restore(std::prev(checkpoint)->second);
+      from = std::prev(checkpoint)->first + 1;
+    }
+  }
+  const int current = frame_;
+  for (int f = from; f <= target; ++f) {
+    frame_ = f;  // FrameLabels() reads frame_
+    estimator_.Step(f, FrameLabels());
+    if (f < target) Commit(f);
+  }
+  frame_ = current;
+  Commit(target);
+}
+
+void LabellingSession::Commit(int frame) {
+  committed_ = estimator_.Save();
+  committed_frame_ = frame;
+  if ((frame - start_frame_) % kCheckpointEvery == 0) checkpoints_[frame] = committed_;
+}
+
+void LabellingSession::Invalidate(int frame) {
+  checkpoints_.erase(checkpoints_.lower_bound(frame), checkpoints_.end());
+  if (committed_frame_ >= frame) committed_frame_ = -1;
 }
 
 camera::PointTracks2d LabellingSession::CurrentFrameTracks() const {
@@ -133,6 +165,7 @@ void LabellingSession::Refresh() {
   Stopwatch watch(guidance_ms_);
   for (Prediction& p : predictions_) p = Prediction{};
   if (options_.guidance == Guidance::kNone) return;
+  if (options_.guidance == Guidance::kFilter) CatchUp();
   if (options_.guidance == Guidance::kFilter && estimator_.initialized() && committed_frame_ == frame_ - 1) {
     estimator_.Restore(committed_);
     PredictFromFilter(estimator_.Step(frame_, FrameLabels()));
@@ -227,8 +260,19 @@ void LabellingSession::StartFilterIfReady() {
   start_pose_ = q0;
   estimator_.Initialize(q0);
   estimator_.Step(frame_, FrameLabels());
-  committed_ = estimator_.Save();
-  committed_frame_ = frame_;
+  Commit(frame_);
+}
+
+int LabellingSession::StartFilterFromLabels() {
+  if (options_.guidance != Guidance::kFilter || estimator_.initialized()) return start_frame_;
+  const int current = frame_;
+  for (int f = 0; f < labels_.num_frames() && !estimator_.initialized(); ++f) {
+    frame_ = f;
+    StartFilterIfReady();
+  }
+  frame_ = current;
+  if (frame_ >= 0) Refresh();
+  return start_frame_;
 }
 
 void LabellingSession::EndFrame() {
@@ -239,11 +283,11 @@ void LabellingSession::EndFrame() {
     StartFilterIfReady();
     return;
   }
-  if (committed_frame_ != frame_ - 1) return;  // a revisited frame: the filter replays on the next BeginFrame
+  CatchUp();
+  if (committed_frame_ != frame_ - 1) return;  // at or before the start frame
   estimator_.Restore(committed_);
   estimator_.Step(frame_, FrameLabels());
-  committed_ = estimator_.Save();
-  committed_frame_ = frame_;
+  Commit(frame_);
 }
 
 }  // namespace chiro::labelling

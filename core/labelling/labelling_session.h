@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,13 @@ class LabellingSession {
   int AcceptAllPredictions();           // every shown prediction not yet labelled; returns how many
   void MarkAbsent(int marker, int camera);
   void EndFrame();
+  // Sets (or with kNone clears) a label of any frame: labels loaded from a
+  // project, undo and redo, edits of earlier frames. Predictions of the current
+  // frame are refreshed when it, or a frame the filter already passed, changes.
+  void Put(int frame, int marker, int camera, const Eigen::Vector2d& px, Provenance provenance);
+  // After labels were Put: starts the filter at the first frame with enough
+  // labelled markers, as finishing that frame would have. Returns that frame or -1.
+  int StartFilterFromLabels();
 
   int frame() const { return frame_; }
   Guidance guidance() const { return options_.guidance; }
@@ -95,6 +103,11 @@ class LabellingSession {
   camera::PointTracks2d CurrentFrameTracks() const;  // this frame's labels as one-frame tracks
   filter::FrameMeasurements FrameLabels() const;
   void StartFilterIfReady();
+  // Makes the committed state the posterior of frame_ - 1 (when the filter has
+  // started before it), replaying labelled frames from the nearest checkpoint.
+  void CatchUp();
+  void Commit(int frame);      // the estimator's state becomes the committed one
+  void Invalidate(int frame);  // labels of this frame changed: forget states from it on
 
   const kinematics::Skeleton& skeleton_;
   std::vector<camera::Camera> cameras_;
@@ -102,6 +115,11 @@ class LabellingSession {
   filter::SkeletonEstimator estimator_;
   filter::SkeletonEstimator::State committed_;  // after the last finished frame
   int committed_frame_ = -1;
+  // Posteriors every kCheckpointEvery frames from the start, so a jump back or
+  // an edit replays at most that many frames (a state per frame would cost
+  // ~80 KB each on long videos).
+  static constexpr int kCheckpointEvery = 16;
+  std::map<int, filter::SkeletonEstimator::State> checkpoints_;
   int start_frame_ = -1;  // the frame the filter started at, from start_pose_
   Eigen::VectorXd start_pose_;
   int frame_ = -1;

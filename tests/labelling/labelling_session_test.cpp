@@ -111,6 +111,47 @@ TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
   EXPECT_LT((first.cov_px2 - again.cov_px2).norm(), 1e-9);
 }
 
+void PutFrameFromTruth(LabellingSession& session, const Scene& scene, int frame) {
+  for (int m = 0; m < scene.truth.num_points(); ++m)
+    for (int k = 0; k < scene.truth.num_cameras; ++k)
+      if (scene.truth.Get(frame, m, k).allFinite()) session.Put(frame, m, k, scene.truth.Get(frame, m, k), Provenance::kManual);
+}
+
+TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
+  const Scene scene = MakeScene(6, 0.05);
+  LabellingSession clicked(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  LabelFrameFromTruth(clicked, scene, 0);
+  LabelFrameFromTruth(clicked, scene, 1);
+  clicked.BeginFrame(2);
+  LabellingSession loaded(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  PutFrameFromTruth(loaded, scene, 0);
+  PutFrameFromTruth(loaded, scene, 1);
+  EXPECT_EQ(loaded.StartFilterFromLabels(), 0);
+  loaded.BeginFrame(2);
+  ASSERT_TRUE(clicked.prediction(20, 3).shown && loaded.prediction(20, 3).shown);
+  EXPECT_LT((clicked.prediction(20, 3).mean_px - loaded.prediction(20, 3).mean_px).norm(), 1e-9);
+}
+
+TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
+  const Scene scene = MakeScene(6, 0.2);
+  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  for (int f = 0; f < 20; ++f) PutFrameFromTruth(session, scene, f);  // past a checkpoint (every 16)
+  session.StartFilterFromLabels();
+  session.BeginFrame(20);
+  const Prediction before = session.prediction(33, 2);
+  const Eigen::Vector2d original = scene.truth.Get(3, 33, 2);
+  session.Put(3, 33, 2, original + Eigen::Vector2d(40, -30), Provenance::kManual);  // a bad label long ago
+  const Prediction edited = session.prediction(33, 2);
+  EXPECT_GT((edited.mean_px - before.mean_px).norm(), 1e-6) << "the edit must reach the current prediction";
+  session.Put(3, 33, 2, original, Provenance::kManual);  // undo
+  EXPECT_LT((session.prediction(33, 2).mean_px - before.mean_px).norm(), 1e-9);
+  session.Put(20, 33, 2, before.mean_px, Provenance::kAcceptedPrediction);
+  EXPECT_EQ(session.provenance(33, 2), Provenance::kAcceptedPrediction);
+  session.Put(20, 33, 2, Eigen::Vector2d::Zero(), Provenance::kNone);
+  EXPECT_EQ(session.provenance(33, 2), Provenance::kNone);
+  EXPECT_FALSE(session.labels().Get(20, 33, 2).allFinite());
+}
+
 TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVisible) {
   const Scene scene = MakeScene(5, 0.03, 6);
   ASSERT_TRUE(scene.truth.values.allFinite()) << "the far rig must see every marker in every camera";
