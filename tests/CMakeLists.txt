@@ -20,11 +20,12 @@ add_executable(chiro_tests
   gpdm/trainer_test.cpp
   labelling/labelling_session_test.cpp
   session/project_test.cpp
+  demo/demo_project_test.cpp
   video/frame_source_test.cpp
   synth/flight_video_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(chiro_tests PRIVATE chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
+target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
   GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)
 # The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"
