@@ -10,8 +10,11 @@ namespace chiro::video {
 FrameLoader::FrameLoader(std::vector<std::unique_ptr<FrameSource>> sources, LoaderOptions options)
     : options_(options), cache_(options.cache_budget_bytes) {
   CHIRO_CHECK(options_.threads > 0, "the loader needs at least one thread");
+  CHIRO_CHECK(options_.frame_offsets.empty() || options_.frame_offsets.size() == sources.size(),
+              "one frame offset per camera");
   for (auto& source : sources) {
     Camera camera;
+    if (!options_.frame_offsets.empty()) camera.offset = options_.frame_offsets[cameras_.size()];
     camera.failed.assign(static_cast<size_t>(source->frame_count()), false);
     camera.source = std::move(source);
     cameras_.push_back(std::move(camera));
@@ -50,9 +53,9 @@ void FrameLoader::SetCurrentFrame(int frame) {
     }
     for (Camera& camera : cameras_) {
       camera.pending.clear();  // stale requests go: the user has moved on
-      const int count = camera.source->frame_count();
       auto want = [&](int f) {
-        if (f >= 0 && f < count && !camera.failed[static_cast<size_t>(f)]) camera.pending.push_back(f);
+        const int source_frame = SourceFrame(camera, f);
+        if (source_frame >= 0 && !camera.failed[static_cast<size_t>(source_frame)]) camera.pending.push_back(f);
       };
       for (int f = frame; f <= frame + ahead; ++f) want(f);
       for (int f = frame - 1; f >= frame - behind; --f) want(f);
@@ -63,10 +66,16 @@ void FrameLoader::SetCurrentFrame(int frame) {
 
 std::optional<cv::Mat> FrameLoader::Get(int camera, int frame) { return cache_.Find(camera, frame); }
 
+int FrameLoader::SourceFrame(const Camera& camera, int frame) {
+  const int source_frame = frame + camera.offset;
+  return source_frame >= 0 && source_frame < camera.source->frame_count() ? source_frame : -1;
+}
+
 bool FrameLoader::Settled(int camera, int frame) const {
   const Camera& c = cameras_[static_cast<size_t>(camera)];
-  if (frame < 0 || frame >= c.source->frame_count()) return true;
-  return c.failed[static_cast<size_t>(frame)] || cache_.Contains(camera, frame);
+  const int source_frame = SourceFrame(c, frame);
+  if (source_frame < 0) return true;
+  return c.failed[static_cast<size_t>(source_frame)] || cache_.Contains(camera, frame);
 }
 
 void FrameLoader::WaitForFrame(int frame) {
@@ -131,14 +140,15 @@ void FrameLoader::Work() {
     camera.busy = true;
     lock.unlock();
     cv::Mat buffer = cache_.TakeSpare();
-    const util::Status image = camera.source->ReadInto(frame, buffer);  // only this thread uses this source now
+    const int source_frame = SourceFrame(camera, frame);
+    const util::Status image = camera.source->ReadInto(source_frame, buffer);  // only this thread uses this source now
     const size_t bytes = buffer.total() * buffer.elemSize();
     if (image) cache_.Insert(chosen, frame, std::move(buffer));
     lock.lock();
     if (image) frame_bytes_ = std::max(frame_bytes_, bytes);
     camera.busy = false;
     if (!image) {
-      camera.failed[static_cast<size_t>(frame)] = true;
+      camera.failed[static_cast<size_t>(source_frame)] = true;
       camera.error = image.error().message;
     }
     const ReadyCallback callback = on_ready_;

@@ -29,6 +29,9 @@ struct LoaderOptions {
   int threads = 2;
   int prefetch_ahead = 8;
   int prefetch_behind = 2;
+  // Per camera (empty: all 0): its frame i shows project frame i - offset.
+  // The loader's frames are project frames.
+  std::vector<int> frame_offsets;
 };
 
 class FrameLoader {
@@ -56,13 +59,16 @@ class FrameLoader {
  private:
   struct Camera {
     std::unique_ptr<FrameSource> source;
+    int offset = 0;
     std::deque<int> pending;
     bool busy = false;
     std::string error;
     std::vector<bool> failed;  // frames that could not be decoded
   };
   void Work();
-  bool Settled(int camera, int frame) const;  // decoded or failed; mutex_ held
+  bool Settled(int camera, int frame) const;  // decoded, failed or not filmed; mutex_ held
+  // The camera's own frame index of a project frame, or -1 when it did not film it.
+  static int SourceFrame(const Camera& camera, int frame);
 
   LoaderOptions options_;
   FrameCache cache_;

@@ -131,6 +131,24 @@ TEST(FrameLoader, DecodesTheCurrentFrameOfEveryCameraInTheBackground) {
   for (const std::string& error : loader.errors()) EXPECT_TRUE(error.empty()) << error;
 }
 
+TEST(FrameLoader, FrameOffsetsMapProjectFramesToEachCamerasOwn) {
+  const std::string dir = test::MakeTempDir();
+  const std::string path = WriteVideo(dir, "c.mp4", 20, cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
+  auto reader = VideoFileSource::Open(path);
+  std::vector<std::unique_ptr<FrameSource>> sources;
+  sources.push_back(VideoFileSource::Open(path).value());
+  sources.push_back(VideoFileSource::Open(path).value());
+  LoaderOptions options;
+  options.frame_offsets = {0, 3};  // camera 1 started 3 frames earlier
+  FrameLoader loader(std::move(sources), options);
+  loader.WaitForFrame(5);
+  EXPECT_TRUE(SameImage(*loader.Get(0, 5), *(*reader)->Read(5)));
+  EXPECT_TRUE(SameImage(*loader.Get(1, 5), *(*reader)->Read(8)));
+  loader.WaitForFrame(18);  // camera 1's video ended at project frame 16
+  EXPECT_TRUE(loader.Get(0, 18));
+  EXPECT_FALSE(loader.Get(1, 18));
+}
+
 TEST(FrameLoader, SettlesWhenTheCacheHoldsLessThanTheWholePrefetch) {
   const std::string dir = test::MakeTempDir();
   std::vector<std::unique_ptr<FrameSource>> sources;
