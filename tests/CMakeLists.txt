@@ -10,6 +10,7 @@ add_executable(chiro_tests
   camera/lens_distortion_test.cpp
   camera/camera_test.cpp
   camera/triangulation_test.cpp
+  camera/epipolar_test.cpp
   camera/calibration_formats_test.cpp
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
@@ -22,6 +23,7 @@ add_executable(chiro_tests
   session/project_test.cpp
   demo/demo_project_test.cpp
   video/frame_source_test.cpp
+  video/blob_centroid_test.cpp
   synth/flight_video_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
