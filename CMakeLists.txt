@@ -37,9 +37,9 @@ add_subdirectory(core)
 add_subdirectory(app/cli)
 
 if(CHIRO_GUI)
-  # The workbench (widgets/ and app/gui/) arrives with the Workbench issue;
-  # until then the option only reserves its place in the build.
-  message(STATUS "CHIRO_GUI=ON: no GUI targets exist yet; building core and CLI")
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Test)
+  add_subdirectory(widgets)
+  add_subdirectory(app/gui)
 endif()
 
 if(CHIRO_TESTS)

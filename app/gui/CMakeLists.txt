@@ -1,0 +1,12 @@
+# The chirotrack workbench: a library (so the GUI tests drive the real window)
+# and a small executable.
+add_library(chiro_gui STATIC
+  workbench_document.cpp label_command.cpp tile_overlays.cpp demo_builder.cpp main_window.cpp)
+set_target_properties(chiro_gui PROPERTIES AUTOMOC ON)
+target_include_directories(chiro_gui PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(chiro_gui PUBLIC chiro::widgets chiro::demo chiro::labelling chiro::session chiro::video
+  chiro::camera Qt6::Widgets PRIVATE chiro_warnings)
+
+add_executable(chirotrack main.cpp)
+target_compile_definitions(chirotrack PRIVATE CHIRO_VERSION="${PROJECT_VERSION}")
+target_link_libraries(chirotrack PRIVATE chiro_gui chiro::util chiro_warnings)

@@ -1,0 +1,20 @@
+#include "app/gui/label_command.h"
+
+namespace chiro::gui {
+
+LabelCommand::LabelCommand(WorkbenchDocument* document, LabelKey key, std::optional<session::Label> before,
+                           std::optional<session::Label> after, const QString& text, QUndoCommand* parent)
+    : QUndoCommand(text, parent), document_(document), key_(key), before_(std::move(before)), after_(std::move(after)) {}
+
+// Undo and redo show the frame they change, so the person sees what happened.
+void LabelCommand::redo() {
+  document_->SetFrame(key_.frame);
+  document_->ApplyLabel(key_, after_);
+}
+
+void LabelCommand::undo() {
+  document_->SetFrame(key_.frame);
+  document_->ApplyLabel(key_, before_);
+}
+
+}  // namespace chiro::gui

@@ -1,0 +1,66 @@
+// chirotrack: the ChiroTrack workbench.
+//   chirotrack [PROJECT.chiro | --demo] [--frame N] [--screenshot FILE.png]
+// --screenshot opens the window, waits until every visible camera shows the
+// frame, saves the whole window as a PNG and exits 0 (2 on failure).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/gui/demo_builder.h"
+#include "app/gui/main_window.h"
+#include "core/util/allocator.h"
+
+int main(int argc, char** argv) {
+  chiro::util::KeepLargeAllocationsInHeap();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("chirotrack");
+  QApplication::setOrganizationName("ChiroTrack");
+  QApplication::setApplicationVersion(CHIRO_VERSION);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("ChiroTrack: hand labelling of bat flight, guided by the ISC filter");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("project", "A ChiroTrack project (.chiro) to open");
+  const QCommandLineOption demo("demo", "Build the demo project once (in the cache folder) and open it");
+  const QCommandLineOption frame("frame", "Show this frame", "N", "0");
+  const QCommandLineOption screenshot("screenshot", "Save a PNG of the window once the frames show, then exit", "FILE");
+  parser.addOptions({demo, frame, screenshot});
+  parser.process(app);
+
+  chiro::gui::MainWindow window;
+  const bool scripted = parser.isSet(screenshot);
+  window.SetScripted(scripted);
+  QString project = parser.positionalArguments().value(0);
+  if (parser.isSet(demo)) {
+    project = chiro::gui::EnsureDemoWithProgress(&window);
+    if (project.isEmpty()) return 2;
+  }
+  window.show();
+  if (!project.isEmpty() && !window.OpenProject(project) && scripted) return 2;
+  if (window.document()) window.document()->SetFrame(parser.value(frame).toInt());
+  if (!scripted) return QApplication::exec();
+
+  // Scripted: poll until the visible frames are painted, then grab the window.
+  const QString file = parser.value(screenshot);
+  QTimer poll;
+  int waited_ms = 0;
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    waited_ms += 50;
+    if (window.VisibleFramesShown() || !window.document()) {
+      QApplication::processEvents();
+      if (!window.grab().save(file)) {
+        std::fprintf(stderr, "chirotrack: cannot write %s\n", qPrintable(file));
+        QApplication::exit(2);
+      } else {
+        QApplication::exit(0);
+      }
+    } else if (waited_ms > 120000) {
+      std::fprintf(stderr, "chirotrack: the frames did not decode within 120 s\n");
+      QApplication::exit(2);
+    }
+  });
+  poll.start(50);
+  return QApplication::exec();
+}

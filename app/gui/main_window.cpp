@@ -1,0 +1,489 @@
+#include "app/gui/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QCursor>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTextBrowser>
+#include <QToolButton>
+#include <QUndoGroup>
+#include <QVBoxLayout>
+#include <chrono>
+#include <cstdio>
+
+#include "app/gui/demo_builder.h"
+#include "app/gui/tile_overlays.h"
+#include "widgets/camera_grid.h"
+#include "widgets/marker_list.h"
+#include "widgets/timeline_strip.h"
+
+namespace chiro::gui {
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+}  // namespace
+
+MainWindow::MainWindow() {
+  setWindowTitle("ChiroTrack");
+  grid_ = new widgets::CameraGrid(this);
+  setCentralWidget(grid_);
+  status_ = new QLabel(this);
+  statusBar()->addWidget(status_, 1);
+  BuildFrameBar();
+  BuildDocks();
+  BuildMenus();
+  connect(grid_, &widgets::CameraGrid::tileClicked, this, [this](int camera, Eigen::Vector2d px) {
+    last_camera_ = camera;
+    if (document_) document_->ClickLabel(camera, px);
+  });
+  connect(grid_, &widgets::CameraGrid::labelMoved, this, [this](int camera, int marker, Eigen::Vector2d px) {
+    last_camera_ = camera;
+    if (document_) document_->MoveLabel(camera, marker, px);
+  });
+  connect(&play_timer_, &QTimer::timeout, this, [this] {
+    if (!document_ || document_->frame() + 1 >= document_->num_frames()) return TogglePlay();
+    StepFrame(1);
+  });
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  resize(settings.contains("window/geometry") ? size() : QSize(1600, 950));
+  RefreshTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings().setValue("window/geometry", saveGeometry());
+  QMainWindow::closeEvent(event);
+}
+
+bool MainWindow::OpenProject(const QString& path) {
+  video::LoaderOptions options;
+  options.cache_budget_bytes = static_cast<size_t>(QSettings().value("video/cache_mib", 2048).toInt()) << 20;
+  auto opened = WorkbenchDocument::Open(path.toStdString(), options);
+  if (!opened) {
+    Report(tr("Open project"), QString::fromStdString(opened.error().message));
+    return false;
+  }
+  play_timer_.stop();
+  document_ = std::move(*opened);
+  document_->SetAutoAdvance(QSettings().value("label/auto_advance", false).toBool());
+  document_->SetSnap(QSettings().value("label/snap", false).toBool());
+  ConnectDocument();
+  AddRecent(path);
+  grid_->SetCameraCount(document_->num_cameras());
+  for (int k = 0; k < document_->num_cameras(); ++k) {
+    widgets::CameraTile* tile = grid_->tile(k);
+    connect(tile, &widgets::CameraTile::clicked, this, [this](int camera) { last_camera_ = camera; });
+  }
+  std::vector<widgets::MarkerRow> rows;
+  for (int m = 0; m < document_->num_markers(); ++m) {
+    const auto& marker = document_->skeleton().markers()[static_cast<size_t>(m)];
+    rows.push_back({QString::fromStdString(marker.name), document_->skeleton().links()[static_cast<size_t>(marker.link)].group - 1,
+                    MarkerColour(document_->skeleton(), m)});
+  }
+  markers_->SetMarkers(rows);
+  markers_->SetCurrentMarker(document_->current_marker());
+  slider_->setRange(0, document_->num_frames() - 1);
+  frame_box_->setRange(0, document_->num_frames() - 1);
+  std::vector<float> completeness;
+  for (int f = 0; f < document_->num_frames(); ++f) completeness.push_back(document_->Completeness(f));
+  timeline_->SetCompleteness(completeness);
+  ShowFrame(document_->frame());
+  RefreshTitle();
+  if (!document_->source_problems().empty()) {
+    QStringList lines;
+    for (const QString& line : document_->source_problems()) lines << line;
+    Report(tr("Video problems"), tr("The project opened, but:\n\n%1\n\nThe affected tiles stay empty.").arg(lines.join("\n")));
+  }
+  return true;
+}
+
+void MainWindow::ConnectDocument() {
+  WorkbenchDocument* doc = document_.get();
+  auto* group = findChild<QUndoGroup*>();
+  group->addStack(doc->undo_stack());
+  group->setActiveStack(doc->undo_stack());
+  connect(doc, &WorkbenchDocument::frameChanged, this, &MainWindow::ShowFrame);
+  connect(doc, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
+    timeline_->SetCompleteness(frame, document_->Completeness(frame));
+    if (frame != document_->frame()) return;
+    const auto start = std::chrono::steady_clock::now();
+    RefreshOverlays();
+    RefreshMarkerStatus();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    status_->setText(tr("Frame %1: %2 of %3 slots labelled · overlays rebuilt in %4 ms")
+                         .arg(frame).arg(document_->DoneSlots(frame))
+                         .arg(document_->num_cameras() * document_->num_markers()).arg(ms, 0, 'f', 1));
+  });
+  connect(doc, &WorkbenchDocument::currentMarkerChanged, this, [this](int marker) {
+    markers_->SetCurrentMarker(marker);
+    RefreshOverlays();
+  });
+  connect(doc, &WorkbenchDocument::frameDecoded, this, [this](int camera, int frame) {
+    if (frame == document_->frame()) RefreshTileImage(camera);
+  });
+  connect(doc, &WorkbenchDocument::problem, this, [this](const QString& message) {
+    Report(tr("ChiroTrack"), message);
+  });
+}
+
+void MainWindow::ShowFrame(int frame) {
+  if (!document_) return;
+  const QSignalBlocker block_slider(slider_), block_box(frame_box_);
+  slider_->setValue(frame);
+  frame_box_->setValue(frame);
+  timeline_->SetCurrentFrame(frame);
+  for (int k = 0; k < grid_->count(); ++k) RefreshTileImage(k);
+  RefreshOverlays();
+  RefreshMarkerStatus();
+}
+
+void MainWindow::RefreshTileImage(int camera) {
+  widgets::CameraTile* tile = grid_->tile(camera);
+  const int frame = document_->frame();
+  const int offset = document_->frame_offset(camera);
+  const QString name = QString::fromStdString(document_->cameras()[static_cast<size_t>(camera)].name());
+  const QString problem = document_->CameraProblem(camera);
+  QString detail = offset == 0 ? tr("frame %1").arg(frame) : tr("frame %1 (video %2)").arg(frame).arg(frame + offset);
+  if (!problem.isEmpty()) detail += " · " + problem;
+  int labelled = 0;
+  for (int m = 0; m < document_->num_markers(); ++m) labelled += document_->LabelAt(frame, camera, m) ? 1 : 0;
+  tile->SetHeader(name, detail + tr(" · %1 labels").arg(labelled));
+  if (const auto image = document_->loader().Get(camera, frame)) {
+    tile->SetImage(*image);
+    tile->SetLoading(false);
+  } else {
+    tile->SetLoading(problem.isEmpty() || tile->has_image());
+  }
+}
+
+void MainWindow::RefreshOverlays() {
+  if (!document_) return;
+  for (int k = 0; k < grid_->count(); ++k) {
+    grid_->tile(k)->SetOverlay(BuildTileOverlay(*document_, k, show_));
+    RefreshTileImage(k);  // the header counts labels
+  }
+}
+
+void MainWindow::RefreshMarkerStatus() {
+  std::vector<widgets::MarkerStatus> status(static_cast<size_t>(document_->num_markers()));
+  const int frame = document_->frame();
+  for (int m = 0; m < document_->num_markers(); ++m) {
+    widgets::MarkerStatus& s = status[static_cast<size_t>(m)];
+    s.cameras = document_->num_cameras();
+    for (int k = 0; k < document_->num_cameras(); ++k) {
+      const auto label = document_->LabelAt(frame, k, m);
+      if (label && label->provenance == session::LabelProvenance::kUntrackable) ++s.untrackable;
+      else if (label) ++s.labelled;
+      else if (document_->PredictionAt(k, m).shown) ++s.predicted;
+    }
+  }
+  markers_->SetStatus(status);
+}
+
+bool MainWindow::VisibleFramesShown() const {
+  if (!document_) return false;
+  for (int k = 0; k < grid_->count(); ++k) {
+    const widgets::CameraTile* tile = grid_->tile(k);
+    if (!tile->isVisible() || !document_->CameraProblem(k).isEmpty()) continue;
+    if (!tile->has_image() || tile->loading()) return false;
+  }
+  return true;
+}
+
+int MainWindow::ActiveCamera() const {
+  for (QWidget* w = QApplication::widgetAt(QCursor::pos()); w; w = w->parentWidget())
+    if (auto* tile = qobject_cast<widgets::CameraTile*>(w)) return tile->camera();
+  if (grid_->single() >= 0) return grid_->single();
+  return last_camera_;
+}
+
+void MainWindow::StepFrame(int delta) {
+  if (document_) document_->SetFrame(document_->frame() + delta);
+}
+
+void MainWindow::TogglePlay() {
+  if (play_timer_.isActive()) {
+    play_timer_.stop();
+  } else if (document_) {
+    const double fps = document_->project().sources().empty() ? 30 : document_->project().sources().front().fps;
+    play_timer_.start(static_cast<int>(1000 / std::min(fps, 30.0)));  // at most 30 frames/s: 21 tiles on 2 cores
+  }
+  play_action_->setChecked(play_timer_.isActive());
+}
+
+void MainWindow::BuildFrameBar() {
+  auto* bar = new QWidget(this);
+  auto* layout = new QVBoxLayout(bar);
+  layout->setContentsMargins(4, 2, 4, 2);
+  layout->setSpacing(2);
+  auto* row = new QHBoxLayout;
+  slider_ = new QSlider(Qt::Horizontal, bar);
+  frame_box_ = new QSpinBox(bar);
+  frame_box_->setPrefix(tr("frame "));
+  auto button = [&](QStyle::StandardPixmap icon, const QString& tip, auto slot) {
+    auto* b = new QToolButton(bar);
+    b->setIcon(style()->standardIcon(icon));
+    b->setToolTip(tip);
+    connect(b, &QToolButton::clicked, this, slot);
+    row->addWidget(b);
+    return b;
+  };
+  button(QStyle::SP_MediaSkipBackward, tr("First frame"), [this] { if (document_) document_->SetFrame(0); });
+  button(QStyle::SP_MediaSeekBackward, tr("Previous frame (Left)"), [this] { StepFrame(-1); });
+  button(QStyle::SP_MediaPlay, tr("Play / pause (Space)"), [this] { TogglePlay(); });
+  button(QStyle::SP_MediaSeekForward, tr("Next frame (Right)"), [this] { StepFrame(1); });
+  row->addWidget(slider_, 1);
+  row->addWidget(frame_box_);
+  layout->addLayout(row);
+  timeline_ = new widgets::TimelineStrip(bar);
+  layout->addWidget(timeline_);
+  connect(slider_, &QSlider::valueChanged, this, [this](int f) { if (document_) document_->SetFrame(f); });
+  connect(frame_box_, &QSpinBox::valueChanged, this, [this](int f) { if (document_) document_->SetFrame(f); });
+  connect(timeline_, &widgets::TimelineStrip::frameClicked, this, [this](int f) { if (document_) document_->SetFrame(f); });
+  auto* dock = new QDockWidget(tr("Frames"), this);
+  dock->setObjectName("frames");
+  dock->setWidget(bar);
+  dock->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  dock->setTitleBarWidget(new QWidget(dock));
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+}
+
+void MainWindow::BuildDocks() {
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+  markers_ = new widgets::MarkerList(panel);
+  layout->addWidget(markers_, 1);
+  connect(markers_, &widgets::MarkerList::currentMarkerChanged, this, [this](int m) { if (document_) document_->SetCurrentMarker(m); });
+
+  auto* options = new QFormLayout;
+  auto* auto_advance = new QCheckBox(tr("Next marker after a click"), panel);
+  auto* snap = new QCheckBox(tr("Snap to the blob centre"), panel);
+  auto_advance->setChecked(QSettings().value("label/auto_advance", false).toBool());
+  snap->setChecked(QSettings().value("label/snap", false).toBool());
+  connect(auto_advance, &QCheckBox::toggled, this, [this](bool on) { if (document_) document_->SetAutoAdvance(on); QSettings().setValue("label/auto_advance", on); });
+  connect(snap, &QCheckBox::toggled, this, [this](bool on) { if (document_) document_->SetSnap(on); QSettings().setValue("label/snap", on); });
+  options->addRow(auto_advance);
+  options->addRow(snap);
+  layout->addLayout(options);
+
+  // Brightness, contrast, gamma: every tile, at once.
+  auto* image = new QFormLayout;
+  auto slider = [&](const QString& name, int lo, int hi, int value) {
+    auto* s = new QSlider(Qt::Horizontal, panel);
+    s->setRange(lo, hi);
+    s->setValue(value);
+    image->addRow(name, s);
+    return s;
+  };
+  QSlider* brightness = slider(tr("Brightness"), -100, 100, 0);
+  QSlider* contrast = slider(tr("Contrast"), 10, 400, 100);
+  QSlider* gamma = slider(tr("Gamma"), 20, 500, 100);
+  auto apply = [this, brightness, contrast, gamma] {
+    const widgets::ImageAdjust adjust{brightness->value() / 100.0, contrast->value() / 100.0, gamma->value() / 100.0};
+    for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->SetAdjust(adjust);
+  };
+  for (QSlider* s : {brightness, contrast, gamma}) connect(s, &QSlider::valueChanged, this, apply);
+  layout->addLayout(image);
+
+  auto* dock = new QDockWidget(tr("Markers"), this);
+  dock->setObjectName("markers");
+  dock->setWidget(panel);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+}
+
+void MainWindow::BuildMenus() {
+  auto* group = new QUndoGroup(this);
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open project…"), QKeySequence::Open, this, &MainWindow::OpenDialog);
+  file->addAction(tr("Open the &demo"), this, &MainWindow::OpenDemo);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  RebuildRecentMenu();
+  file->addSeparator();
+  file->addAction(tr("&Settings…"), this, &MainWindow::ShowSettings);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  undo_action_ = group->createUndoAction(this, tr("&Undo"));
+  undo_action_->setShortcut(QKeySequence::Undo);
+  redo_action_ = group->createRedoAction(this, tr("&Redo"));
+  redo_action_->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  edit->addAction(undo_action_);
+  edit->addAction(redo_action_);
+  edit->addSeparator();
+  edit->addAction(tr("&Accept prediction (this camera)"), QKeySequence(Qt::Key_A), this, [this] {
+    if (document_) document_->AcceptPrediction(ActiveCamera(), document_->current_marker());
+  });
+  edit->addAction(tr("Accept prediction in &all cameras"), QKeySequence(Qt::SHIFT | Qt::Key_A), this, [this] {
+    if (document_) document_->AcceptPredictionEverywhere(document_->current_marker());
+  });
+  edit->addAction(tr("&Delete label (this camera)"), QKeySequence::Delete, this, [this] {
+    if (document_) document_->DeleteLabel(ActiveCamera(), document_->current_marker());
+  });
+  edit->addAction(tr("Mark &untrackable (this camera)"), QKeySequence(Qt::Key_U), this, [this] {
+    if (document_) document_->MarkUntrackable(ActiveCamera(), document_->current_marker());
+  });
+
+  QMenu* go = menuBar()->addMenu(tr("&Go"));
+  go->addAction(tr("&Next frame"), QKeySequence(Qt::Key_Right), this, [this] { StepFrame(1); });
+  go->addAction(tr("&Previous frame"), QKeySequence(Qt::Key_Left), this, [this] { StepFrame(-1); });
+  go->addAction(tr("Next &marker"), QKeySequence(Qt::Key_Down), this, [this] {
+    if (document_) document_->SetCurrentMarker((document_->current_marker() + 1) % document_->num_markers());
+  });
+  go->addAction(tr("Previous m&arker"), QKeySequence(Qt::Key_Up), this, [this] {
+    if (document_) document_->SetCurrentMarker((document_->current_marker() + document_->num_markers() - 1) % document_->num_markers());
+  });
+  go->addAction(tr("Next &unlabelled frame"), QKeySequence(Qt::Key_J), this, [this] {
+    if (!document_) return;
+    const int next = document_->NextIncompleteFrame(document_->frame());
+    if (next >= 0) document_->SetFrame(next);
+    else status_->setText(tr("Every frame is complete."));
+  });
+  play_action_ = go->addAction(tr("&Play / pause"), QKeySequence(Qt::Key_Space), this, &MainWindow::TogglePlay);
+  play_action_->setCheckable(true);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  auto toggle = [&](const QString& name, QKeySequence key, bool widgets::OverlayVisibility::*flag) {
+    QAction* action = view->addAction(name);
+    action->setShortcut(key);
+    action->setCheckable(true);
+    action->setChecked(show_.*flag);
+    connect(action, &QAction::toggled, this, [this, flag](bool on) {
+      show_.*flag = on;
+      RefreshOverlays();
+    });
+  };
+  toggle(tr("&Labels"), QKeySequence(Qt::Key_L), &widgets::OverlayVisibility::labels);
+  toggle(tr("&Predictions and ellipses"), QKeySequence(Qt::Key_P), &widgets::OverlayVisibility::predictions);
+  toggle(tr("&Epipolar curves"), QKeySequence(Qt::Key_E), &widgets::OverlayVisibility::epipolar);
+  toggle(tr("&Reprojection"), QKeySequence(Qt::Key_R), &widgets::OverlayVisibility::reprojection);
+  toggle(tr("Marker &names"), QKeySequence(Qt::Key_N), &widgets::OverlayVisibility::names);
+  view->addSeparator();
+  view->addAction(tr("Zoom &in (this camera)"), QKeySequence(Qt::Key_Plus), this, [this] { grid_->tile(ActiveCamera())->ZoomBy(1.5); });
+  view->addAction(tr("Zoom &out (this camera)"), QKeySequence(Qt::Key_Minus), this, [this] { grid_->tile(ActiveCamera())->ZoomBy(1 / 1.5); });
+  view->addAction(tr("Reset &zoom (all cameras)"), QKeySequence(Qt::Key_0), this, [this] {
+    for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->ResetView();
+  });
+  QAction* magnifier = view->addAction(tr("&Magnifier"));
+  magnifier->setShortcut(QKeySequence(Qt::Key_M));
+  magnifier->setCheckable(true);
+  connect(magnifier, &QAction::toggled, this, [this](bool on) {
+    for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->SetMagnifier(on);
+  });
+  view->addAction(tr("&One camera / all cameras"), QKeySequence(Qt::Key_F), this, [this] {
+    if (grid_->count()) grid_->ShowSingle(grid_->single() >= 0 ? -1 : ActiveCamera());
+  });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Keyboard shortcuts"), QKeySequence::HelpContents, this, &MainWindow::ShowShortcuts);
+  help->addAction(tr("&About ChiroTrack"), this, [this] {
+    QMessageBox::about(this, tr("About ChiroTrack"),
+                       tr("<b>ChiroTrack</b> %1<p>Hand labelling of bat flight filmed by many cameras, guided by "
+                          "the ISC unscented Kalman filter of Bender et al. (2018).</p>").arg(QApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::ShowShortcuts() {
+  QString html = "<table cellpadding=3>";
+  for (QAction* menu : menuBar()->actions()) {
+    if (!menu->menu()) continue;
+    for (QAction* action : menu->menu()->actions()) {
+      if (action->shortcut().isEmpty()) continue;
+      html += QString("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                  .arg(action->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(), action->text().remove('&').toHtmlEscaped());
+    }
+  }
+  html += tr("<tr><td><b>Left click</b></td><td>label the current marker here</td></tr>"
+             "<tr><td><b>Left drag a label</b></td><td>move it</td></tr>"
+             "<tr><td><b>Wheel</b></td><td>zoom about the cursor</td></tr>"
+             "<tr><td><b>Right or middle drag</b></td><td>pan (when zoomed)</td></tr>"
+             "<tr><td><b>Double click a tile's name</b></td><td>this camera alone / all cameras</td></tr></table>");
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Keyboard shortcuts"));
+  auto* layout = new QVBoxLayout(&dialog);
+  auto* text = new QTextBrowser(&dialog);
+  text->setHtml(html);
+  layout->addWidget(text);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+  dialog.resize(520, 600);
+  dialog.exec();
+}
+
+void MainWindow::ShowSettings() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Settings"));
+  auto* form = new QFormLayout(&dialog);
+  auto* cache = new QSpinBox(&dialog);
+  cache->setRange(64, 65536);
+  cache->setSuffix(" MiB");
+  cache->setValue(QSettings().value("video/cache_mib", 2048).toInt());
+  form->addRow(tr("Decoded-frame cache (next open)"), cache);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() == QDialog::Accepted) QSettings().setValue("video/cache_mib", cache->value());
+}
+
+void MainWindow::OpenDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("ChiroTrack projects (*.chiro)"));
+  if (!path.isEmpty()) OpenProject(path);
+}
+
+void MainWindow::OpenDemo() {
+  const QString path = EnsureDemoWithProgress(this);
+  if (!path.isEmpty()) OpenProject(path);
+}
+
+void MainWindow::AddRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue("recent", recent);
+  RebuildRecentMenu();
+}
+
+void MainWindow::RebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value("recent").toStringList();
+  for (const QString& path : recent) recent_menu_->addAction(path, this, [this, path] { OpenProject(path); });
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::Report(const QString& title, const QString& message) {
+  reported_.push_back(message);
+  if (scripted_) {
+    std::fprintf(stderr, "chirotrack: %s: %s\n", qPrintable(title), qPrintable(message));
+    status_->setText(message);
+  } else {
+    QMessageBox::warning(this, title, message);
+  }
+}
+
+void MainWindow::RefreshTitle() {
+  setWindowTitle(document_ ? QString("%1 — ChiroTrack").arg(QString::fromStdString(document_->project().path())) : "ChiroTrack");
+}
+
+}  // namespace chiro::gui

@@ -1,0 +1,88 @@
+// The workbench window: the camera grid, the frame controls and completeness
+// timeline, the marker list, image and labelling options, menus and shortcuts.
+// It shows one WorkbenchDocument and turns what the person does into its calls.
+#pragma once
+
+#include <QMainWindow>
+#include <QStringList>
+#include <QTimer>
+#include <memory>
+
+#include "app/gui/workbench_document.h"
+#include "widgets/tile_overlay.h"
+
+class QLabel;
+class QSlider;
+class QSpinBox;
+class QAction;
+class QMenu;
+
+namespace chiro::widgets {
+class CameraGrid;
+class MarkerList;
+class TimelineStrip;
+}  // namespace chiro::widgets
+
+namespace chiro::gui {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  MainWindow();
+  ~MainWindow() override;
+
+  // Replaces the open project; a failure is shown and the current one stays.
+  bool OpenProject(const QString& path);
+  WorkbenchDocument* document() const { return document_.get(); }
+  widgets::CameraGrid* grid() const { return grid_; }
+  // Every visible tile shows the current frame (decoded and handed to the tile).
+  bool VisibleFramesShown() const;
+  // The camera the keyboard acts on: the tile under the mouse, else the last one used.
+  int ActiveCamera() const;
+  // Scripted runs (tests, --screenshot) report problems on stderr, not in dialogs.
+  void SetScripted(bool on) { scripted_ = on; }
+  const QStringList& reported() const { return reported_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void BuildMenus();
+  void BuildDocks();
+  void BuildFrameBar();
+  void ConnectDocument();
+  void ShowFrame(int frame);
+  void RefreshTileImage(int camera);
+  void RefreshOverlays();
+  void RefreshMarkerStatus();
+  void RefreshTitle();
+  void Report(const QString& title, const QString& message);
+  void AddRecent(const QString& path);
+  void RebuildRecentMenu();
+  void ShowShortcuts();
+  void ShowSettings();
+  void OpenDialog();
+  void OpenDemo();
+  void StepFrame(int delta);
+  void TogglePlay();
+
+  std::unique_ptr<WorkbenchDocument> document_;
+  widgets::CameraGrid* grid_ = nullptr;
+  widgets::MarkerList* markers_ = nullptr;
+  widgets::TimelineStrip* timeline_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QSpinBox* frame_box_ = nullptr;
+  QLabel* status_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction* undo_action_ = nullptr;
+  QAction* redo_action_ = nullptr;
+  QAction* play_action_ = nullptr;
+  widgets::OverlayVisibility show_;
+  QTimer play_timer_;
+  int last_camera_ = 0;
+  bool scripted_ = false;
+  QStringList reported_;
+};
+
+}  // namespace chiro::gui

@@ -1,0 +1,112 @@
+// The open project as the workbench edits it: labels in memory and in the
+// project file, the labelling guidance (ISC predictions), the frame loader,
+// the current frame and marker, and the undo stack.
+//
+// Every label edit is a LabelCommand on the undo stack; its redo and undo call
+// ApplyLabel, the one write path: the project file first (its own transaction,
+// so a crash loses at most that edit), then memory and the guidance. The
+// document never waits on a decode: frames arrive through frameDecoded.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "core/labelling/labelling_session.h"
+#include "core/session/project.h"
+#include "core/util/expected.h"
+#include "core/video/frame_loader.h"
+
+namespace chiro::gui {
+
+struct LabelKey {
+  int frame = 0, camera = 0, marker = 0;
+  bool operator==(const LabelKey&) const = default;
+};
+
+class WorkbenchDocument : public QObject {
+  Q_OBJECT
+
+ public:
+  // Problems with the videos (missing, unreadable, lengths that disagree) are
+  // not fatal: they are listed in source_problems() and those tiles stay empty.
+  static util::Expected<std::unique_ptr<WorkbenchDocument>> Open(const std::string& project_path,
+                                                                 video::LoaderOptions loader_options = {});
+  ~WorkbenchDocument() override;
+
+  session::Project& project() { return project_; }
+  const kinematics::Skeleton& skeleton() const { return project_.skeleton(); }
+  const std::vector<camera::Camera>& cameras() const { return project_.calibration().cameras; }
+  QUndoStack* undo_stack() { return &undo_; }
+  video::FrameLoader& loader() { return *loader_; }
+  const labelling::LabellingSession& guidance() const { return *guidance_; }
+  const std::vector<QString>& source_problems() const { return source_problems_; }
+  QString CameraProblem(int camera) const { return camera_problems_[static_cast<size_t>(camera)]; }
+
+  int frame() const { return frame_; }
+  int num_frames() const { return num_frames_; }
+  int num_cameras() const { return static_cast<int>(cameras().size()); }
+  int num_markers() const { return static_cast<int>(skeleton().markers().size()); }
+  int current_marker() const { return current_marker_; }
+  int frame_offset(int camera) const { return project_.sources()[static_cast<size_t>(camera)].frame_offset; }
+
+  void SetFrame(int frame);
+  void SetCurrentMarker(int marker);
+  void SetAutoAdvance(bool on) { auto_advance_ = on; }
+  void SetSnap(bool on) { snap_ = on; }
+  bool auto_advance() const { return auto_advance_; }
+  bool snap() const { return snap_; }
+
+  std::optional<session::Label> LabelAt(int frame, int camera, int marker) const;
+  bool Flagged(int frame, int camera, int marker) const;  // outside its prediction's 99% ellipse when clicked
+  const labelling::Prediction& PredictionAt(int camera, int marker) const { return guidance_->prediction(marker, camera); }
+  int DoneSlots(int frame) const { return slots_done_[static_cast<size_t>(frame)]; }  // labelled or untrackable
+  float Completeness(int frame) const;  // done slots / all (marker, camera) slots
+  int NextIncompleteFrame(int after) const;  // -1: none
+
+  // What a person does; each is one undo step.
+  void ClickLabel(int camera, const Eigen::Vector2d& px);
+  void MoveLabel(int camera, int marker, const Eigen::Vector2d& px);
+  void DeleteLabel(int camera, int marker);
+  void MarkUntrackable(int camera, int marker);
+  bool AcceptPrediction(int camera, int marker);
+  int AcceptPredictionEverywhere(int marker);
+
+  // The one write path, for LabelCommand. Returns false (and reports) when the file refused it.
+  bool ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label);
+
+ signals:
+  void frameChanged(int frame);
+  void labelsChanged(int frame);  // labels or predictions of this frame changed
+  void currentMarkerChanged(int marker);
+  void frameDecoded(int camera, int frame);
+  void problem(const QString& message);
+
+ private:
+  explicit WorkbenchDocument(session::Project project);
+  std::int64_t Index(const LabelKey& key) const;
+  void PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text);
+  std::optional<Eigen::Vector2d> Snap(int camera, const Eigen::Vector2d& px, const labelling::Prediction& prediction);
+  void Advance();
+
+  session::Project project_;
+  int num_frames_ = 0;
+  int frame_ = -1;
+  int current_marker_ = 0;
+  bool auto_advance_ = false;
+  bool snap_ = false;
+  std::unordered_map<std::int64_t, session::Label> labels_;
+  std::unordered_set<std::int64_t> flagged_;
+  std::vector<int> slots_done_;  // per frame: labelled or untrackable slots
+  std::vector<QString> source_problems_, camera_problems_;
+  QUndoStack undo_;
+  std::unique_ptr<labelling::LabellingSession> guidance_;
+  std::unique_ptr<video::FrameLoader> loader_;  // last: its threads stop before the rest goes
+};
+
+}  // namespace chiro::gui

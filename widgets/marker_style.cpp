@@ -1,0 +1,46 @@
+#include "widgets/marker_style.h"
+
+#include <QPolygonF>
+#include <array>
+
+namespace chiro::widgets {
+
+QColor MarkerColor(int marker, int group, int num_groups) {
+  // Groups take distinct hue bands; markers within a group vary in lightness.
+  const double hue = std::fmod(0.08 + static_cast<double>(group) / std::max(1, num_groups), 1.0);
+  const double value = 0.75 + 0.25 * ((marker * 7) % 4) / 3.0;
+  return QColor::fromHsvF(static_cast<float>(hue), 0.85f, static_cast<float>(value));
+}
+
+void DrawLabelShape(QPainter& painter, const QPointF& at, double r, session::LabelProvenance provenance,
+                    const QColor& color) {
+  using P = session::LabelProvenance;
+  painter.setPen(QPen(Qt::black, 1));
+  painter.setBrush(color);
+  switch (provenance) {
+    case P::kManual:
+      painter.drawEllipse(at, r, r);
+      break;
+    case P::kAcceptedPrediction:
+      painter.setBrush(Qt::NoBrush);
+      painter.setPen(QPen(color, 2));
+      painter.drawEllipse(at, r, r);
+      break;
+    case P::kSnapped:
+      painter.drawPolygon(QPolygonF({at + QPointF(0, -r), at + QPointF(r, 0), at + QPointF(0, r), at + QPointF(-r, 0)}));
+      break;
+    case P::kImported:
+      painter.drawRect(QRectF(at - QPointF(r, r), at + QPointF(r, r)));
+      break;
+    case P::kInterpolated:
+      painter.drawPolygon(QPolygonF({at + QPointF(0, -r), at + QPointF(r, r), at + QPointF(-r, r)}));
+      break;
+    case P::kUntrackable:
+      painter.setPen(QPen(color, 2));
+      painter.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));
+      painter.drawLine(at + QPointF(-r, r), at + QPointF(r, -r));
+      break;
+  }
+}
+
+}  // namespace chiro::widgets

@@ -1,0 +1,50 @@
+// What a camera tile draws over its image, in the camera's raw pixels
+// (top-left origin, pixel centres at integer coordinates). Filled in by the
+// application from the document; the tile only draws it.
+#pragma once
+
+#include <Eigen/Core>
+#include <QColor>
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "core/session/project.h"
+
+namespace chiro::widgets {
+
+struct LabelMark {
+  int marker = 0;
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();
+  session::LabelProvenance provenance = session::LabelProvenance::kManual;
+  QColor color;
+  bool flagged = false;  // far outside the prediction it was given (Mahalanobis gate)
+};
+
+struct PredictionMark {
+  int marker = 0;
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d cov_px2 = Eigen::Matrix2d::Zero();  // zero: a reprojection, no ellipse
+  QColor color;
+};
+
+struct Reprojection {
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();  // the triangulated current marker, projected
+  std::optional<Eigen::Vector2d> label_px;       // its label here, for the residual
+};
+
+struct OverlayVisibility {
+  bool labels = true, predictions = true, epipolar = true, reprojection = true, names = false;
+};
+
+struct TileOverlay {
+  int current_marker = -1;
+  std::vector<LabelMark> labels;
+  std::vector<PredictionMark> predictions;           // unlabelled markers only
+  std::vector<std::vector<Eigen::Vector2d>> epipolar;  // curves of the current marker
+  std::optional<Reprojection> reprojection;
+  std::vector<QString> marker_names;  // for OverlayVisibility::names
+  OverlayVisibility show;
+};
+
+}  // namespace chiro::widgets
