@@ -34,3 +34,21 @@ target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chi
   CHIRO_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 add_dependencies(chiro_tests chiro)
 gtest_discover_tests(chiro_tests DISCOVERY_TIMEOUT 60)
+
+# The workbench, driven like a person would under Xvfb: every test case runs
+# through xvfb-run (the target's emulator), so no display needs to exist.
+if(CHIRO_GUI)
+  add_executable(chiro_gui_tests
+    gui/gui_test_main.cpp
+    gui/gui_test_support.cpp
+    gui/workbench_test.cpp
+    gui/process_test.cpp
+    support/scene.cpp)
+  target_include_directories(chiro_gui_tests PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(chiro_gui_tests PRIVATE chiro_gui chiro::demo chiro::synth chiro::session Qt6::Test GTest::gtest
+    chiro_warnings)
+  target_compile_definitions(chiro_gui_tests PRIVATE CHIROTRACK_PATH="$<TARGET_FILE:chirotrack>")
+  add_dependencies(chiro_gui_tests chirotrack)
+  set_target_properties(chiro_gui_tests PROPERTIES CROSSCOMPILING_EMULATOR "xvfb-run;-a;-s;-screen 0 1920x1080x24")
+  gtest_discover_tests(chiro_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

@@ -26,6 +26,7 @@ class CameraGrid : public QWidget {
  signals:
   void tileClicked(int camera, Eigen::Vector2d image_px);
   void labelMoved(int camera, int marker, Eigen::Vector2d image_px);
+  void tileHovered(int camera);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;

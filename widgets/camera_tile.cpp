@@ -28,6 +28,7 @@ QImage WrapBgr(const cv::Mat& bgr) {
 
 CameraTile::CameraTile(int camera, QWidget* parent) : QWidget(parent), camera_(camera) {
   setMouseTracking(true);
+  setFocusPolicy(Qt::ClickFocus);  // a click in a tile takes the keys back from the lists
   setMinimumSize(120, 68);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   setAttribute(Qt::WA_OpaquePaintEvent);
@@ -283,6 +284,7 @@ void CameraTile::mousePressEvent(QMouseEvent* event) {
 }
 
 void CameraTile::mouseMoveEvent(QMouseEvent* event) {
+  if (!mouse_) emit hovered(camera_);
   mouse_ = event->position();
   if (press_ && (press_button_ == Qt::RightButton || press_button_ == Qt::MiddleButton) && zoom_ > 1) {
     const QPointF moved = event->position() - *press_;

@@ -46,6 +46,7 @@ class CameraTile : public QWidget {
   void clicked(int camera, Eigen::Vector2d image_px);
   void labelMoved(int camera, int marker, Eigen::Vector2d image_px);
   void doubleClicked(int camera);
+  void hovered(int camera);  // the mouse moved over this tile
 
  protected:
   void paintEvent(QPaintEvent* event) override;

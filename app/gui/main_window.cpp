@@ -4,7 +4,6 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
-#include <QCursor>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
@@ -52,6 +51,7 @@ MainWindow::MainWindow() {
     last_camera_ = camera;
     if (document_) document_->ClickLabel(camera, px);
   });
+  connect(grid_, &widgets::CameraGrid::tileHovered, this, [this](int camera) { last_camera_ = camera; });
   connect(grid_, &widgets::CameraGrid::labelMoved, this, [this](int camera, int marker, Eigen::Vector2d px) {
     last_camera_ = camera;
     if (document_) document_->MoveLabel(camera, marker, px);
@@ -88,10 +88,7 @@ bool MainWindow::OpenProject(const QString& path) {
   ConnectDocument();
   AddRecent(path);
   grid_->SetCameraCount(document_->num_cameras());
-  for (int k = 0; k < document_->num_cameras(); ++k) {
-    widgets::CameraTile* tile = grid_->tile(k);
-    connect(tile, &widgets::CameraTile::clicked, this, [this](int camera) { last_camera_ = camera; });
-  }
+  last_camera_ = 0;
   std::vector<widgets::MarkerRow> rows;
   for (int m = 0; m < document_->num_markers(); ++m) {
     const auto& marker = document_->skeleton().markers()[static_cast<size_t>(m)];
@@ -208,12 +205,7 @@ bool MainWindow::VisibleFramesShown() const {
   return true;
 }
 
-int MainWindow::ActiveCamera() const {
-  for (QWidget* w = QApplication::widgetAt(QCursor::pos()); w; w = w->parentWidget())
-    if (auto* tile = qobject_cast<widgets::CameraTile*>(w)) return tile->camera();
-  if (grid_->single() >= 0) return grid_->single();
-  return last_camera_;
-}
+int MainWindow::ActiveCamera() const { return grid_->single() >= 0 ? grid_->single() : last_camera_; }
 
 void MainWindow::StepFrame(int delta) {
   if (document_) document_->SetFrame(document_->frame() + delta);
@@ -236,6 +228,7 @@ void MainWindow::BuildFrameBar() {
   layout->setSpacing(2);
   auto* row = new QHBoxLayout;
   slider_ = new QSlider(Qt::Horizontal, bar);
+  slider_->setFocusPolicy(Qt::NoFocus);  // the arrow keys step frames and markers everywhere
   frame_box_ = new QSpinBox(bar);
   frame_box_->setPrefix(tr("frame "));
   auto button = [&](QStyle::StandardPixmap icon, const QString& tip, auto slot) {

@@ -38,7 +38,7 @@ class MainWindow : public QMainWindow {
   widgets::CameraGrid* grid() const { return grid_; }
   // Every visible tile shows the current frame (decoded and handed to the tile).
   bool VisibleFramesShown() const;
-  // The camera the keyboard acts on: the tile under the mouse, else the last one used.
+  // The camera the keyboard acts on: the one shown alone, else the last the mouse was over.
   int ActiveCamera() const;
   // Scripted runs (tests, --screenshot) report problems on stderr, not in dialogs.
   void SetScripted(bool on) { scripted_ = on; }

@@ -1,0 +1,185 @@
+// The real main window, driven with mouse and keyboard events under Xvfb.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QSlider>
+#include <QTest>
+#include <filesystem>
+
+#include "core/demo/demo_project.h"
+#include "core/session/project.h"
+#include "tests/gui/gui_test_support.h"
+#include "tests/support/scene.h"
+
+namespace chiro::gui {
+namespace {
+
+using test::ClickImage;
+using test::WaitUntil;
+
+QAction* FindAction(QWidget& window, const QString& text) {
+  for (QAction* action : window.findChildren<QAction*>())
+    if (QString(action->text()).remove('&') == text) return action;
+  ADD_FAILURE() << "no action " << text.toStdString();
+  return nullptr;
+}
+
+std::optional<session::Label> LabelInFile(const std::string& project, int frame, int camera, int marker) {
+  auto opened = session::Project::Open(project);  // a second connection, as after a restart
+  EXPECT_TRUE(opened) << opened.error().message;
+  const auto labels = opened->LabelsInFrame(frame);
+  for (const session::Label& label : *labels)
+    if (label.camera == camera && label.marker == marker) return label;
+  return std::nullopt;
+}
+
+class Workbench : public testing::Test {
+ protected:
+  void SetUp() override {
+    project_ = test::MakeSmallDemo(test::MakeTempDir() + "/demo");
+    test::OpenAndShow(window_, project_, 2);
+    doc_ = window_.document();
+    ASSERT_TRUE(doc_);
+  }
+  widgets::CameraTile* tile(int k) { return window_.grid()->tile(k); }
+  double PixelsPerWidgetPixel(int k) { return (tile(k)->ImageFromWidget({1, 0}) - tile(k)->ImageFromWidget({0, 0})).norm(); }
+
+  std::string project_;
+  MainWindow window_;
+  WorkbenchDocument* doc_ = nullptr;
+};
+
+TEST_F(Workbench, AClickLabelsTheMarkerAndSharpensItsPredictionInEveryOtherTile) {
+  const int m = doc_->current_marker();
+  const labelling::Prediction first = doc_->PredictionAt(0, m);
+  ASSERT_TRUE(first.shown) << "the filter predicts frame 2 from the imported frames 0 and 1";
+  ASSERT_GT(first.cov_px2.trace(), 0);
+  std::vector<double> before;
+  for (int k = 0; k < doc_->num_cameras(); ++k) before.push_back(doc_->PredictionAt(k, m).cov_px2.trace());
+
+  const Eigen::Vector2d target = first.mean_px + Eigen::Vector2d(1, 1);
+  ClickImage(tile(0), target);
+  const auto label = doc_->LabelAt(2, 0, m);
+  ASSERT_TRUE(label);
+  EXPECT_EQ(label->provenance, session::LabelProvenance::kManual);
+  EXPECT_LT((label->px - target).norm(), PixelsPerWidgetPixel(0));
+  ASSERT_TRUE(LabelInFile(project_, 2, 0, m)) << "the click is in the project file at once";
+
+  for (int k = 1; k < doc_->num_cameras(); ++k) {
+    const auto& predictions = tile(k)->overlay().predictions;
+    const auto mark = std::find_if(predictions.begin(), predictions.end(), [&](const auto& p) { return p.marker == m; });
+    ASSERT_NE(mark, predictions.end()) << "camera " << k;
+    EXPECT_GT(mark->cov_px2.trace(), 0) << "an ellipse, camera " << k;
+    EXPECT_LT(mark->cov_px2.trace(), before[static_cast<size_t>(k)]) << "the click informs camera " << k;
+  }
+  // The ellipses are painted: hiding the predictions changes the tile's pixels.
+  const QImage with = tile(1)->grab().toImage();
+  QAction* predictions = FindAction(window_, "Predictions and ellipses");
+  predictions->trigger();
+  const QImage without = tile(1)->grab().toImage();
+  predictions->trigger();
+  EXPECT_GT(test::DifferingPixels(with, without), 30);
+}
+
+TEST_F(Workbench, UndoRedoAndDraggingWriteThroughToTheFile) {
+  const int m = doc_->current_marker();
+  const Eigen::Vector2d target = doc_->PredictionAt(1, m).mean_px;
+  ClickImage(tile(1), target);
+  ASSERT_TRUE(doc_->LabelAt(2, 1, m));
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(doc_->LabelAt(2, 1, m));
+  EXPECT_FALSE(LabelInFile(project_, 2, 1, m));
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  ASSERT_TRUE(doc_->LabelAt(2, 1, m));
+  ASSERT_TRUE(LabelInFile(project_, 2, 1, m));
+
+  // Drag the label 12 widget pixels right.
+  const Eigen::Vector2d start = doc_->LabelAt(2, 1, m)->px;
+  const QPoint from = tile(1)->WidgetFromImage(start).toPoint(), to = from + QPoint(12, 0);
+  QTest::mousePress(tile(1), Qt::LeftButton, Qt::NoModifier, from);
+  test::MoveMouse(tile(1), from + QPoint(6, 0), Qt::LeftButton);
+  test::MoveMouse(tile(1), to, Qt::LeftButton);
+  QTest::mouseRelease(tile(1), Qt::LeftButton, Qt::NoModifier, to);
+  const Eigen::Vector2d moved = doc_->LabelAt(2, 1, m)->px;
+  EXPECT_NEAR(moved.x() - start.x(), 12 * PixelsPerWidgetPixel(1), 1.5 * PixelsPerWidgetPixel(1));
+  EXPECT_NEAR(LabelInFile(project_, 2, 1, m)->px.x(), moved.x(), 1e-9);
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_NEAR(doc_->LabelAt(2, 1, m)->px.x(), start.x(), 1e-9) << "undo puts it back";
+}
+
+TEST_F(Workbench, AcceptInAllCamerasThenTheNextFrameIsPredicted) {
+  const int m = doc_->current_marker();
+  std::vector<std::optional<Eigen::Vector2d>> shown;
+  for (int k = 0; k < doc_->num_cameras(); ++k) {
+    const auto& p = doc_->PredictionAt(k, m);
+    shown.push_back(p.shown ? std::optional(p.mean_px) : std::nullopt);
+  }
+  QTest::keyClick(&window_, Qt::Key_A, Qt::ShiftModifier);
+  for (int k = 0; k < doc_->num_cameras(); ++k) {
+    const auto label = doc_->LabelAt(2, k, m);
+    ASSERT_EQ(label.has_value(), shown[static_cast<size_t>(k)].has_value()) << "camera " << k;
+    if (!label) continue;
+    EXPECT_EQ(label->provenance, session::LabelProvenance::kAcceptedPrediction);
+    EXPECT_LT((label->px - *shown[static_cast<size_t>(k)]).norm(), 1e-9);
+  }
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  for (int k = 0; k < doc_->num_cameras(); ++k) EXPECT_FALSE(doc_->LabelAt(2, k, m)) << "one undo step for all cameras";
+
+  QTest::keyClick(&window_, Qt::Key_Right);
+  EXPECT_EQ(doc_->frame(), 3);
+  EXPECT_EQ(window_.findChild<QSlider*>()->value(), 3);
+  ASSERT_TRUE(WaitUntil([&] { return window_.VisibleFramesShown(); }));
+  for (int k = 0; k < doc_->num_cameras(); ++k) EXPECT_FALSE(tile(k)->overlay().predictions.empty()) << "camera " << k;
+  QTest::keyClick(&window_, Qt::Key_Down);
+  EXPECT_EQ(doc_->current_marker(), m + 1);
+}
+
+TEST_F(Workbench, UntrackableAndDeleteActOnTheCameraUnderTheMouse) {
+  const int m = doc_->current_marker();
+  test::MoveMouse(tile(2), QPoint(50, 50));
+  QTest::keyClick(&window_, Qt::Key_U);
+  ASSERT_TRUE(doc_->LabelAt(2, 2, m));
+  EXPECT_EQ(doc_->LabelAt(2, 2, m)->provenance, session::LabelProvenance::kUntrackable);
+  EXPECT_EQ(LabelInFile(project_, 2, 2, m)->provenance, session::LabelProvenance::kUntrackable);
+  QTest::keyClick(&window_, Qt::Key_Delete);
+  EXPECT_FALSE(doc_->LabelAt(2, 2, m));
+}
+
+TEST(WorkbenchInput, MissingVideoOrCorruptProjectIsReportedAndTheWindowKeepsWorking) {
+  const std::string dir = test::MakeTempDir();
+  const std::string project = test::MakeSmallDemo(dir + "/demo");
+  std::filesystem::rename(dir + "/demo/videos/cam2.mp4", dir + "/demo/videos/cam2.mp4.away");
+  MainWindow window;
+  test::OpenAndShow(window, project, 1);  // every other camera shows its frame
+  ASSERT_FALSE(window.reported().isEmpty());
+  EXPECT_TRUE(window.reported().join("\n").contains("cam2")) << window.reported().join("\n").toStdString();
+  EXPECT_FALSE(window.grid()->tile(1)->has_image());
+  EXPECT_TRUE(window.grid()->tile(0)->has_image());
+
+  test::WriteFile(dir + "/corrupt.chiro", "this is not a project file at all, just text that is long enough");
+  const qsizetype reported = window.reported().size();
+  EXPECT_FALSE(window.OpenProject(QString::fromStdString(dir + "/corrupt.chiro")));
+  EXPECT_GT(window.reported().size(), reported);
+  EXPECT_TRUE(window.reported().last().contains("corrupt.chiro")) << window.reported().last().toStdString();
+  ASSERT_TRUE(window.document()) << "the open project stays";
+  EXPECT_EQ(window.document()->project().path(), project);
+}
+
+TEST(WorkbenchInput, VideosOfDifferentLengthsAreReported) {
+  const std::string dir = test::MakeTempDir();
+  const std::string project = test::MakeSmallDemo(dir + "/demo");
+  demo::DemoOptions shorter;
+  shorter.cameras = 4;
+  shorter.seconds = 0.05;
+  ASSERT_TRUE(demo::EnsureDemoProject(dir + "/short", shorter));
+  std::filesystem::copy_file(dir + "/short/videos/cam3.mp4", dir + "/demo/videos/cam3.mp4",
+                             std::filesystem::copy_options::overwrite_existing);
+  MainWindow window;
+  test::OpenAndShow(window, project, 0);
+  const std::string said = window.reported().join("\n").toStdString();
+  EXPECT_NE(said.find("different lengths"), std::string::npos) << said;
+  EXPECT_NE(said.find("cam3"), std::string::npos) << said;
+}
+
+}  // namespace
+}  // namespace chiro::gui
