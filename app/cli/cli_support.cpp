@@ -64,12 +64,6 @@ LabelledCameras LoadCalibrationAndPoints(const CalibrationInput& input, const st
   return result;
 }
 
-double Median(std::vector<double> values) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
-  return values[values.size() / 2];
-}
-
 util::ProgressCallback StderrProgress(std::string what) {
   return [what = std::move(what)](double fraction, const std::string& message) {
     fmt::print(stderr, "\r{}: {} ({:.0f}%)   ", what, message, 100 * fraction);

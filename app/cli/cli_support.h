@@ -10,6 +10,7 @@
 #include "core/kinematics/skeleton.h"
 #include "core/util/expected.h"
 #include "core/util/progress.h"
+#include "core/util/statistics.h"
 
 namespace chiro::cli {
 
@@ -48,8 +49,7 @@ struct LabelledCameras {
 LabelledCameras LoadCalibrationAndPoints(const CalibrationInput& input, const std::string& points_path,
                                          const std::string& origin);
 
-// The median (upper middle element); NaN for no values.
-double Median(std::vector<double> values);
+using util::Median;
 
 // Prints "\r<what>: <message> (NN%)" on stderr; end the line with fmt::print(stderr, "\n").
 util::ProgressCallback StderrProgress(std::string what);

@@ -1,11 +1,11 @@
 # The chirotrack workbench: a library (so the GUI tests drive the real window)
 # and a small executable.
 add_library(chiro_gui STATIC
-  workbench_document.cpp label_command.cpp tile_overlays.cpp demo_builder.cpp main_window.cpp)
+  workbench_document.cpp label_command.cpp tile_overlays.cpp demo_builder.cpp main_window.cpp gui_benchmark.cpp)
 set_target_properties(chiro_gui PROPERTIES AUTOMOC ON)
 target_include_directories(chiro_gui PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_gui PUBLIC chiro::widgets chiro::demo chiro::labelling chiro::session chiro::video
-  chiro::camera Qt6::Widgets PRIVATE chiro_warnings)
+  chiro::camera Qt6::Widgets nlohmann_json::nlohmann_json PRIVATE chiro_warnings)
 
 add_executable(chirotrack main.cpp)
 target_compile_definitions(chirotrack PRIVATE CHIRO_VERSION="${PROJECT_VERSION}")

@@ -1,13 +1,15 @@
 // chirotrack: the ChiroTrack workbench.
-//   chirotrack [PROJECT.chiro | --demo] [--frame N] [--screenshot FILE.png]
+//   chirotrack [PROJECT.chiro | --demo] [--frame N] [--screenshot FILE.png] [--benchmark]
 // --screenshot opens the window, waits until every visible camera shows the
 // frame, saves the whole window as a PNG and exits 0 (2 on failure).
+// --benchmark prints the workbench's timings as JSON (gui_benchmark.h) and exits.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
 
 #include "app/gui/demo_builder.h"
+#include "app/gui/gui_benchmark.h"
 #include "app/gui/main_window.h"
 #include "core/util/allocator.h"
 
@@ -26,11 +28,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption demo("demo", "Build the demo project once (in the cache folder) and open it");
   const QCommandLineOption frame("frame", "Show this frame", "N", "0");
   const QCommandLineOption screenshot("screenshot", "Save a PNG of the window once the frames show, then exit", "FILE");
-  parser.addOptions({demo, frame, screenshot});
+  const QCommandLineOption benchmark("benchmark", "Print step, play, jump and click timings as JSON, then exit");
+  parser.addOptions({demo, frame, screenshot, benchmark});
   parser.process(app);
 
   chiro::gui::MainWindow window;
-  const bool scripted = parser.isSet(screenshot);
+  const bool scripted = parser.isSet(screenshot) || parser.isSet(benchmark);
   window.SetScripted(scripted);
   QString project = parser.positionalArguments().value(0);
   if (parser.isSet(demo)) {
@@ -41,6 +44,11 @@ int main(int argc, char** argv) {
   if (!project.isEmpty() && !window.OpenProject(project) && scripted) return 2;
   if (window.document()) window.document()->SetFrame(parser.value(frame).toInt());
   if (!scripted) return QApplication::exec();
+  if (parser.isSet(benchmark)) {
+    if (!window.document()) return 2;
+    std::printf("%s\n", chiro::gui::RunGuiBenchmark(window).dump(2).c_str());
+    return 0;
+  }
 
   // Scripted: poll until the visible frames are painted, then grab the window.
   const QString file = parser.value(screenshot);

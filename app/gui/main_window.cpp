@@ -56,6 +56,14 @@ MainWindow::MainWindow() {
     last_camera_ = camera;
     if (document_) document_->MoveLabel(camera, marker, px);
   });
+  // Decoded frames arrive one camera at a time; handing them to the tiles in
+  // batches (at most every 15 ms) repaints the window a few times per step, not 21.
+  decoded_timer_.setSingleShot(true);
+  decoded_timer_.setInterval(15);
+  connect(&decoded_timer_, &QTimer::timeout, this, [this] {
+    for (int camera : decoded_tiles_) RefreshTileImage(camera);
+    decoded_tiles_.clear();
+  });
   connect(&play_timer_, &QTimer::timeout, this, [this] {
     if (!document_ || document_->frame() + 1 >= document_->num_frames()) return TogglePlay();
     StepFrame(1);
@@ -134,7 +142,9 @@ void MainWindow::ConnectDocument() {
     RefreshOverlays();
   });
   connect(doc, &WorkbenchDocument::frameDecoded, this, [this](int camera, int frame) {
-    if (frame == document_->frame()) RefreshTileImage(camera);
+    if (frame != document_->frame()) return;
+    decoded_tiles_.insert(camera);
+    if (!decoded_timer_.isActive()) decoded_timer_.start();
   });
   connect(doc, &WorkbenchDocument::problem, this, [this](const QString& message) {
     Report(tr("ChiroTrack"), message);
@@ -147,8 +157,8 @@ void MainWindow::ShowFrame(int frame) {
   slider_->setValue(frame);
   frame_box_->setValue(frame);
   timeline_->SetCurrentFrame(frame);
-  for (int k = 0; k < grid_->count(); ++k) RefreshTileImage(k);
-  RefreshOverlays();
+  decoded_tiles_.clear();
+  RefreshOverlays();  // and every tile's image
   RefreshMarkerStatus();
 }
 

@@ -7,6 +7,7 @@
 #include <QStringList>
 #include <QTimer>
 #include <memory>
+#include <set>
 
 #include "app/gui/workbench_document.h"
 #include "widgets/tile_overlay.h"
@@ -80,6 +81,8 @@ class MainWindow : public QMainWindow {
   QAction* play_action_ = nullptr;
   widgets::OverlayVisibility show_;
   QTimer play_timer_;
+  QTimer decoded_timer_;
+  std::set<int> decoded_tiles_;  // cameras whose current frame arrived since the last batch
   int last_camera_ = 0;
   bool scripted_ = false;
   QStringList reported_;

@@ -116,7 +116,9 @@ util::Expected<std::unique_ptr<WorkbenchDocument>> WorkbenchDocument::Open(const
   doc->loader_ = std::make_unique<video::FrameLoader>(std::move(sources), loader_options);
   WorkbenchDocument* self = doc.get();
   doc->loader_->on_ready([self](int camera, int frame) {
-    // From a decoding thread: hop to the document's thread (dropped if it is gone).
+    // From a decoding thread: only the shown frame wakes the UI (prefetched ones
+    // are found in the cache later); hop to the document's thread, dropped if it is gone.
+    if (frame != self->shown_frame_.load()) return;
     QMetaObject::invokeMethod(self, [self, camera, frame] { emit self->frameDecoded(camera, frame); },
                               Qt::QueuedConnection);
   });
@@ -133,6 +135,7 @@ void WorkbenchDocument::SetFrame(int frame) {
   if (frame == frame_) return;
   if (frame_ >= 0) guidance_->EndFrame();
   frame_ = frame;
+  shown_frame_ = frame;
   loader_->SetCurrentFrame(frame);
   guidance_->BeginFrame(frame);
   emit frameChanged(frame);

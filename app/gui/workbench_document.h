@@ -11,6 +11,7 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -97,6 +98,7 @@ class WorkbenchDocument : public QObject {
   session::Project project_;
   int num_frames_ = 0;
   int frame_ = -1;
+  std::atomic<int> shown_frame_{-1};  // frame_, for the decoding threads
   int current_marker_ = 0;
   bool auto_advance_ = false;
   bool snap_ = false;

@@ -1,3 +1,3 @@
 chiro_add_module(util
-  SOURCES allocator.cpp check.cpp error.cpp natural_sort.cpp text.cpp
+  SOURCES allocator.cpp check.cpp error.cpp natural_sort.cpp statistics.cpp text.cpp
   DEPS)

@@ -1,0 +1,128 @@
+#include "app/gui/gui_benchmark.h"
+
+#include <QApplication>
+#include <chrono>
+#include <ctime>
+#include <random>
+
+#include "app/gui/main_window.h"
+#include "core/util/statistics.h"
+#include "widgets/camera_grid.h"
+
+namespace chiro::gui {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+// Events until every visible tile has the frame, then one synchronous repaint.
+void UntilShownAndPainted(MainWindow& window) {
+  while (!window.VisibleFramesShown()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+  window.grid()->repaint();
+}
+
+// Until every camera's frame is in the cache (at most 2 s).
+void WaitForPrefetch(MainWindow& window, int frame) {
+  WorkbenchDocument& doc = *window.document();
+  const auto start = Clock::now();
+  auto cached = [&] {
+    for (int k = 0; k < doc.num_cameras(); ++k)
+      if (doc.CameraProblem(k).isEmpty() && !doc.loader().cache().Contains(k, frame)) return false;
+    return true;
+  };
+  while (!cached() && MsSince(start) < 2000) QApplication::processEvents(QEventLoop::AllEvents, 5);
+}
+
+nlohmann::json Summary(const std::vector<double>& ms) {
+  return {{"median_ms", util::Median(ms)}, {"max_ms", *std::max_element(ms.begin(), ms.end())}, {"count", ms.size()}};
+}
+
+}  // namespace
+
+nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& options) {
+  WorkbenchDocument& doc = *window.document();
+  const int frames = doc.num_frames();
+  nlohmann::json out = {{"cameras", doc.num_cameras()}, {"frames", frames}};
+
+  // Stepping as a labeller does: look (the prefetch catches up), then step.
+  doc.SetFrame(0);
+  UntilShownAndPainted(window);
+  std::vector<double> step, set_frame, shown;
+  for (int i = 0; i < options.steps && i + 1 < frames; ++i) {
+    WaitForPrefetch(window, doc.frame() + 1);
+    const auto start = Clock::now();
+    doc.SetFrame(doc.frame() + 1);
+    set_frame.push_back(MsSince(start));
+    while (!window.VisibleFramesShown()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+    shown.push_back(MsSince(start));
+    window.grid()->repaint();
+    step.push_back(MsSince(start));
+  }
+  out["step"] = Summary(step);
+  out["step"]["shown_median_ms"] = util::Median(shown);
+  out["step"]["guidance_and_overlays_median_ms"] = util::Median(set_frame);
+  std::vector<double> repaint;
+  for (int i = 0; i < 10; ++i) {
+    const auto start = Clock::now();
+    window.grid()->repaint();
+    repaint.push_back(MsSince(start));
+  }
+  out["repaint_unchanged_median_ms"] = util::Median(repaint);
+
+  // Playing: back to back, as fast as the frames decode and paint.
+  doc.SetFrame(0);
+  UntilShownAndPainted(window);
+  const auto play_start = Clock::now();
+  const double ui_cpu_start = ThreadCpuMs();
+  int played = 0;
+  for (; played < options.steps && played + 1 < frames; ++played) {
+    doc.SetFrame(doc.frame() + 1);
+    UntilShownAndPainted(window);
+  }
+  out["play"] = {{"fps", 1000.0 * played / MsSince(play_start)},
+                 {"ui_thread_cpu_ms_per_frame", (ThreadCpuMs() - ui_cpu_start) / std::max(1, played)}};
+
+  std::mt19937 rng(options.seed);
+  std::uniform_int_distribution<int> any_frame(0, frames - 1);
+  std::vector<double> jump;
+  for (int i = 0; i < options.jumps; ++i) {
+    int target = any_frame(rng);
+    if (target == doc.frame()) target = (target + frames / 2) % frames;
+    const auto start = Clock::now();
+    doc.SetFrame(target);
+    UntilShownAndPainted(window);
+    jump.push_back(MsSince(start));
+  }
+  out["jump"] = Summary(jump);
+
+  // Clicks on the frame after the labelled ones, where the filter predicts.
+  doc.SetFrame(std::min(2, frames - 1));
+  UntilShownAndPainted(window);
+  std::vector<double> click;
+  for (int i = 0; i < options.clicks; ++i) {
+    const int camera = i % doc.num_cameras(), marker = (i * 7) % doc.num_markers();
+    doc.SetCurrentMarker(marker);
+    const labelling::Prediction& p = doc.PredictionAt(camera, marker);
+    if (!p.shown || doc.LabelAt(doc.frame(), camera, marker)) continue;
+    const Eigen::Vector2d px = p.mean_px;
+    window.grid()->repaint();
+    const auto start = Clock::now();
+    doc.ClickLabel(camera, px);
+    window.grid()->repaint();
+    click.push_back(MsSince(start));
+    doc.undo_stack()->undo();
+  }
+  if (!click.empty()) out["click"] = Summary(click);
+  return out;
+}
+
+}  // namespace chiro::gui

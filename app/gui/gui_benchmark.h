@@ -1,0 +1,26 @@
+// chirotrack --benchmark: the workbench's own timings on the open project,
+// measured the way a person meets them (a change, then every visible tile
+// repainted with its new frame and overlays), printed as JSON.
+//   step    next frame until every tile shows it (the 50 ms target);
+//   play    frames per second of uninterrupted stepping (the 20 fps target);
+//   jump    a random frame until every tile shows it (the 1 s target);
+//   click   a label click until every tile's predictions are rebuilt and
+//           repainted (the 30 ms target); each click is undone afterwards.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace chiro::gui {
+
+class MainWindow;
+
+struct GuiBenchmarkOptions {
+  int steps = 40;
+  int jumps = 10;
+  int clicks = 20;
+  unsigned seed = 1;
+};
+
+nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& options = {});
+
+}  // namespace chiro::gui
