@@ -85,6 +85,12 @@ void CameraTile::ZoomBy(double factor) {
   update();
 }
 
+void CameraTile::ZoomAt(double zoom, const Eigen::Vector2d& centre_px) {
+  zoom_ = std::clamp(zoom, 1.0, kMaxZoom);
+  centre_px_ = zoom_ == 1 ? Eigen::Vector2d::Constant(-1) : centre_px;
+  update();
+}
+
 double CameraTile::Scale() const {
   const double w = image_.empty() ? 1280 : image_.cols, h = image_.empty() ? 720 : image_.rows;
   return std::min(width() / w, height() / h) * zoom_;

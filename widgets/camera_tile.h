@@ -34,6 +34,7 @@ class CameraTile : public QWidget {
   void SetMagnifier(bool on);
   void ResetView();
   void ZoomBy(double factor);
+  void ZoomAt(double zoom, const Eigen::Vector2d& centre_px);  // zoom 1: the whole image
 
   const TileOverlay& overlay() const { return overlay_; }
   bool loading() const { return loading_; }

@@ -1,5 +1,6 @@
 // chirotrack: the ChiroTrack workbench.
-//   chirotrack [PROJECT.chiro | --demo] [--frame N] [--screenshot FILE.png] [--benchmark]
+//   chirotrack [PROJECT.chiro | --demo] [--frame N] [--camera K] [--zoom F]
+//              [--screenshot FILE.png] [--benchmark]
 // --screenshot opens the window, waits until every visible camera shows the
 // frame, saves the whole window as a PNG and exits 0 (2 on failure).
 // --benchmark prints the workbench's timings as JSON (gui_benchmark.h) and exits.
@@ -28,8 +29,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption demo("demo", "Build the demo project once (in the cache folder) and open it");
   const QCommandLineOption frame("frame", "Show this frame", "N", "0");
   const QCommandLineOption screenshot("screenshot", "Save a PNG of the window once the frames show, then exit", "FILE");
+  const QCommandLineOption camera("camera", "Show this camera alone (1-based, natural order)", "K");
+  const QCommandLineOption zoom("zoom", "Zoom the shown cameras by F about the bat (its labels and predictions)", "F");
   const QCommandLineOption benchmark("benchmark", "Print step, play, jump and click timings as JSON, then exit");
-  parser.addOptions({demo, frame, screenshot, benchmark});
+  parser.addOptions({demo, frame, screenshot, camera, zoom, benchmark});
   parser.process(app);
 
   chiro::gui::MainWindow window;
@@ -42,7 +45,11 @@ int main(int argc, char** argv) {
   }
   window.show();
   if (!project.isEmpty() && !window.OpenProject(project) && scripted) return 2;
-  if (window.document()) window.document()->SetFrame(parser.value(frame).toInt());
+  if (window.document()) {
+    window.document()->SetFrame(parser.value(frame).toInt());
+    if (parser.isSet(camera)) window.ShowCameraAlone(parser.value(camera).toInt() - 1);
+    if (parser.isSet(zoom)) window.ZoomOnTheBat(parser.value(zoom).toDouble());
+  }
   if (!scripted) return QApplication::exec();
   if (parser.isSet(benchmark)) {
     if (!window.document()) return 2;

@@ -215,6 +215,22 @@ bool MainWindow::VisibleFramesShown() const {
   return true;
 }
 
+void MainWindow::ShowCameraAlone(int camera) {
+  grid_->ShowSingle(camera >= 0 && camera < grid_->count() ? camera : -1);
+}
+
+void MainWindow::ZoomOnTheBat(double zoom) {
+  for (int k = 0; k < grid_->count(); ++k) {
+    const widgets::TileOverlay& overlay = grid_->tile(k)->overlay();
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (const auto& label : overlay.labels)
+      if (label.provenance != session::LabelProvenance::kUntrackable) sum += label.px, ++n;
+    for (const auto& prediction : overlay.predictions) sum += prediction.px, ++n;
+    if (n > 0) grid_->tile(k)->ZoomAt(zoom, sum / n);
+  }
+}
+
 int MainWindow::ActiveCamera() const { return grid_->single() >= 0 ? grid_->single() : last_camera_; }
 
 void MainWindow::StepFrame(int delta) {

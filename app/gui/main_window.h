@@ -41,6 +41,9 @@ class MainWindow : public QMainWindow {
   bool VisibleFramesShown() const;
   // The camera the keyboard acts on: the one shown alone, else the last the mouse was over.
   int ActiveCamera() const;
+  void ShowCameraAlone(int camera);  // -1: the grid
+  // Zooms every tile about the mean of its labels and predictions (for screenshots).
+  void ZoomOnTheBat(double zoom);
   // Scripted runs (tests, --screenshot) report problems on stderr, not in dialogs.
   void SetScripted(bool on) { scripted_ = on; }
   const QStringList& reported() const { return reported_; }
