@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Regenerates the screenshots in docs/images/ with chirotrack --screenshot on the
+# demo project (built once in the cache folder). Needs a build (make build).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+app=${BUILD:-build}/bin/chirotrack
+shot() {
+  local out=$1
+  shift
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$app" --demo "$@" --screenshot "docs/images/$out"
+  echo "docs/images/$out"
+}
+mkdir -p docs/images
+shot workbench-grid.png --frame 2
+shot predictions-zoomed.png --frame 2 --camera 5 --zoom 6
+shot labels-epipolar.png --frame 1 --camera 5 --zoom 6
