@@ -8,8 +8,8 @@
 #include "app/cli/track_support.h"
 #include "core/io/dltdv_points.h"
 #include "core/session/project.h"
+#include "core/session/project_setup.h"
 #include "core/util/text.h"
-#include "core/video/source_probe.h"
 
 namespace chiro::cli {
 namespace {
@@ -52,36 +52,20 @@ std::vector<int> ParseOffsets(const std::string& text, size_t cameras) {
 
 void New(const ProjectOptions& o) {
   if (o.videos.empty() == o.images.empty()) throw CommandError("give either --videos or --images (one per camera)");
-  session::ProjectSetup setup;
-  setup.calibration = LoadCalibration(o.calibration);
+  camera::Calibration calibration = LoadCalibration(o.calibration);
   if (!o.origin.empty()) {
-    OrThrow(camera::DeclareDltOrigin(setup.calibration, *camera::ParsePixelOrigin(o.origin), /*require_height=*/true));
+    OrThrow(camera::DeclareDltOrigin(calibration, *camera::ParsePixelOrigin(o.origin), /*require_height=*/true));
   }
-  OrThrow(camera::RequireOriginForProfiles(setup.calibration));
-  if (!o.skeleton.empty()) setup.skeleton_json = OrThrow(util::ReadTextFile(o.skeleton));
+  OrThrow(camera::RequireOriginForProfiles(calibration));
+  const std::string skeleton = o.skeleton.empty() ? std::string() : OrThrow(util::ReadTextFile(o.skeleton));
   const bool videos = !o.videos.empty();
   const std::vector<std::string>& paths = videos ? o.videos : o.images;
-  if (paths.size() != setup.calibration.cameras.size()) {
-    throw CommandError(fmt::format("the calibration has {} cameras but {} {} were given", setup.calibration.cameras.size(),
-                                   paths.size(), videos ? "videos" : "image folders"));
-  }
-  const std::vector<int> offsets = ParseOffsets(o.offsets, paths.size());
-  for (size_t k = 0; k < paths.size(); ++k) {
-    const video::SourceInfo info = OrThrow(videos ? video::ProbeVideo(paths[k]) : video::ProbeImageSequence(paths[k]));
-    const double fps = o.fps > 0 ? o.fps : info.fps;
-    if (fps <= 0) throw CommandError(paths[k] + ": the frame rate is unknown; pass --fps");
-    setup.sources.push_back({setup.calibration.cameras[k].name(),
-                             videos ? session::SourceKind::kVideo : session::SourceKind::kImages, paths[k],
-                             info.frame_count, fps, offsets[k]});
-  }
+  const session::SourceRequest request{paths, videos ? session::SourceKind::kVideo : session::SourceKind::kImages,
+                                       o.fps, ParseOffsets(o.offsets, paths.size())};
+  const session::ProjectSetup setup = OrThrow(session::MakeProjectSetup(std::move(calibration), request, skeleton));
   const session::Project project = OrThrow(session::Project::Create(o.out, setup));
-  int shortest = project.sources().front().frame_count, longest = shortest;
-  for (const auto& source : project.sources()) {
-    shortest = std::min(shortest, source.frame_count);
-    longest = std::max(longest, source.frame_count);
-  }
-  if (shortest != longest) {
-    fmt::print(stderr, "warning: the cameras' frame counts disagree ({} to {}); check the offsets\n", shortest, longest);
+  if (const std::string mismatch = session::FrameCountMismatch(project.sources()); !mismatch.empty()) {
+    fmt::print(stderr, "warning: the cameras' frame counts disagree ({}); check the offsets\n", mismatch);
   }
   fmt::print("created {}: {} cameras, {} frames\n", o.out, project.sources().size(), project.num_frames());
 }

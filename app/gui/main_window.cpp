@@ -26,6 +26,7 @@
 #include <cstdio>
 
 #include "app/gui/demo_builder.h"
+#include "app/gui/new_project_dialog.h"
 #include "app/gui/tile_overlays.h"
 #include "widgets/camera_grid.h"
 #include "widgets/marker_list.h"
@@ -331,6 +332,10 @@ void MainWindow::BuildDocks() {
 void MainWindow::BuildMenus() {
   auto* group = new QUndoGroup(this);
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New project…"), QKeySequence::New, this, [this] {
+    NewProjectDialog dialog(this);
+    if (dialog.exec() == QDialog::Accepted) OpenProject(dialog.created_path());
+  });
   file->addAction(tr("&Open project…"), QKeySequence::Open, this, &MainWindow::OpenDialog);
   file->addAction(tr("Open the &demo"), this, &MainWindow::OpenDemo);
   recent_menu_ = file->addMenu(tr("Open &recent"));

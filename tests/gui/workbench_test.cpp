@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QListWidget>
 #include <QSlider>
 #include <QTest>
 #include <filesystem>
 
 #include "core/demo/demo_project.h"
+#include "app/gui/new_project_dialog.h"
 #include "core/session/project.h"
 #include "tests/gui/gui_test_support.h"
 #include "tests/support/scene.h"
@@ -179,6 +181,34 @@ TEST(WorkbenchInput, VideosOfDifferentLengthsAreReported) {
   const std::string said = window.reported().join("\n").toStdString();
   EXPECT_NE(said.find("different lengths"), std::string::npos) << said;
   EXPECT_NE(said.find("cam3"), std::string::npos) << said;
+}
+
+TEST(WorkbenchInput, NewProjectDialogRefusesMoreVideosThanCamerasThenCreatesTheProject) {
+  const std::string dir = test::MakeTempDir();
+  test::MakeSmallDemo(dir + "/demo");  // 4 cameras: calibration.toml and videos/cam1..cam4.mp4
+  NewProjectDialog dialog;
+  dialog.show();
+  dialog.SetCalibration(QString::fromStdString(dir + "/demo/calibration.toml"));
+  QStringList videos;
+  for (int k = 4; k >= 1; --k) videos << QString::fromStdString(dir + "/demo/videos/cam" + std::to_string(k) + ".mp4");
+  dialog.AddSources(videos + QStringList{videos.front()});  // one too many
+  const QString out = QString::fromStdString(dir + "/new.chiro");
+  dialog.SetOutput(out);
+  dialog.accept();
+  EXPECT_TRUE(dialog.isVisible()) << "the dialog stays open to fix the problem";
+  EXPECT_TRUE(dialog.error().contains("4 cameras but 5 videos")) << dialog.error().toStdString();
+  EXPECT_FALSE(std::filesystem::exists(out.toStdString()));
+
+  auto* sources = dialog.findChild<QListWidget*>("sources");
+  ASSERT_EQ(sources->count(), 5);
+  EXPECT_TRUE(sources->item(0)->text().endsWith("cam1.mp4")) << "sorted naturally";
+  delete sources->item(4);
+  dialog.accept();
+  ASSERT_EQ(dialog.created_path(), out) << dialog.error().toStdString();
+  MainWindow window;
+  test::OpenAndShow(window, out.toStdString(), 0);
+  EXPECT_EQ(window.document()->num_cameras(), 4);
+  EXPECT_TRUE(window.reported().isEmpty()) << window.reported().join("\n").toStdString();
 }
 
 }  // namespace
