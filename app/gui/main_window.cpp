@@ -134,9 +134,10 @@ void MainWindow::ConnectDocument() {
     RefreshOverlays();
     RefreshMarkerStatus();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    status_->setText(tr("Frame %1: %2 of %3 slots labelled · overlays rebuilt in %4 ms")
+    status_->setText(tr("Frame %1: %2 of %3 slots labelled · overlays rebuilt in %4 ms%5")
                          .arg(frame).arg(document_->DoneSlots(frame))
-                         .arg(document_->num_cameras() * document_->num_markers()).arg(ms, 0, 'f', 1));
+                         .arg(document_->num_cameras() * document_->num_markers()).arg(ms, 0, 'f', 1)
+                         .arg(document_->guidance().replay_pending() ? tr(" · the filter is catching up…") : QString()));
   });
   connect(doc, &WorkbenchDocument::currentMarkerChanged, this, [this](int marker) {
     markers_->SetCurrentMarker(marker);

@@ -47,10 +47,22 @@ labelling::Provenance ForGuidance(session::LabelProvenance provenance) {
 }
 
 constexpr double kUnguidedSnapRadiusPx = 4;
+constexpr int kReplayFramesPerEvent = 16;  // ~50 ms of ISC steps
 
 }  // namespace
 
-WorkbenchDocument::WorkbenchDocument(session::Project project) : project_(std::move(project)) {}
+WorkbenchDocument::WorkbenchDocument(session::Project project) : project_(std::move(project)) {
+  replay_timer_.setInterval(0);
+  connect(&replay_timer_, &QTimer::timeout, this, [this] {
+    if (!guidance_->ContinueReplay(kReplayFramesPerEvent)) return;
+    replay_timer_.stop();
+    emit labelsChanged(frame_);
+  });
+}
+
+void WorkbenchDocument::ScheduleReplay() {
+  if (guidance_->replay_pending() && !replay_timer_.isActive()) replay_timer_.start();
+}
 
 WorkbenchDocument::~WorkbenchDocument() {
   loader_.reset();  // its threads call back into this object
@@ -99,8 +111,9 @@ util::Expected<std::unique_ptr<WorkbenchDocument>> WorkbenchDocument::Open(const
         QString("the videos have different lengths (%1 to %2 frames): check the frame offsets").arg(shortest).arg(longest));
   }
 
-  doc->guidance_ = std::make_unique<labelling::LabellingSession>(doc->skeleton(), doc->cameras(), doc->num_frames_,
-                                                                 labelling::LabellingOptions{});
+  labelling::LabellingOptions guidance;
+  guidance.max_replay_frames = kReplayFramesPerEvent;
+  doc->guidance_ = std::make_unique<labelling::LabellingSession>(doc->skeleton(), doc->cameras(), doc->num_frames_, guidance);
   doc->slots_done_.assign(static_cast<size_t>(doc->num_frames_), 0);
   for (int f = 0; f < doc->num_frames_; ++f) {
     auto labels = doc->project_.LabelsInFrame(f);
@@ -138,6 +151,7 @@ void WorkbenchDocument::SetFrame(int frame) {
   shown_frame_ = frame;
   loader_->SetCurrentFrame(frame);
   guidance_->BeginFrame(frame);
+  ScheduleReplay();
   emit frameChanged(frame);
 }
 
@@ -187,6 +201,7 @@ bool WorkbenchDocument::ApplyLabel(const LabelKey& key, const std::optional<sess
     guidance_->Put(key.frame, key.marker, key.camera, Eigen::Vector2d::Zero(), labelling::Provenance::kNone);
   }
   slots_done_[static_cast<size_t>(key.frame)] += (label ? 1 : 0) - (had ? 1 : 0);
+  ScheduleReplay();
   emit labelsChanged(key.frame);
   return true;
 }

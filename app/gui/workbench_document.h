@@ -5,11 +5,15 @@
 // Every label edit is a LabelCommand on the undo stack; its redo and undo call
 // ApplyLabel, the one write path: the project file first (its own transaction,
 // so a crash loses at most that edit), then memory and the guidance. The
-// document never waits on a decode: frames arrive through frameDecoded.
+// document never waits on a decode: frames arrive through frameDecoded. The
+// filter replays at most 16 frames per event (after a jump, or an edit of an
+// earlier frame), so the window stays responsive; until it has caught up the
+// frame is guided by reprojection, then labelsChanged brings its predictions.
 #pragma once
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <QUndoStack>
 #include <atomic>
 #include <memory>
@@ -94,6 +98,7 @@ class WorkbenchDocument : public QObject {
   void PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text);
   std::optional<Eigen::Vector2d> Snap(int camera, const Eigen::Vector2d& px, const labelling::Prediction& prediction);
   void Advance();
+  void ScheduleReplay();  // continues a pending filter replay between events
 
   session::Project project_;
   int num_frames_ = 0;
@@ -107,6 +112,7 @@ class WorkbenchDocument : public QObject {
   std::vector<int> slots_done_;  // per frame: labelled or untrackable slots
   std::vector<QString> source_problems_, camera_problems_;
   QUndoStack undo_;
+  QTimer replay_timer_;
   std::unique_ptr<labelling::LabellingSession> guidance_;
   std::unique_ptr<video::FrameLoader> loader_;  // last: its threads stop before the rest goes
 };

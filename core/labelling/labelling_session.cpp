@@ -111,9 +111,9 @@ void LabellingSession::BeginFrame(int frame) {
   Refresh();
 }
 
-void LabellingSession::CatchUp() {
+bool LabellingSession::CatchUp(int limit) {
   const int target = frame_ - 1;
-  if (!estimator_.initialized() || target < start_frame_ || committed_frame_ == target) return;
+  if (!estimator_.initialized() || target < start_frame_ || committed_frame_ == target) return true;
   int from = start_frame_;
   if (committed_frame_ >= start_frame_ && committed_frame_ < target) {
     estimator_.Restore(committed_);
@@ -127,19 +127,31 @@ void LabellingSession::CatchUp() {
       from = std::prev(checkpoint)->first + 1;
     }
   }
+  const int until = target - from < limit ? target : from + limit - 1;  // no overflow for an unlimited limit
   const int current = frame_;
-  for (int f = from; f <= target; ++f) {
+  for (int f = from; f <= until; ++f) {
     frame_ = f;  // FrameLabels() reads frame_
     estimator_.Step(f, FrameLabels());
-    if (f < target) Commit(f);
+    Commit(f);
   }
   frame_ = current;
-  Commit(target);
+  return until == target;
+}
+
+int LabellingSession::ReplayLimit() const {
+  return options_.max_replay_frames > 0 ? options_.max_replay_frames : std::numeric_limits<int>::max();
+}
+
+bool LabellingSession::ContinueReplay(int frames) {
+  if (!replay_pending_) return true;
+  if (!CatchUp(frames)) return false;
+  Refresh();
+  return true;
 }
 
 void LabellingSession::Commit(int frame) {
   committed_ = estimator_.Save();
-  committed_frame_ = frame;
+  committed_frame_ = frame;  // the estimator holds this frame's posterior
   if ((frame - start_frame_) % kCheckpointEvery == 0) checkpoints_[frame] = committed_;
 }
 
@@ -165,8 +177,9 @@ void LabellingSession::Refresh() {
   Stopwatch watch(guidance_ms_);
   for (Prediction& p : predictions_) p = Prediction{};
   if (options_.guidance == Guidance::kNone) return;
-  if (options_.guidance == Guidance::kFilter) CatchUp();
-  if (options_.guidance == Guidance::kFilter && estimator_.initialized() && committed_frame_ == frame_ - 1) {
+  replay_pending_ = options_.guidance == Guidance::kFilter && !CatchUp(ReplayLimit());
+  if (!replay_pending_ && options_.guidance == Guidance::kFilter && estimator_.initialized() &&
+      committed_frame_ == frame_ - 1) {
     estimator_.Restore(committed_);
     PredictFromFilter(estimator_.Step(frame_, FrameLabels()));
   } else {
@@ -283,7 +296,7 @@ void LabellingSession::EndFrame() {
     StartFilterIfReady();
     return;
   }
-  CatchUp();
+  if (!CatchUp(ReplayLimit())) return;  // the replay goes on in ContinueReplay
   if (committed_frame_ != frame_ - 1) return;  // at or before the start frame
   estimator_.Restore(committed_);
   estimator_.Step(frame_, FrameLabels());

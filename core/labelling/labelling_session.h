@@ -60,6 +60,11 @@ struct LabellingOptions {
   // estimator's pixel noise): it is only known to lie within the tolerance,
   // and its error is the filter's own. 3 measured best (docs/labelling.md).
   double accepted_noise_scale = 3;
+  // Frames the filter may replay inside one call (after a jump or an edit of
+  // an earlier frame); 0: no limit. Beyond it the frame is predicted by
+  // reprojection until ContinueReplay() has caught the filter up, so an
+  // interactive caller stays responsive.
+  int max_replay_frames = 0;
 };
 
 class LabellingSession {
@@ -80,6 +85,11 @@ class LabellingSession {
   // After labels were Put: starts the filter at the first frame with enough
   // labelled markers, as finishing that frame would have. Returns that frame or -1.
   int StartFilterFromLabels();
+  // The filter still has frames to replay before it predicts this frame.
+  bool replay_pending() const { return replay_pending_; }
+  // Replays up to `frames` more frames; true once caught up (the filter's
+  // predictions are then in place).
+  bool ContinueReplay(int frames);
 
   int frame() const { return frame_; }
   Guidance guidance() const { return options_.guidance; }
@@ -104,8 +114,10 @@ class LabellingSession {
   filter::FrameMeasurements FrameLabels() const;
   void StartFilterIfReady();
   // Makes the committed state the posterior of frame_ - 1 (when the filter has
-  // started before it), replaying labelled frames from the nearest checkpoint.
-  void CatchUp();
+  // started before it), replaying labelled frames from the nearest checkpoint,
+  // at most `limit` of them. True when caught up.
+  bool CatchUp(int limit);
+  int ReplayLimit() const;
   void Commit(int frame);      // the estimator's state becomes the committed one
   void Invalidate(int frame);  // labels of this frame changed: forget states from it on
 
@@ -123,6 +135,7 @@ class LabellingSession {
   int start_frame_ = -1;  // the frame the filter started at, from start_pose_
   Eigen::VectorXd start_pose_;
   int frame_ = -1;
+  bool replay_pending_ = false;
   camera::PointTracks2d labels_;
   std::vector<Provenance> provenance_;  // this frame, [marker * cameras + camera]
   std::vector<Prediction> predictions_;  // this frame, same index

@@ -10,10 +10,11 @@
 
 namespace chiro::test {
 
-std::string MakeSmallDemo(const std::string& folder, int cameras) {
+std::string MakeSmallDemo(const std::string& folder, int cameras, double seconds, int labelled_frames) {
   demo::DemoOptions options;
   options.cameras = cameras;
-  options.seconds = 0.1;
+  options.seconds = seconds;
+  options.labelled_frames = labelled_frames;
   auto path = demo::EnsureDemoProject(folder, options);
   EXPECT_TRUE(path) << path.error().message;
   return path ? *path : std::string();

@@ -13,8 +13,8 @@
 
 namespace chiro::test {
 
-// 4 cameras, 12 frames, the first two imported from the truth.
-std::string MakeSmallDemo(const std::string& folder, int cameras = 4);
+// 4 cameras, 12 frames (by default), the first two imported from the truth.
+std::string MakeSmallDemo(const std::string& folder, int cameras = 4, double seconds = 0.1, int labelled_frames = 2);
 
 // Processes events until done() or the timeout; returns done().
 bool WaitUntil(const std::function<bool()>& done, int timeout_ms = 30000);

@@ -147,6 +147,23 @@ TEST_F(Workbench, UntrackableAndDeleteActOnTheCameraUnderTheMouse) {
   EXPECT_FALSE(doc_->LabelAt(2, 2, m));
 }
 
+TEST(WorkbenchFilter, AJumpFarAheadRefiltersBetweenEventsThenShowsTheEllipses) {
+  const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo", 4, 0.3, 30);  // 36 frames, 30 labelled
+  MainWindow window;
+  test::OpenAndShow(window, project, 0);
+  WorkbenchDocument* doc = window.document();
+  doc->SetFrame(32);  // 31 frames to filter: more than one event's share
+  EXPECT_TRUE(doc->guidance().replay_pending());
+  for (int k = 0; k < doc->num_cameras(); ++k)
+    EXPECT_TRUE(window.grid()->tile(k)->overlay().predictions.empty()) << "nothing labelled to reproject yet";
+  ASSERT_TRUE(WaitUntil([&] { return !doc->guidance().replay_pending(); }, 10000));
+  for (int k = 0; k < doc->num_cameras(); ++k) {
+    const auto& predictions = window.grid()->tile(k)->overlay().predictions;
+    ASSERT_FALSE(predictions.empty()) << "camera " << k;
+    EXPECT_GT(predictions.front().cov_px2.trace(), 0) << "the filter's ellipses, camera " << k;
+  }
+}
+
 TEST(WorkbenchInput, MissingVideoOrCorruptProjectIsReportedAndTheWindowKeepsWorking) {
   const std::string dir = test::MakeTempDir();
   const std::string project = test::MakeSmallDemo(dir + "/demo");

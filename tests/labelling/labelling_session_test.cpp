@@ -152,6 +152,37 @@ TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
   EXPECT_FALSE(session.labels().Get(20, 33, 2).allFinite());
 }
 
+TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePrediction) {
+  const Scene scene = MakeScene(6, 0.5);
+  LabellingOptions bounded = Options(Guidance::kFilter);
+  bounded.max_replay_frames = 16;
+  LabellingSession slow(scene.bat, scene.cameras, scene.truth.num_frames(), bounded);
+  LabellingSession reference(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  for (int f = 0; f < 50; ++f) {
+    PutFrameFromTruth(slow, scene, f);
+    PutFrameFromTruth(reference, scene, f);
+  }
+  for (int k : {0, 2}) {  // frame 50: one marker labelled in two cameras
+    slow.Put(50, 33, k, scene.truth.Get(50, 33, k), Provenance::kManual);
+    reference.Put(50, 33, k, scene.truth.Get(50, 33, k), Provenance::kManual);
+  }
+  slow.StartFilterFromLabels();
+  reference.StartFilterFromLabels();
+  reference.BeginFrame(50);
+  slow.BeginFrame(50);  // 49 frames to replay, 16 at a time
+  ASSERT_TRUE(slow.replay_pending());
+  ASSERT_TRUE(slow.prediction(33, 1).shown);
+  EXPECT_EQ(slow.prediction(33, 1).cov_px2.trace(), 0) << "meanwhile: a reprojection, no ellipse";
+  EXPECT_LT((slow.prediction(33, 1).mean_px - scene.truth.Get(50, 33, 1)).norm(), 1e-6);
+  EXPECT_FALSE(slow.prediction(20, 1).shown) << "unlabelled markers wait for the filter";
+  int calls = 0;
+  while (!slow.ContinueReplay(16)) ++calls;
+  EXPECT_EQ(calls, 2);  // 16 in BeginFrame, then 16, 16 and the last 1
+  EXPECT_FALSE(slow.replay_pending());
+  EXPECT_LT((slow.prediction(33, 1).mean_px - reference.prediction(33, 1).mean_px).norm(), 1e-9);
+  EXPECT_LT((slow.prediction(33, 1).cov_px2 - reference.prediction(33, 1).cov_px2).norm(), 1e-9);
+}
+
 TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVisible) {
   const Scene scene = MakeScene(5, 0.03, 6);
   ASSERT_TRUE(scene.truth.values.allFinite()) << "the far rig must see every marker in every camera";
