@@ -77,14 +77,8 @@ void Run(const AnnotateOptions& o) {
   if (!method) throw CommandError("--method '" + o.method + "': expected isc, ci or std");
   if (o.cameras < 2) throw CommandError("--cameras must be at least 2");
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  synth::RigOptions rig;
-  rig.num_cameras = o.cameras;
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig(rig);
-  synth::FlightOptions flight_options;
-  flight_options.fps = o.fps;
-  flight_options.seconds = o.seconds;
-  flight_options.seed = o.seed;
-  const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
+  const std::vector<camera::Camera> cameras = synth::MakeCameraRig({.num_cameras = o.cameras});
+  const synth::Flight flight = synth::SynthesiseFlight(bat, {.fps = o.fps, .seconds = o.seconds, .seed = o.seed});
   const camera::PointTracks2d truth = synth::ObserveFlight(bat, flight, cameras, {});
 
   labelling::LabellingOptions options;  // the guidance defaults, then the options given

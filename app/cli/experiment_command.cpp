@@ -67,19 +67,14 @@ void Run(const ExperimentOptions& options) {
   }
   if (options.cameras < 2) throw CommandError("--cameras must be at least 2");
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  synth::RigOptions rig;
-  rig.num_cameras = options.cameras;
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig(rig);
+  const std::vector<camera::Camera> cameras = synth::MakeCameraRig({.num_cameras = options.cameras});
   nlohmann::json out = {{"cameras", options.cameras}, {"noise_preset", options.noise_preset}, {"seconds", options.seconds}, {"noise_px", options.noise_px},
                         {"seed", options.seed}, {"runs", nlohmann::json::array()}};
   fmt::print("{:>5} {:>4}  {:>10} {:>7} {:>7} {:>7} {:>7} {:>7}  {:>8} {:>8} {:>6}\n", "fps", "", "trans mm", "g1 deg",
              "g2 deg", "g3 deg", "g4 deg", "g5 deg", "ms/frame", "reproj", "events");
   for (double fps : rates) {
-    synth::FlightOptions flight_options;
-    flight_options.fps = fps;
-    flight_options.seconds = options.seconds;
-    flight_options.seed = options.seed;
-    const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
+    const synth::Flight flight =
+        synth::SynthesiseFlight(bat, {.fps = fps, .seconds = options.seconds, .seed = options.seed});
     synth::ObservationOptions observe;
     observe.noise_px = options.noise_px;
     observe.seed = options.seed;

@@ -51,16 +51,9 @@ void Run(const SynthOptions& o) {
   if (o.dropout < 0 || o.dropout >= 1) throw CommandError("--dropout must be in [0, 1)");
   if (o.noise_px < 0) throw CommandError("--noise-px must not be negative");
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  synth::RigOptions rig;
-  rig.num_cameras = o.cameras;
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig(rig);
-  synth::FlightOptions flight_options;
-  flight_options.fps = o.fps;
-  flight_options.seconds = o.seconds;
-  flight_options.seed = o.seed;
-  flight_options.speed_m_per_s = o.speed;
-  flight_options.wingbeat_hz = o.wingbeat;
-  const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
+  const std::vector<camera::Camera> cameras = synth::MakeCameraRig({.num_cameras = o.cameras});
+  const synth::Flight flight = synth::SynthesiseFlight(
+      bat, {.fps = o.fps, .seconds = o.seconds, .speed_m_per_s = o.speed, .wingbeat_hz = o.wingbeat, .seed = o.seed});
   synth::ObservationOptions observe;
   observe.noise_px = o.noise_px;
   observe.dropout = o.dropout;

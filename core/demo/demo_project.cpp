@@ -26,14 +26,9 @@ util::Expected<std::string> EnsureDemoProject(const std::string& folder, const D
   if (ec) return util::Error{folder + ": cannot create the demo folder: " + ec.message()};
 
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  synth::RigOptions rig;
-  rig.num_cameras = options.cameras;
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig(rig);
-  synth::FlightOptions flight_options;
-  flight_options.fps = options.fps;
-  flight_options.seconds = options.seconds;
-  flight_options.seed = options.seed;
-  const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
+  const std::vector<camera::Camera> cameras = synth::MakeCameraRig({.num_cameras = options.cameras});
+  const synth::Flight flight =
+      synth::SynthesiseFlight(bat, {.fps = options.fps, .seconds = options.seconds, .seed = options.seed});
 
   session::ProjectSetup setup;
   setup.calibration.cameras = cameras;
