@@ -177,7 +177,7 @@ void CameraTile::paintEvent(QPaintEvent*) {
   painter.setFont(font());
   painter.setPen(QColor(200, 200, 200));
   painter.drawText(QPoint(4, 2 * line), detail_);
-  if (loading_ || image_.empty()) {
+  if (loading_) {
     const QString text = image_.empty() ? tr("loading…") : tr("loading frame…");
     const int w = metrics.horizontalAdvance(text) + 10;
     painter.fillRect(QRect(width() - w, 0, w, line + 4), QColor(200, 110, 0, 200));

@@ -174,13 +174,19 @@ void MainWindow::RefreshTileImage(int camera) {
   if (!problem.isEmpty()) detail += " · " + problem;
   int labelled = 0;
   for (int m = 0; m < document_->num_markers(); ++m) labelled += document_->LabelAt(frame, camera, m) ? 1 : 0;
-  tile->SetHeader(name, detail + tr(" · %1 labels").arg(labelled));
+  detail += tr(" · %1 labels").arg(labelled);
+  const bool settled = document_->loader().IsSettled(camera, frame);  // before Get: a frame decoded in between is not lost
   if (const auto image = document_->loader().Get(camera, frame)) {
     tile->SetImage(*image);
     tile->SetLoading(false);
+  } else if (settled) {
+    tile->SetImage(cv::Mat());  // not filmed (an offset, a shorter video) or undecodable
+    tile->SetLoading(false);
+    detail += tr(" · no image for this frame");
   } else {
-    tile->SetLoading(problem.isEmpty() || tile->has_image());
+    tile->SetLoading(true);
   }
+  tile->SetHeader(name, detail);
 }
 
 void MainWindow::RefreshOverlays() {
@@ -209,11 +215,8 @@ void MainWindow::RefreshMarkerStatus() {
 
 bool MainWindow::VisibleFramesShown() const {
   if (!document_) return false;
-  for (int k = 0; k < grid_->count(); ++k) {
-    const widgets::CameraTile* tile = grid_->tile(k);
-    if (!tile->isVisible() || !document_->CameraProblem(k).isEmpty()) continue;
-    if (!tile->has_image() || tile->loading()) return false;
-  }
+  for (int k = 0; k < grid_->count(); ++k)
+    if (grid_->tile(k)->isVisible() && grid_->tile(k)->loading()) return false;
   return true;
 }
 

@@ -52,8 +52,12 @@ constexpr int kReplayFramesPerEvent = 16;  // ~50 ms of ISC steps
 }  // namespace
 
 WorkbenchDocument::WorkbenchDocument(session::Project project) : project_(std::move(project)) {
-  replay_timer_.setInterval(0);
+  // The replay waits for the shown frame's decoding: on two cores the two
+  // would otherwise share them and a jump would show its frames later.
+  replay_timer_.setInterval(10);
   connect(&replay_timer_, &QTimer::timeout, this, [this] {
+    for (int k = 0; k < num_cameras(); ++k)
+      if (!loader_->IsSettled(k, frame_)) return;
     if (!guidance_->ContinueReplay(kReplayFramesPerEvent)) return;
     replay_timer_.stop();
     emit labelsChanged(frame_);

@@ -7,8 +7,9 @@
 // so a crash loses at most that edit), then memory and the guidance. The
 // document never waits on a decode: frames arrive through frameDecoded. The
 // filter replays at most 16 frames per event (after a jump, or an edit of an
-// earlier frame), so the window stays responsive; until it has caught up the
-// frame is guided by reprojection, then labelsChanged brings its predictions.
+// earlier frame), and only once the shown frame is decoded, so the window stays
+// responsive; until it has caught up the frame is guided by reprojection, then
+// labelsChanged brings its predictions.
 #pragma once
 
 #include <QObject>

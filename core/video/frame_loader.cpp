@@ -66,6 +66,11 @@ void FrameLoader::SetCurrentFrame(int frame) {
 
 std::optional<cv::Mat> FrameLoader::Get(int camera, int frame) { return cache_.Find(camera, frame); }
 
+bool FrameLoader::IsSettled(int camera, int frame) const {
+  std::lock_guard lock(mutex_);
+  return Settled(camera, frame);
+}
+
 int FrameLoader::SourceFrame(const Camera& camera, int frame) {
   const int source_frame = frame + camera.offset;
   return source_frame >= 0 && source_frame < camera.source->frame_count() ? source_frame : -1;
@@ -153,7 +158,7 @@ void FrameLoader::Work() {
     }
     const ReadyCallback callback = on_ready_;
     lock.unlock();
-    if (callback && image) callback(chosen, frame);
+    if (callback) callback(chosen, frame);  // decoded, or failed: settled either way
     done_.notify_all();
     work_.notify_all();
     lock.lock();

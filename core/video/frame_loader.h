@@ -44,11 +44,13 @@ class FrameLoader {
   FrameLoader& operator=(const FrameLoader&) = delete;
 
   int num_cameras() const { return static_cast<int>(cameras_.size()); }
-  // Called from a worker thread after each decoded frame.
+  // Called from a worker thread after each frame decoded or failed (settled).
   void on_ready(ReadyCallback callback);
 
   void SetCurrentFrame(int frame);
   std::optional<cv::Mat> Get(int camera, int frame);
+  // Decoded, failed, or outside the camera's video: nothing more will come for it.
+  bool IsSettled(int camera, int frame) const;
   // Makes the frame current and blocks until every camera has it (or failed
   // on it); for scripted screenshots and benchmarks, not for the UI thread.
   void WaitForFrame(int frame);
