@@ -1,44 +1,30 @@
 #include "app/gui/main_window.h"
 
 #include <QAction>
-#include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
-#include <QTextBrowser>
 #include <QToolButton>
 #include <QUndoGroup>
 #include <QVBoxLayout>
 #include <chrono>
 #include <cstdio>
 
-#include "app/gui/demo_builder.h"
-#include "app/gui/new_project_dialog.h"
 #include "app/gui/tile_overlays.h"
 #include "widgets/camera_grid.h"
 #include "widgets/marker_list.h"
 #include "widgets/timeline_strip.h"
 
 namespace chiro::gui {
-namespace {
-
-constexpr int kMaxRecent = 8;
-
-}  // namespace
-
 MainWindow::MainWindow() {
   setWindowTitle("ChiroTrack");
   grid_ = new widgets::CameraGrid(this);
@@ -331,173 +317,6 @@ void MainWindow::BuildDocks() {
   dock->setObjectName("markers");
   dock->setWidget(panel);
   addDockWidget(Qt::RightDockWidgetArea, dock);
-}
-
-void MainWindow::BuildMenus() {
-  auto* group = new QUndoGroup(this);
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&New project…"), QKeySequence::New, this, [this] {
-    NewProjectDialog dialog(this);
-    if (dialog.exec() == QDialog::Accepted) OpenProject(dialog.created_path());
-  });
-  file->addAction(tr("&Open project…"), QKeySequence::Open, this, &MainWindow::OpenDialog);
-  file->addAction(tr("Open the &demo"), this, &MainWindow::OpenDemo);
-  recent_menu_ = file->addMenu(tr("Open &recent"));
-  RebuildRecentMenu();
-  file->addSeparator();
-  file->addAction(tr("&Settings…"), this, &MainWindow::ShowSettings);
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  undo_action_ = group->createUndoAction(this, tr("&Undo"));
-  undo_action_->setShortcut(QKeySequence::Undo);
-  redo_action_ = group->createRedoAction(this, tr("&Redo"));
-  redo_action_->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
-  edit->addAction(undo_action_);
-  edit->addAction(redo_action_);
-  edit->addSeparator();
-  edit->addAction(tr("&Accept prediction (this camera)"), QKeySequence(Qt::Key_A), this, [this] {
-    if (document_) document_->AcceptPrediction(ActiveCamera(), document_->current_marker());
-  });
-  edit->addAction(tr("Accept prediction in &all cameras"), QKeySequence(Qt::SHIFT | Qt::Key_A), this, [this] {
-    if (document_) document_->AcceptPredictionEverywhere(document_->current_marker());
-  });
-  edit->addAction(tr("&Delete label (this camera)"), QKeySequence::Delete, this, [this] {
-    if (document_) document_->DeleteLabel(ActiveCamera(), document_->current_marker());
-  });
-  edit->addAction(tr("Mark &untrackable (this camera)"), QKeySequence(Qt::Key_U), this, [this] {
-    if (document_) document_->MarkUntrackable(ActiveCamera(), document_->current_marker());
-  });
-
-  QMenu* go = menuBar()->addMenu(tr("&Go"));
-  go->addAction(tr("&Next frame"), QKeySequence(Qt::Key_Right), this, [this] { StepFrame(1); });
-  go->addAction(tr("&Previous frame"), QKeySequence(Qt::Key_Left), this, [this] { StepFrame(-1); });
-  go->addAction(tr("Next &marker"), QKeySequence(Qt::Key_Down), this, [this] {
-    if (document_) document_->SetCurrentMarker((document_->current_marker() + 1) % document_->num_markers());
-  });
-  go->addAction(tr("Previous m&arker"), QKeySequence(Qt::Key_Up), this, [this] {
-    if (document_) document_->SetCurrentMarker((document_->current_marker() + document_->num_markers() - 1) % document_->num_markers());
-  });
-  go->addAction(tr("Next &unlabelled frame"), QKeySequence(Qt::Key_J), this, [this] {
-    if (!document_) return;
-    const int next = document_->NextIncompleteFrame(document_->frame());
-    if (next >= 0) document_->SetFrame(next);
-    else status_->setText(tr("Every frame is complete."));
-  });
-  play_action_ = go->addAction(tr("&Play / pause"), QKeySequence(Qt::Key_Space), this, &MainWindow::TogglePlay);
-  play_action_->setCheckable(true);
-
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  auto toggle = [&](const QString& name, QKeySequence key, bool widgets::OverlayVisibility::*flag) {
-    QAction* action = view->addAction(name);
-    action->setShortcut(key);
-    action->setCheckable(true);
-    action->setChecked(show_.*flag);
-    connect(action, &QAction::toggled, this, [this, flag](bool on) {
-      show_.*flag = on;
-      RefreshOverlays();
-    });
-  };
-  toggle(tr("&Labels"), QKeySequence(Qt::Key_L), &widgets::OverlayVisibility::labels);
-  toggle(tr("&Predictions and ellipses"), QKeySequence(Qt::Key_P), &widgets::OverlayVisibility::predictions);
-  toggle(tr("&Epipolar curves"), QKeySequence(Qt::Key_E), &widgets::OverlayVisibility::epipolar);
-  toggle(tr("&Reprojection"), QKeySequence(Qt::Key_R), &widgets::OverlayVisibility::reprojection);
-  toggle(tr("Marker &names"), QKeySequence(Qt::Key_N), &widgets::OverlayVisibility::names);
-  view->addSeparator();
-  view->addAction(tr("Zoom &in (this camera)"), QKeySequence(Qt::Key_Plus), this, [this] { grid_->tile(ActiveCamera())->ZoomBy(1.5); });
-  view->addAction(tr("Zoom &out (this camera)"), QKeySequence(Qt::Key_Minus), this, [this] { grid_->tile(ActiveCamera())->ZoomBy(1 / 1.5); });
-  view->addAction(tr("Reset &zoom (all cameras)"), QKeySequence(Qt::Key_0), this, [this] {
-    for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->ResetView();
-  });
-  QAction* magnifier = view->addAction(tr("&Magnifier"));
-  magnifier->setShortcut(QKeySequence(Qt::Key_M));
-  magnifier->setCheckable(true);
-  connect(magnifier, &QAction::toggled, this, [this](bool on) {
-    for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->SetMagnifier(on);
-  });
-  view->addAction(tr("&One camera / all cameras"), QKeySequence(Qt::Key_F), this, [this] {
-    if (grid_->count()) grid_->ShowSingle(grid_->single() >= 0 ? -1 : ActiveCamera());
-  });
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&Keyboard shortcuts"), QKeySequence::HelpContents, this, &MainWindow::ShowShortcuts);
-  help->addAction(tr("&About ChiroTrack"), this, [this] {
-    QMessageBox::about(this, tr("About ChiroTrack"),
-                       tr("<b>ChiroTrack</b> %1<p>Hand labelling of bat flight filmed by many cameras, guided by "
-                          "the ISC unscented Kalman filter of Bender et al. (2018).</p>").arg(QApplication::applicationVersion()));
-  });
-}
-
-void MainWindow::ShowShortcuts() {
-  QString html = "<table cellpadding=3>";
-  for (QAction* menu : menuBar()->actions()) {
-    if (!menu->menu()) continue;
-    for (QAction* action : menu->menu()->actions()) {
-      if (action->shortcut().isEmpty()) continue;
-      html += QString("<tr><td><b>%1</b></td><td>%2</td></tr>")
-                  .arg(action->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(), action->text().remove('&').toHtmlEscaped());
-    }
-  }
-  html += tr("<tr><td><b>Left click</b></td><td>label the current marker here</td></tr>"
-             "<tr><td><b>Left drag a label</b></td><td>move it</td></tr>"
-             "<tr><td><b>Wheel</b></td><td>zoom about the cursor</td></tr>"
-             "<tr><td><b>Right or middle drag</b></td><td>pan (when zoomed)</td></tr>"
-             "<tr><td><b>Double click a tile's name</b></td><td>this camera alone / all cameras</td></tr></table>");
-  QDialog dialog(this);
-  dialog.setWindowTitle(tr("Keyboard shortcuts"));
-  auto* layout = new QVBoxLayout(&dialog);
-  auto* text = new QTextBrowser(&dialog);
-  text->setHtml(html);
-  layout->addWidget(text);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  layout->addWidget(buttons);
-  dialog.resize(520, 600);
-  dialog.exec();
-}
-
-void MainWindow::ShowSettings() {
-  QDialog dialog(this);
-  dialog.setWindowTitle(tr("Settings"));
-  auto* form = new QFormLayout(&dialog);
-  auto* cache = new QSpinBox(&dialog);
-  cache->setRange(64, 65536);
-  cache->setSuffix(" MiB");
-  cache->setValue(QSettings().value("video/cache_mib", 2048).toInt());
-  form->addRow(tr("Decoded-frame cache (next open)"), cache);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  form->addRow(buttons);
-  if (dialog.exec() == QDialog::Accepted) QSettings().setValue("video/cache_mib", cache->value());
-}
-
-void MainWindow::OpenDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("ChiroTrack projects (*.chiro)"));
-  if (!path.isEmpty()) OpenProject(path);
-}
-
-void MainWindow::OpenDemo() {
-  const QString path = EnsureDemoWithProgress(this);
-  if (!path.isEmpty()) OpenProject(path);
-}
-
-void MainWindow::AddRecent(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value("recent").toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > kMaxRecent) recent.removeLast();
-  settings.setValue("recent", recent);
-  RebuildRecentMenu();
-}
-
-void MainWindow::RebuildRecentMenu() {
-  recent_menu_->clear();
-  const QStringList recent = QSettings().value("recent").toStringList();
-  for (const QString& path : recent) recent_menu_->addAction(path, this, [this, path] { OpenProject(path); });
-  recent_menu_->setEnabled(!recent.isEmpty());
 }
 
 void MainWindow::Report(const QString& title, const QString& message) {

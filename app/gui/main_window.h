@@ -1,6 +1,7 @@
 // The workbench window: the camera grid, the frame controls and completeness
 // timeline, the marker list, image and labelling options, menus and shortcuts.
 // It shows one WorkbenchDocument and turns what the person does into its calls.
+// The menus and their dialogs are in main_window_menus.cpp.
 #pragma once
 
 #include <QMainWindow>
