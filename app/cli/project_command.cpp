@@ -35,21 +35,6 @@ struct ProjectOptions {
 
 session::Project OpenProject(const std::string& path) { return OrThrow(session::Project::Open(path)); }
 
-std::vector<int> ParseOffsets(const std::string& text, size_t cameras) {
-  std::vector<int> offsets(cameras, 0);
-  if (text.empty()) return offsets;
-  const std::vector<std::string> fields = util::SplitFields(text, ',');
-  if (fields.size() != cameras) {
-    throw CommandError(fmt::format("--offsets has {} values for {} cameras", fields.size(), cameras));
-  }
-  for (size_t k = 0; k < cameras; ++k) {
-    const auto value = util::ParseInt(fields[k]);
-    if (!value) throw CommandError("--offsets '" + fields[k] + "': expected a whole number of frames");
-    offsets[k] = *value;
-  }
-  return offsets;
-}
-
 void New(const ProjectOptions& o) {
   if (o.videos.empty() == o.images.empty()) throw CommandError("give either --videos or --images (one per camera)");
   camera::Calibration calibration = LoadCalibration(o.calibration);
@@ -60,11 +45,15 @@ void New(const ProjectOptions& o) {
   const std::string skeleton = o.skeleton.empty() ? std::string() : OrThrow(util::ReadTextFile(o.skeleton));
   const bool videos = !o.videos.empty();
   const std::vector<std::string>& paths = videos ? o.videos : o.images;
+  auto offsets = session::ParseFrameOffsets(o.offsets);
+  if (!offsets) throw CommandError("--offsets " + offsets.error().message);
   const session::SourceRequest request{paths, videos ? session::SourceKind::kVideo : session::SourceKind::kImages,
-                                       o.fps, ParseOffsets(o.offsets, paths.size())};
+                                       o.fps, std::move(*offsets)};
   const session::ProjectSetup setup = OrThrow(session::MakeProjectSetup(std::move(calibration), request, skeleton));
   const session::Project project = OrThrow(session::Project::Create(o.out, setup));
-  if (const std::string mismatch = session::FrameCountMismatch(project.sources()); !mismatch.empty()) {
+  std::vector<int> frame_counts;
+  for (const session::CameraSource& source : project.sources()) frame_counts.push_back(source.frame_count);
+  if (const std::string mismatch = session::FrameCountMismatch(frame_counts); !mismatch.empty()) {
     fmt::print(stderr, "warning: the cameras' frame counts disagree ({}); check the offsets\n", mismatch);
   }
   fmt::print("created {}: {} cameras, {} frames\n", o.out, project.sources().size(), project.num_frames());

@@ -11,29 +11,12 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QVBoxLayout>
-#include <algorithm>
 
 #include "core/camera/calibration.h"
 #include "core/session/project_setup.h"
 #include "core/util/natural_sort.h"
-#include "core/util/text.h"
 
 namespace chiro::gui {
-namespace {
-
-util::Expected<std::vector<int>> ParseOffsets(const QString& text) {
-  std::vector<int> offsets;
-  if (text.trimmed().isEmpty()) return offsets;
-  for (const std::string& field : util::SplitFields(text.toStdString(), ',')) {
-    const auto value = util::ParseInt(field);
-    if (!value) return util::Error{"offsets: '" + field + "' is not a whole number of frames"};
-    offsets.push_back(*value);
-  }
-  return offsets;
-}
-
-}  // namespace
-
 NewProjectDialog::NewProjectDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("New project"));
   auto* form = new QFormLayout;
@@ -136,8 +119,8 @@ void NewProjectDialog::accept() {
   auto calibration = camera::ReadCalibration({calibration_->text().toStdString()});
   if (!calibration) return fail(calibration.error().message);
   if (auto status = camera::RequireOriginForProfiles(*calibration); !status) return fail(status.error().message);
-  const auto offsets = ParseOffsets(offsets_->text());
-  if (!offsets) return fail(offsets.error().message);
+  const auto offsets = session::ParseFrameOffsets(offsets_->text().toStdString());
+  if (!offsets) return fail("Frame offsets: " + offsets.error().message);
   session::SourceRequest request;
   for (int i = 0; i < sources_->count(); ++i) request.paths.push_back(sources_->item(i)->text().toStdString());
   request.kind = videos_->isChecked() ? session::SourceKind::kVideo : session::SourceKind::kImages;

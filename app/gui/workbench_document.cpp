@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "app/gui/label_command.h"
+#include "core/session/project_setup.h"
 #include "core/video/blob_centroid.h"
 #include "core/video/frame_source.h"
 #include "widgets/overlay_geometry.h"
@@ -105,14 +106,11 @@ util::Expected<std::unique_ptr<WorkbenchDocument>> WorkbenchDocument::Open(const
                                       doc->camera_problems_[static_cast<size_t>(k)]);
     }
   }
-  int shortest = doc->num_frames_, longest = 0;
-  for (const auto& source : sources) {
-    shortest = std::min(shortest, source->frame_count());
-    longest = std::max(longest, source->frame_count());
-  }
-  if (shortest != longest) {
-    doc->source_problems_.push_back(
-        QString("the videos have different lengths (%1 to %2 frames): check the frame offsets").arg(shortest).arg(longest));
+  std::vector<int> frame_counts;
+  for (const auto& source : sources) frame_counts.push_back(source->frame_count());
+  if (const std::string mismatch = session::FrameCountMismatch(frame_counts); !mismatch.empty()) {
+    doc->source_problems_.push_back(QString("the videos have different lengths (%1): check the frame offsets")
+                                        .arg(QString::fromStdString(mismatch)));
   }
 
   labelling::LabellingOptions guidance;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/util/text.h"
 #include "core/video/source_probe.h"
 
 namespace chiro::session {
@@ -31,12 +32,22 @@ util::Expected<ProjectSetup> MakeProjectSetup(camera::Calibration calibration, c
   return setup;
 }
 
-std::string FrameCountMismatch(const std::vector<CameraSource>& sources) {
-  if (sources.empty()) return {};
-  const auto [shortest, longest] = std::minmax_element(
-      sources.begin(), sources.end(), [](const auto& a, const auto& b) { return a.frame_count < b.frame_count; });
-  if (shortest->frame_count == longest->frame_count) return {};
-  return std::to_string(shortest->frame_count) + " to " + std::to_string(longest->frame_count) + " frames";
+util::Expected<std::vector<int>> ParseFrameOffsets(const std::string& text) {
+  std::vector<int> offsets;
+  if (util::Trim(text).empty()) return offsets;
+  for (const std::string& field : util::SplitFields(text, ',')) {
+    const auto value = util::ParseInt(field);
+    if (!value) return util::Error{"'" + field + "' is not a whole number of frames"};
+    offsets.push_back(*value);
+  }
+  return offsets;
+}
+
+std::string FrameCountMismatch(const std::vector<int>& frame_counts) {
+  if (frame_counts.empty()) return {};
+  const auto [shortest, longest] = std::minmax_element(frame_counts.begin(), frame_counts.end());
+  if (*shortest == *longest) return {};
+  return std::to_string(*shortest) + " to " + std::to_string(*longest) + " frames";
 }
 
 }  // namespace chiro::session

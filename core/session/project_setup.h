@@ -21,7 +21,10 @@ struct SourceRequest {
 util::Expected<ProjectSetup> MakeProjectSetup(camera::Calibration calibration, const SourceRequest& request,
                                               std::string skeleton_json = {});
 
-// "3 to 5 frames" when the sources' frame counts disagree, else empty.
-std::string FrameCountMismatch(const std::vector<CameraSource>& sources);
+// "0,3,-1": one whole number of frames per camera; empty text: none (all 0).
+util::Expected<std::vector<int>> ParseFrameOffsets(const std::string& text);
+
+// "3 to 5 frames" when the frame counts disagree, else empty.
+std::string FrameCountMismatch(const std::vector<int>& frame_counts);
 
 }  // namespace chiro::session
