@@ -222,22 +222,31 @@ std::optional<Eigen::Vector2d> WorkbenchDocument::Snap(int camera, const Eigen::
   return video::BlobCentroid(*image, px, search, widgets::kChi2TwoDof95);
 }
 
-void WorkbenchDocument::ClickLabel(int camera, const Eigen::Vector2d& px) {
-  const int marker = current_marker_;
-  const labelling::Prediction prediction = PredictionAt(camera, marker);  // before this click corrects it
-  session::Label label{frame_, camera, marker, px, session::LabelProvenance::kManual, {}};
+session::Label WorkbenchDocument::NewLabel(int camera, int marker, const Eigen::Vector2d& px,
+                                          session::LabelProvenance provenance, const labelling::Prediction& prediction) {
+  session::Label label{frame_, camera, marker, px, provenance, {}};
   if (snap_) {
     if (const auto snapped = Snap(camera, px, prediction)) {
       label.px = *snapped;
       label.provenance = session::LabelProvenance::kSnapped;
     }
   }
+  return label;
+}
+
+QString WorkbenchDocument::MarkerName(int marker) const {
+  return QString::fromStdString(skeleton().markers()[static_cast<size_t>(marker)].name);
+}
+
+void WorkbenchDocument::ClickLabel(int camera, const Eigen::Vector2d& px) {
+  const int marker = current_marker_;
+  const labelling::Prediction prediction = PredictionAt(camera, marker);  // before this click corrects it
+  const session::Label label = NewLabel(camera, marker, px, session::LabelProvenance::kManual, prediction);
   const LabelKey key{frame_, camera, marker};
   const bool gated = prediction.shown && prediction.cov_px2.trace() > 0 &&
                      widgets::MahalanobisSquared(label.px - prediction.mean_px, prediction.cov_px2) > widgets::kChi2TwoDof99;
   if (gated) flagged_.insert(Index(key)); else flagged_.erase(Index(key));
-  PushEdit(key, label, tr("Label %1 in %2").arg(QString::fromStdString(skeleton().markers()[static_cast<size_t>(marker)].name),
-                                                QString::fromStdString(cameras()[static_cast<size_t>(camera)].name())));
+  PushEdit(key, label, tr("Label %1 in %2").arg(MarkerName(marker), QString::fromStdString(cameras()[static_cast<size_t>(camera)].name())));
   if (auto_advance_) Advance();
 }
 
@@ -249,30 +258,25 @@ void WorkbenchDocument::MoveLabel(int camera, int marker, const Eigen::Vector2d&
   label->px = px;
   label->provenance = session::LabelProvenance::kManual;
   flagged_.erase(Index({frame_, camera, marker}));
-  PushEdit({frame_, camera, marker}, label, tr("Move %1").arg(QString::fromStdString(skeleton().markers()[static_cast<size_t>(marker)].name)));
+  PushEdit({frame_, camera, marker}, label, tr("Move %1").arg(MarkerName(marker)));
 }
 
 void WorkbenchDocument::DeleteLabel(int camera, int marker) {
   if (!LabelAt(frame_, camera, marker)) return;
-  PushEdit({frame_, camera, marker}, std::nullopt, tr("Delete %1").arg(QString::fromStdString(skeleton().markers()[static_cast<size_t>(marker)].name)));
+  PushEdit({frame_, camera, marker}, std::nullopt, tr("Delete %1").arg(MarkerName(marker)));
 }
 
 void WorkbenchDocument::MarkUntrackable(int camera, int marker) {
   session::Label label{frame_, camera, marker, Eigen::Vector2d::Zero(), session::LabelProvenance::kUntrackable, {}};
-  PushEdit({frame_, camera, marker}, label, tr("Mark %1 untrackable").arg(QString::fromStdString(skeleton().markers()[static_cast<size_t>(marker)].name)));
+  PushEdit({frame_, camera, marker}, label, tr("Mark %1 untrackable").arg(MarkerName(marker)));
 }
 
 bool WorkbenchDocument::AcceptPrediction(int camera, int marker) {
   const labelling::Prediction prediction = PredictionAt(camera, marker);
   if (!prediction.shown || LabelAt(frame_, camera, marker)) return false;
-  session::Label label{frame_, camera, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, {}};
-  if (snap_) {
-    if (const auto snapped = Snap(camera, prediction.mean_px, prediction)) {
-      label.px = *snapped;
-      label.provenance = session::LabelProvenance::kSnapped;
-    }
-  }
-  PushEdit({frame_, camera, marker}, label, tr("Accept %1").arg(QString::fromStdString(skeleton().markers()[static_cast<size_t>(marker)].name)));
+  PushEdit({frame_, camera, marker},
+           NewLabel(camera, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, prediction),
+           tr("Accept %1").arg(MarkerName(marker)));
   return true;
 }
 
@@ -282,16 +286,11 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   for (int k = 0; k < num_cameras(); ++k)
     if (PredictionAt(k, marker).shown && !LabelAt(frame_, k, marker)) shown.emplace_back(k, PredictionAt(k, marker));
   if (shown.empty()) return 0;
-  auto* all = new QUndoCommand(tr("Accept %1 in %2 cameras").arg(QString::fromStdString(skeleton().markers()[static_cast<size_t>(marker)].name)).arg(shown.size()));
+  auto* all = new QUndoCommand(tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(shown.size()));
   for (const auto& [k, prediction] : shown) {
-    session::Label label{frame_, k, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, {}};
-    if (snap_) {
-      if (const auto snapped = Snap(k, prediction.mean_px, prediction)) {
-        label.px = *snapped;
-        label.provenance = session::LabelProvenance::kSnapped;
-      }
-    }
-    new LabelCommand(this, {frame_, k, marker}, std::nullopt, label, QString(), all);
+    new LabelCommand(this, {frame_, k, marker}, std::nullopt,
+                     NewLabel(k, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, prediction),
+                     QString(), all);
   }
   undo_.push(all);
   return static_cast<int>(shown.size());

@@ -98,6 +98,10 @@ class WorkbenchDocument : public QObject {
   std::int64_t Index(const LabelKey& key) const;
   void PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text);
   std::optional<Eigen::Vector2d> Snap(int camera, const Eigen::Vector2d& px, const labelling::Prediction& prediction);
+  // A label of this frame at px, snapped to the blob (provenance "snapped") when snapping is on and finds one.
+  session::Label NewLabel(int camera, int marker, const Eigen::Vector2d& px, session::LabelProvenance provenance,
+                          const labelling::Prediction& prediction);
+  QString MarkerName(int marker) const;
   void Advance();
   void ScheduleReplay();  // continues a pending filter replay between events
 
