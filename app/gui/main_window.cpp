@@ -177,8 +177,9 @@ void MainWindow::RefreshTileImage(int camera) {
 
 void MainWindow::RefreshOverlays() {
   if (!document_) return;
+  std::vector<widgets::TileOverlay> overlays = BuildTileOverlays(*document_, show_);
   for (int k = 0; k < grid_->count(); ++k) {
-    grid_->tile(k)->SetOverlay(BuildTileOverlay(*document_, k, show_));
+    grid_->tile(k)->SetOverlay(std::move(overlays[static_cast<size_t>(k)]));
     RefreshTileImage(k);  // the header counts labels
   }
 }

@@ -1,5 +1,7 @@
 #include "app/gui/tile_overlays.h"
 
+#include <optional>
+
 #include "core/camera/epipolar.h"
 #include "core/camera/triangulation.h"
 
@@ -10,51 +12,62 @@ QColor MarkerColour(const kinematics::Skeleton& skeleton, int marker) {
   return QColor(c[0], c[1], c[2]);
 }
 
-widgets::TileOverlay BuildTileOverlay(const WorkbenchDocument& document, int camera,
-                                      const widgets::OverlayVisibility& show) {
-  widgets::TileOverlay overlay;
-  overlay.show = show;
-  overlay.current_marker = document.current_marker();
+std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& document,
+                                                    const widgets::OverlayVisibility& show) {
   const int frame = document.frame();
-  const kinematics::Skeleton& skeleton = document.skeleton();
-  for (int m = 0; m < document.num_markers(); ++m) {
-    const QColor colour = MarkerColour(skeleton, m);
-    overlay.marker_names.push_back(QString::fromStdString(skeleton.markers()[static_cast<size_t>(m)].name));
-    if (const auto label = document.LabelAt(frame, camera, m)) {
-      overlay.labels.push_back({m, label->px, label->provenance, colour, document.Flagged(frame, camera, m)});
-    } else if (const labelling::Prediction& p = document.PredictionAt(camera, m); p.shown) {
-      overlay.predictions.push_back({m, p.mean_px, p.cov_px2, colour});
-    }
-  }
-
   const int marker = document.current_marker();
+  const kinematics::Skeleton& skeleton = document.skeleton();
   const auto& cameras = document.cameras();
+
+  std::vector<QString> names;
+  std::vector<QColor> colours;
+  for (int m = 0; m < document.num_markers(); ++m) {
+    names.push_back(QString::fromStdString(skeleton.markers()[static_cast<size_t>(m)].name));
+    colours.push_back(MarkerColour(skeleton, m));
+  }
+  // The current marker where it has a position, and its triangulation from them.
   std::vector<camera::PixelObservation> seen;
-  camera::EpipolarOptions epipolar;
-  epipolar.samples = 200;  // smooth at tile size, cheap enough for 20 cameras per click
   for (int k = 0; k < document.num_cameras(); ++k) {
     const auto label = document.LabelAt(frame, k, marker);
-    if (!label || label->provenance == session::LabelProvenance::kUntrackable) continue;
-    seen.push_back({k, label->px});
-    if (k != camera && show.epipolar) {
-      for (auto& curve : camera::EpipolarCurve(cameras[static_cast<size_t>(k)], label->px, cameras[static_cast<size_t>(camera)], epipolar))
-        overlay.epipolar.push_back(std::move(curve));
-    }
+    if (label && label->provenance != session::LabelProvenance::kUntrackable) seen.push_back({k, label->px});
   }
+  std::optional<Eigen::Vector3d> marker_in_world;
   if (show.reprojection && seen.size() >= 2) {
     const camera::TriangulatedPoint point = camera::Triangulate(cameras, seen);
-    const camera::Camera& here = cameras[static_cast<size_t>(camera)];
-    if (point.valid && here.Depth(point.x_in_world) > 0) {
-      widgets::Reprojection reprojection;
-      reprojection.px = here.Project(point.x_in_world);
-      if (const auto label = document.LabelAt(frame, camera, marker);
-          label && label->provenance != session::LabelProvenance::kUntrackable) {
-        reprojection.label_px = label->px;
+    if (point.valid) marker_in_world = point.x_in_world;
+  }
+  camera::EpipolarOptions epipolar;
+  epipolar.samples = 200;  // smooth at tile size, cheap enough for 20 cameras per click
+
+  std::vector<widgets::TileOverlay> overlays(static_cast<size_t>(document.num_cameras()));
+  for (int camera = 0; camera < document.num_cameras(); ++camera) {
+    widgets::TileOverlay& overlay = overlays[static_cast<size_t>(camera)];
+    overlay.show = show;
+    overlay.current_marker = marker;
+    overlay.marker_names = names;
+    for (int m = 0; m < document.num_markers(); ++m) {
+      const QColor& colour = colours[static_cast<size_t>(m)];
+      if (const auto label = document.LabelAt(frame, camera, m)) {
+        overlay.labels.push_back({m, label->px, label->provenance, colour, document.Flagged(frame, camera, m)});
+      } else if (const labelling::Prediction& p = document.PredictionAt(camera, m); p.shown) {
+        overlay.predictions.push_back({m, p.mean_px, p.cov_px2, colour});
       }
-      overlay.reprojection = reprojection;
+    }
+    const camera::Camera& here = cameras[static_cast<size_t>(camera)];
+    std::optional<Eigen::Vector2d> label_here;
+    for (const camera::PixelObservation& observation : seen) {
+      if (observation.camera == camera) {
+        label_here = observation.raw_px;
+      } else if (show.epipolar) {
+        for (auto& curve : camera::EpipolarCurve(cameras[static_cast<size_t>(observation.camera)], observation.raw_px, here, epipolar))
+          overlay.epipolar.push_back(std::move(curve));
+      }
+    }
+    if (marker_in_world && here.Depth(*marker_in_world) > 0) {
+      overlay.reprojection = widgets::Reprojection{here.Project(*marker_in_world), label_here};
     }
   }
-  return overlay;
+  return overlays;
 }
 
 }  // namespace chiro::gui

@@ -4,13 +4,17 @@
 // reprojection.
 #pragma once
 
+#include <vector>
+
 #include "app/gui/workbench_document.h"
 #include "widgets/tile_overlay.h"
 
 namespace chiro::gui {
 
-widgets::TileOverlay BuildTileOverlay(const WorkbenchDocument& document, int camera,
-                                      const widgets::OverlayVisibility& show);
+// One overlay per camera. What the tiles share (the current marker's labels
+// and its triangulation, the marker names) is computed once.
+std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& document,
+                                                    const widgets::OverlayVisibility& show);
 
 QColor MarkerColour(const kinematics::Skeleton& skeleton, int marker);
 
