@@ -91,22 +91,26 @@ void CameraTile::ZoomAt(double zoom, const Eigen::Vector2d& centre_px) {
   update();
 }
 
+Eigen::Vector2d CameraTile::ImageSize() const {
+  return image_.empty() ? Eigen::Vector2d(1280, 720) : Eigen::Vector2d(image_.cols, image_.rows);  // 720p until a frame arrives
+}
+
+Eigen::Vector2d CameraTile::CentrePx() const {
+  return centre_px_.x() < 0 ? Eigen::Vector2d(ImageSize() / 2 - Eigen::Vector2d::Constant(0.5)) : centre_px_;
+}
+
 double CameraTile::Scale() const {
-  const double w = image_.empty() ? 1280 : image_.cols, h = image_.empty() ? 720 : image_.rows;
-  return std::min(width() / w, height() / h) * zoom_;
+  const Eigen::Vector2d size = ImageSize();
+  return std::min(width() / size.x(), height() / size.y()) * zoom_;
 }
 
 QPointF CameraTile::WidgetFromImage(const Eigen::Vector2d& image_px) const {
-  const double w = image_.empty() ? 1280 : image_.cols, h = image_.empty() ? 720 : image_.rows;
-  const Eigen::Vector2d centre = centre_px_.x() < 0 ? Eigen::Vector2d(w / 2 - 0.5, h / 2 - 0.5) : centre_px_;
-  const Eigen::Vector2d p = (image_px - centre) * Scale();
+  const Eigen::Vector2d p = (image_px - CentrePx()) * Scale();
   return QPointF(width() / 2.0 + p.x(), height() / 2.0 + p.y());
 }
 
 Eigen::Vector2d CameraTile::ImageFromWidget(const QPointF& widget_px) const {
-  const double w = image_.empty() ? 1280 : image_.cols, h = image_.empty() ? 720 : image_.rows;
-  const Eigen::Vector2d centre = centre_px_.x() < 0 ? Eigen::Vector2d(w / 2 - 0.5, h / 2 - 0.5) : centre_px_;
-  return centre + Eigen::Vector2d(widget_px.x() - width() / 2.0, widget_px.y() - height() / 2.0) / Scale();
+  return CentrePx() + Eigen::Vector2d(widget_px.x() - width() / 2.0, widget_px.y() - height() / 2.0) / Scale();
 }
 
 QRectF CameraTile::ImageRect() const {

@@ -59,6 +59,8 @@ class CameraTile : public QWidget {
   void leaveEvent(QEvent* event) override;
 
  private:
+  Eigen::Vector2d ImageSize() const;
+  Eigen::Vector2d CentrePx() const;  // the image pixel at the tile's centre
   double Scale() const;  // widget pixels per image pixel
   QRectF ImageRect() const;
   const QImage& DisplayImage();  // adjusted, at the scale shown

@@ -1,16 +1,8 @@
 #include "widgets/marker_style.h"
 
 #include <QPolygonF>
-#include <array>
 
 namespace chiro::widgets {
-
-QColor MarkerColor(int marker, int group, int num_groups) {
-  // Groups take distinct hue bands; markers within a group vary in lightness.
-  const double hue = std::fmod(0.08 + static_cast<double>(group) / std::max(1, num_groups), 1.0);
-  const double value = 0.75 + 0.25 * ((marker * 7) % 4) / 3.0;
-  return QColor::fromHsvF(static_cast<float>(hue), 0.85f, static_cast<float>(value));
-}
 
 void DrawLabelShape(QPainter& painter, const QPointF& at, double r, session::LabelProvenance provenance,
                     const QColor& color) {

@@ -1,5 +1,5 @@
-// How markers look in every view: one colour per marker, hue by estimation
-// group (body, then outward to the wing tips), shape by provenance.
+// How a label looks in every view: its shape tells its provenance (the
+// colour is the marker's, from the skeleton file).
 #pragma once
 
 #include <QColor>
@@ -9,8 +9,6 @@
 #include "core/session/project.h"
 
 namespace chiro::widgets {
-
-QColor MarkerColor(int marker, int group, int num_groups);
 
 // Manual: filled disc; accepted prediction: ring; snapped: filled diamond;
 // imported: square; interpolated: triangle; untrackable: a cross.

@@ -2,9 +2,9 @@
 // to one H.264 video per camera, with its first frames labelled from the ground
 // truth (provenance "imported") so the guidance shows at once.
 //
-// Layout of the folder: demo.chiro, calibration.toml, truth.csv and
-// videos/<camera>.mp4. A folder whose demo.chiro opens is reused as it is;
-// a half-built one (cancelled, crashed) is built again.
+// Layout of the folder: demo.chiro, calibration.toml and videos/<camera>.mp4.
+// A folder whose demo.chiro opens is reused as it is; a half-built one
+// (cancelled, crashed) is built again.
 #pragma once
 
 #include <string>
