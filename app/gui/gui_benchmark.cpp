@@ -24,9 +24,14 @@ double ThreadCpuMs() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
-// Events until every visible tile has the frame, then one synchronous repaint.
-void UntilShownAndPainted(MainWindow& window) {
+// Events until every visible tile has the frame.
+void UntilShown(MainWindow& window) {
   while (!window.VisibleFramesShown()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+}
+
+// ... then one synchronous repaint.
+void UntilShownAndPainted(MainWindow& window) {
+  UntilShown(window);
   window.grid()->repaint();
 }
 
@@ -62,7 +67,7 @@ nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& op
     const auto start = Clock::now();
     doc.SetFrame(doc.frame() + 1);
     set_frame.push_back(MsSince(start));
-    while (!window.VisibleFramesShown()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+    UntilShown(window);
     shown.push_back(MsSince(start));
     window.grid()->repaint();
     step.push_back(MsSince(start));
@@ -70,13 +75,6 @@ nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& op
   out["step"] = Summary(step);
   out["step"]["shown_median_ms"] = util::Median(shown);
   out["step"]["guidance_and_overlays_median_ms"] = util::Median(set_frame);
-  std::vector<double> repaint;
-  for (int i = 0; i < 10; ++i) {
-    const auto start = Clock::now();
-    window.grid()->repaint();
-    repaint.push_back(MsSince(start));
-  }
-  out["repaint_unchanged_median_ms"] = util::Median(repaint);
 
   // Playing: back to back, as fast as the frames decode and paint.
   doc.SetFrame(0);
