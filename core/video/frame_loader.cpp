@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <chrono>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 #include "core/util/check.h"
 
 namespace chiro::video {
@@ -40,28 +45,33 @@ void FrameLoader::SetCurrentFrame(int frame) {
   {
     std::lock_guard lock(mutex_);
     current_frame_ = frame;
-    // The prefetch window of every camera must fit in half the cache, or its
-    // frames would push each other (and the current frame) out.
-    // Until a frame has been decoded its size is unknown: no prefetch yet.
-    int ahead = 0, behind = 0;
-    if (frame_bytes_ > 0) {
-      ahead = options_.prefetch_ahead;
-      behind = options_.prefetch_behind;
-      const long window = static_cast<long>(cache_.budget() / (2 * frame_bytes_ * cameras_.size()));
-      behind = static_cast<int>(std::clamp<long>(window - 1, 0, behind));
-      ahead = static_cast<int>(std::clamp<long>(window - 1 - behind, 0, ahead));
-    }
-    for (Camera& camera : cameras_) {
-      camera.pending.clear();  // stale requests go: the user has moved on
-      auto want = [&](int f) {
-        const int source_frame = SourceFrame(camera, f);
-        if (source_frame >= 0 && !camera.failed[static_cast<size_t>(source_frame)]) camera.pending.push_back(f);
-      };
-      for (int f = frame; f <= frame + ahead; ++f) want(f);
-      for (int f = frame - 1; f >= frame - behind; --f) want(f);
-    }
+    PlanLocked();
   }
   work_.notify_all();
+}
+
+void FrameLoader::PlanLocked() {
+  const int frame = current_frame_;
+  // The prefetch window of every camera must fit in half the cache, or its
+  // frames would push each other (and the current frame) out.
+  // Until a frame has been decoded its size is unknown: no prefetch yet.
+  int ahead = 0, behind = 0;
+  if (frame_bytes_ > 0) {
+    ahead = options_.prefetch_ahead;
+    behind = options_.prefetch_behind;
+    const long window = static_cast<long>(cache_.budget() / (2 * frame_bytes_ * cameras_.size()));
+    behind = static_cast<int>(std::clamp<long>(window - 1, 0, behind));
+    ahead = static_cast<int>(std::clamp<long>(window - 1 - behind, 0, ahead));
+  }
+  for (Camera& camera : cameras_) {
+    camera.pending.clear();  // stale requests go: the user has moved on
+    auto want = [&](int f) {
+      const int source_frame = SourceFrame(camera, f);
+      if (source_frame >= 0 && !camera.failed[static_cast<size_t>(source_frame)]) camera.pending.push_back(f);
+    };
+    for (int f = frame; f <= frame + ahead; ++f) want(f);
+    for (int f = frame - 1; f >= frame - behind; --f) want(f);
+  }
 }
 
 std::optional<cv::Mat> FrameLoader::Get(int camera, int frame) { return cache_.Find(camera, frame); }
@@ -112,6 +122,10 @@ std::vector<std::string> FrameLoader::errors() const {
 }
 
 void FrameLoader::Work() {
+#ifdef __linux__
+  // On Linux, nice is per thread: this lowers only the calling worker.
+  if (options_.worker_nice > 0) setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), getpriority(PRIO_PROCESS, 0) + options_.worker_nice);
+#endif
   std::unique_lock lock(mutex_);
   while (true) {
     // First every camera's current frame, then the prefetch; round robin over
@@ -150,6 +164,10 @@ void FrameLoader::Work() {
     const size_t bytes = buffer.total() * buffer.elemSize();
     if (image) cache_.Insert(chosen, frame, std::move(buffer));
     lock.lock();
+    if (image && frame_bytes_ == 0) {
+      frame_bytes_ = bytes;
+      PlanLocked();  // the frame size is known now: plan the prefetch the first plan left out
+    }
     if (image) frame_bytes_ = std::max(frame_bytes_, bytes);
     camera.busy = false;
     if (!image) {

@@ -29,6 +29,9 @@ struct LoaderOptions {
   int threads = 2;
   int prefetch_ahead = 8;
   int prefetch_behind = 2;
+  // Added to the decoding threads' nice value (Linux), so that when both want
+  // the CPU the thread that paints wins over the one that prefetches.
+  int worker_nice = 5;
   // Per camera (empty: all 0): its frame i shows project frame i - offset.
   // The loader's frames are project frames.
   std::vector<int> frame_offsets;
@@ -69,6 +72,7 @@ class FrameLoader {
   };
   void Work();
   bool Settled(int camera, int frame) const;  // decoded, failed or not filmed; mutex_ held
+  void PlanLocked();  // the current frame and its prefetch window, per camera; mutex_ held
   // The camera's own frame index of a project frame, or -1 when it did not film it.
   static int SourceFrame(const Camera& camera, int frame);
 

@@ -131,6 +131,18 @@ TEST(FrameLoader, DecodesTheCurrentFrameOfEveryCameraInTheBackground) {
   for (const std::string& error : loader.errors()) EXPECT_TRUE(error.empty()) << error;
 }
 
+TEST(FrameLoader, PrefetchesAheadOfTheFirstFrameWithoutAnotherMove) {
+  // The window needs the frame size, known only after the first decode; the
+  // person who opens a project and looks should find the next frames ready.
+  const std::string dir = test::MakeTempDir();
+  std::vector<std::unique_ptr<FrameSource>> sources;
+  sources.push_back(VideoFileSource::Open(WriteVideo(dir, "c.mp4", 20, cv::VideoWriter::fourcc('m', 'p', '4', 'v'))).value());
+  FrameLoader loader(std::move(sources));
+  loader.WaitForFrame(0);
+  for (int i = 0; i < 500 && !loader.cache().Contains(0, 3); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(loader.cache().Contains(0, 3)) << "frame 3 is prefetched while frame 0 stays current";
+}
+
 TEST(FrameLoader, FrameOffsetsMapProjectFramesToEachCamerasOwn) {
   const std::string dir = test::MakeTempDir();
   const std::string path = WriteVideo(dir, "c.mp4", 20, cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
