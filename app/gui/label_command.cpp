@@ -2,19 +2,19 @@
 
 namespace chiro::gui {
 
-LabelCommand::LabelCommand(WorkbenchDocument* document, LabelKey key, std::optional<session::Label> before,
-                           std::optional<session::Label> after, const QString& text, QUndoCommand* parent)
+LabelCommand::LabelCommand(WorkbenchDocument* document, LabelKey key, State before, State after, const QString& text,
+                           QUndoCommand* parent)
     : QUndoCommand(text, parent), document_(document), key_(key), before_(std::move(before)), after_(std::move(after)) {}
 
 // Undo and redo show the frame they change, so the person sees what happened.
 void LabelCommand::redo() {
   document_->SetFrame(key_.frame);
-  document_->ApplyLabel(key_, after_);
+  document_->ApplyLabel(key_, after_.label, after_.flagged);
 }
 
 void LabelCommand::undo() {
   document_->SetFrame(key_.frame);
-  document_->ApplyLabel(key_, before_);
+  document_->ApplyLabel(key_, before_.label, before_.flagged);
 }
 
 }  // namespace chiro::gui

@@ -1,4 +1,5 @@
-// One label edit as an undo command: the label before and after (nullopt: none).
+// One label edit as an undo command: the label before and after (nullopt: none),
+// each with its Mahalanobis-gate flag, so that redo brings the flag back too.
 // A drag is one command (the tile reports it on release).
 #pragma once
 
@@ -11,15 +12,19 @@ namespace chiro::gui {
 
 class LabelCommand : public QUndoCommand {
  public:
-  LabelCommand(WorkbenchDocument* document, LabelKey key, std::optional<session::Label> before,
-               std::optional<session::Label> after, const QString& text, QUndoCommand* parent = nullptr);
+  struct State {
+    std::optional<session::Label> label;
+    bool flagged = false;
+  };
+  LabelCommand(WorkbenchDocument* document, LabelKey key, State before, State after, const QString& text,
+               QUndoCommand* parent = nullptr);
   void redo() override;
   void undo() override;
 
  private:
   WorkbenchDocument* document_;
   LabelKey key_;
-  std::optional<session::Label> before_, after_;
+  State before_, after_;
 };
 
 }  // namespace chiro::gui

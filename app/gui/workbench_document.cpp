@@ -186,7 +186,7 @@ int WorkbenchDocument::NextIncompleteFrame(int after) const {
   return -1;
 }
 
-bool WorkbenchDocument::ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label) {
+bool WorkbenchDocument::ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label, bool flagged) {
   const util::Status written = label ? project_.SetLabel(*label) : project_.RemoveLabel(key.frame, key.camera, key.marker);
   if (!written) {
     emit problem(QString::fromStdString(written.error().message));
@@ -194,12 +194,12 @@ bool WorkbenchDocument::ApplyLabel(const LabelKey& key, const std::optional<sess
   }
   const std::int64_t index = Index(key);
   const bool had = labels_.count(index) > 0;
+  if (flagged && label) flagged_.insert(index); else flagged_.erase(index);
   if (label) {
     labels_[index] = *label;
     guidance_->Put(key.frame, key.marker, key.camera, label->px, ForGuidance(label->provenance));
   } else {
     labels_.erase(index);
-    flagged_.erase(index);
     guidance_->Put(key.frame, key.marker, key.camera, Eigen::Vector2d::Zero(), labelling::Provenance::kNone);
   }
   slots_done_[static_cast<size_t>(key.frame)] += (label ? 1 : 0) - (had ? 1 : 0);
@@ -208,8 +208,10 @@ bool WorkbenchDocument::ApplyLabel(const LabelKey& key, const std::optional<sess
   return true;
 }
 
-void WorkbenchDocument::PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text) {
-  undo_.push(new LabelCommand(this, key, LabelAt(key.frame, key.camera, key.marker), std::move(after), text));
+void WorkbenchDocument::PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text,
+                                 bool flagged) {
+  undo_.push(new LabelCommand(this, key, {LabelAt(key.frame, key.camera, key.marker), Flagged(key.frame, key.camera, key.marker)},
+                              {std::move(after), flagged}, text));
 }
 
 std::optional<Eigen::Vector2d> WorkbenchDocument::Snap(int camera, const Eigen::Vector2d& px,
@@ -245,8 +247,8 @@ void WorkbenchDocument::ClickLabel(int camera, const Eigen::Vector2d& px) {
   const LabelKey key{frame_, camera, marker};
   const bool gated = prediction.shown && prediction.cov_px2.trace() > 0 &&
                      widgets::MahalanobisSquared(label.px - prediction.mean_px, prediction.cov_px2) > widgets::kChi2TwoDof99;
-  if (gated) flagged_.insert(Index(key)); else flagged_.erase(Index(key));
-  PushEdit(key, label, tr("Label %1 in %2").arg(MarkerName(marker), QString::fromStdString(cameras()[static_cast<size_t>(camera)].name())));
+  PushEdit(key, label, tr("Label %1 in %2").arg(MarkerName(marker), QString::fromStdString(cameras()[static_cast<size_t>(camera)].name())),
+           gated);
   if (auto_advance_) Advance();
 }
 
@@ -256,8 +258,7 @@ void WorkbenchDocument::MoveLabel(int camera, int marker, const Eigen::Vector2d&
   auto label = LabelAt(frame_, camera, marker);
   if (!label) return;
   label->px = px;
-  label->provenance = session::LabelProvenance::kManual;
-  flagged_.erase(Index({frame_, camera, marker}));
+  label->provenance = session::LabelProvenance::kManual;  // a deliberate move: no longer flagged
   PushEdit({frame_, camera, marker}, label, tr("Move %1").arg(MarkerName(marker)));
 }
 
@@ -288,8 +289,8 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   if (shown.empty()) return 0;
   auto* all = new QUndoCommand(tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(shown.size()));
   for (const auto& [k, prediction] : shown) {
-    new LabelCommand(this, {frame_, k, marker}, std::nullopt,
-                     NewLabel(k, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, prediction),
+    new LabelCommand(this, {frame_, k, marker}, {},
+                     {NewLabel(k, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, prediction)},
                      QString(), all);
   }
   undo_.push(all);

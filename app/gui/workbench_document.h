@@ -84,7 +84,7 @@ class WorkbenchDocument : public QObject {
   int AcceptPredictionEverywhere(int marker);
 
   // The one write path, for LabelCommand. Returns false (and reports) when the file refused it.
-  bool ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label);
+  bool ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label, bool flagged = false);
 
  signals:
   void frameChanged(int frame);
@@ -96,7 +96,7 @@ class WorkbenchDocument : public QObject {
  private:
   explicit WorkbenchDocument(session::Project project);
   std::int64_t Index(const LabelKey& key) const;
-  void PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text);
+  void PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text, bool flagged = false);
   std::optional<Eigen::Vector2d> Snap(int camera, const Eigen::Vector2d& px, const labelling::Prediction& prediction);
   // A label of this frame at px, snapped to the blob (provenance "snapped") when snapping is on and finds one.
   session::Label NewLabel(int camera, int marker, const Eigen::Vector2d& px, session::LabelProvenance provenance,

@@ -1,6 +1,7 @@
 // The real main window, driven with mouse and keyboard events under Xvfb.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <QAction>
 #include <QListWidget>
 #include <QSlider>
@@ -107,6 +108,27 @@ TEST_F(Workbench, UndoRedoAndDraggingWriteThroughToTheFile) {
   EXPECT_NEAR(LabelInFile(project_, 2, 1, m)->px.x(), moved.x(), 1e-9);
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
   EXPECT_NEAR(doc_->LabelAt(2, 1, m)->px.x(), start.x(), 1e-9) << "undo puts it back";
+}
+
+TEST_F(Workbench, AClickFarOutsideTheEllipseIsFlaggedAndRedoBringsTheFlagBack) {
+  const int m = doc_->current_marker();
+  const labelling::Prediction p = doc_->PredictionAt(0, m);
+  ASSERT_TRUE(p.shown);
+  // 10 standard deviations along the ellipse's major axis: far past the 99% gate.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(p.cov_px2);
+  const Eigen::Vector2d far = p.mean_px + 10 * std::sqrt(axes.eigenvalues()(1)) * axes.eigenvectors().col(1);
+  ClickImage(tile(0), far);
+  ASSERT_TRUE(doc_->LabelAt(2, 0, m));
+  EXPECT_TRUE(doc_->Flagged(2, 0, m));
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(doc_->Flagged(2, 0, m));
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_TRUE(doc_->Flagged(2, 0, m)) << "redo restores the flag with the label";
+
+  doc_->SetCurrentMarker((m + 1) % doc_->num_markers());
+  const labelling::Prediction q = doc_->PredictionAt(1, doc_->current_marker());
+  ClickImage(tile(1), q.mean_px);
+  EXPECT_FALSE(doc_->Flagged(2, 1, doc_->current_marker())) << "a click on the prediction passes the gate";
 }
 
 TEST_F(Workbench, AcceptInAllCamerasThenTheNextFrameIsPredicted) {
