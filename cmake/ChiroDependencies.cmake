@@ -7,6 +7,9 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# libavcodec directly only to write videos with a chosen keyframe interval (core/synth/h264_writer.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
 # Helper: one library per core module, named chiro_<module>, linking only lower modules.
 function(chiro_add_module name)

@@ -25,6 +25,7 @@ add_executable(chiro_tests
   video/frame_source_test.cpp
   video/blob_centroid_test.cpp
   synth/flight_video_test.cpp
+  synth/h264_writer_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util

@@ -17,7 +17,9 @@ namespace chiro::gui {
 QString DemoFolder() {
   const QByteArray custom = qgetenv("CHIRO_DEMO_DIR");
   if (!custom.isEmpty()) return QString::fromLocal8Bit(custom);
-  return QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/demo";
+  // The number changes with the demo's content, so an older cached demo is not
+  // reused (2: the videos have a keyframe every 30 frames).
+  return QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/demo-2";
 }
 
 QString EnsureDemoWithProgress(QWidget* parent) {

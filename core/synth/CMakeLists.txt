@@ -1,3 +1,3 @@
 chiro_add_module(synth
-  SOURCES camera_rig.cpp flight.cpp observations.cpp flight_video.cpp
-  DEPS chiro::camera chiro::kinematics chiro::math chiro::util Eigen3::Eigen opencv_core opencv_imgproc opencv_videoio)
+  SOURCES camera_rig.cpp flight.cpp observations.cpp flight_video.cpp h264_writer.cpp
+  DEPS chiro::camera chiro::kinematics chiro::math chiro::util Eigen3::Eigen opencv_core opencv_imgproc opencv_videoio PkgConfig::LIBAV)

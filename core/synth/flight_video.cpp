@@ -2,11 +2,11 @@
 
 #include <map>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <optional>
 #include <vector>
 
 #include "core/kinematics/forward_kinematics.h"
+#include "core/synth/h264_writer.h"
 
 namespace chiro::synth {
 namespace {
@@ -116,14 +116,14 @@ util::Status WriteFlightVideo(const kinematics::Skeleton& skeleton, const Flight
                               const util::CancelToken* cancel) {
   const camera::ImageSize size = camera.image_size();
   if (!size.Known()) return util::Error{camera.name() + ": the camera has no image size; cannot render a video"};
-  cv::VideoWriter writer(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps,
-                         cv::Size(size.width, size.height));
-  if (!writer.isOpened()) return util::Error{path + ": cannot write an H.264 video here"};
+  auto writer = H264Writer::Open(path, cv::Size(size.width, size.height), {fps, options.keyframe_interval});
+  if (!writer) return writer.error();
   for (int f = 0; f < flight.num_frames(); ++f) {
     if (cancel && cancel->cancelled()) return util::Error{path + ": cancelled"};
-    writer.write(RenderFlightFrame(skeleton, flight.q.row(f).transpose(), camera, options, static_cast<unsigned>(f)));
+    const cv::Mat frame = RenderFlightFrame(skeleton, flight.q.row(f).transpose(), camera, options, static_cast<unsigned>(f));
+    if (auto written = (*writer)->Write(frame); !written) return written;
   }
-  return util::Ok{};
+  return (*writer)->Finish();
 }
 
 }  // namespace chiro::synth

@@ -24,12 +24,13 @@ struct VideoRenderOptions {
   double noise_grey = 4;       // standard deviation of the background noise
   double marker_radius_px = 2.2;
   unsigned seed = 1;
+  int keyframe_interval = 30;  // frames; a jump decodes from the keyframe before it
 };
 
 cv::Mat RenderFlightFrame(const kinematics::Skeleton& skeleton, const Eigen::VectorXd& q, const camera::Camera& camera,
                           const VideoRenderOptions& options, unsigned frame_seed);
 
-// H.264 in MP4 (OpenCV's FFmpeg backend); the frame rate is the flight's.
+// H.264 in MP4 (libx264 through libavcodec); the frame rate is the flight's.
 util::Status WriteFlightVideo(const kinematics::Skeleton& skeleton, const Flight& flight, const camera::Camera& camera,
                               double fps, const std::string& path, const VideoRenderOptions& options = {},
                               const util::CancelToken* cancel = nullptr);
