@@ -9,7 +9,11 @@ namespace chiro::io {
 util::Expected<CsvMatrix> ReadCsvMatrix(const std::string& path) {
   auto text = util::ReadTextFile(path);
   if (!text) return text.error();
-  const std::vector<std::string> lines = util::SplitLines(*text);
+  return ParseCsvMatrix(*text, path);
+}
+
+util::Expected<CsvMatrix> ParseCsvMatrix(const std::string& text, const std::string& path) {
+  const std::vector<std::string> lines = util::SplitLines(text);
   if (lines.empty()) return util::Error::At(path, 1, "empty file; expected a header of column names");
   CsvMatrix table;
   table.names = util::SplitFields(lines[0], ',');

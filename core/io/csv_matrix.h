@@ -16,6 +16,8 @@ struct CsvMatrix {
 };
 
 util::Expected<CsvMatrix> ReadCsvMatrix(const std::string& path);
+// The same from text in memory; errors name `source` as the file.
+util::Expected<CsvMatrix> ParseCsvMatrix(const std::string& text, const std::string& source);
 util::Status WriteCsvMatrix(const std::string& path, const CsvMatrix& table);
 
 }  // namespace chiro::io

@@ -1,0 +1,17 @@
+// OpenSim's TRC marker-trajectory file: tab-separated, a five-line header (see
+// ../shared/reference/formats.md), a blank line, then one row per frame of
+// frame number (from 1), time and X Y Z per marker. Missing markers are
+// empty fields, which OpenSim, Mokka and Vicon Nexus read as gaps.
+#pragma once
+
+#include <string>
+
+#include "core/camera/point_tracks.h"
+#include "core/util/expected.h"
+
+namespace chiro::io {
+
+// points.xyz in metres; the file is in millimetres.
+util::Status WriteTrc(const std::string& path, const camera::PointTracks3d& points, double rate_hz);
+
+}  // namespace chiro::io
