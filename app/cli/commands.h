@@ -25,5 +25,6 @@ void AddGpdmCommand(CLI::App& app);
 void AddMocapCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddProjectCommand(CLI::App& app);
+void AddProjectExportCommand(CLI::App& project);  // under chiro project
 
 }  // namespace chiro::cli

@@ -176,6 +176,8 @@ void AddProjectCommand(CLI::App& app) {
   AddEstimatorOptions(*track, o->estimator);
   track->add_option("--name", o->run_name, "The run's name (default: the method)");
   track->callback([o] { Track(*o); });
+
+  AddProjectExportCommand(*project);
 }
 
 }  // namespace chiro::cli

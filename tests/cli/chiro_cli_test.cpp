@@ -7,7 +7,11 @@
 #include <sys/wait.h>
 
 #include "core/camera/calibration.h"
+#include "core/io/csv_matrix.h"
 #include "core/io/dltdv_points.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/skeleton_file.h"
+#include "tests/io/c3d_reader.h"
 #include "core/util/text.h"
 #include "tests/support/scene.h"
 
@@ -212,6 +216,88 @@ TEST(ChiroCli, ProjectNewImportTrackExport) {
   run = Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " --out " + dir + "/x.chiro", dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("3 cameras but 1 videos"), std::string::npos) << run.err;
+}
+
+// A TRC's data rows: per frame, the marker coordinates (NaN for a gap).
+std::vector<std::vector<double>> TrcRows(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  const auto lines = util::SplitLines(test::ReadFile(path));
+  for (size_t l = 6; l < lines.size(); ++l) {
+    if (lines[l].empty()) continue;
+    std::vector<double> row;
+    const auto fields = util::SplitFields(lines[l], '\t');
+    for (size_t c = 2; c < fields.size(); ++c) row.push_back(*util::ParseDouble(fields[c], true));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(ChiroCli, ProjectExportWritesMarkersOfTheLabelsOrTheRunAndTheAngles) {
+  const std::string dir = test::MakeTempDir();
+  ASSERT_EQ(Chiro("synth --out " + dir + "/flight --cameras 3 --seconds 0.05", dir).exit_code, 0);
+  const std::vector<std::string> videos = WriteVideos(dir, 3, 6);
+  const std::string project = dir + "/bat.chiro";
+  ASSERT_EQ(Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " " + videos[1] +
+                      " " + videos[2] + " --out " + project, dir).exit_code, 0);
+
+  // Nothing labelled yet: valid files of gaps; angles need a run.
+  CliRun run = Chiro("project export " + project + " --trc " + dir + "/empty.trc --c3d " + dir + "/empty.c3d", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("no run stored"), std::string::npos) << run.err;
+  std::vector<std::vector<double>> rows = TrcRows(dir + "/empty.trc");
+  ASSERT_EQ(rows.size(), 6U);
+  for (const auto& row : rows) EXPECT_TRUE(row.empty() || std::isnan(row[0]));
+  const test::C3dFile empty = test::ReadC3d(test::ReadFile(dir + "/empty.c3d"));
+  ASSERT_TRUE(empty.error.empty()) << empty.error;
+  EXPECT_EQ(empty.frames.size(), 6U);
+  run = Chiro("project export " + project + " --angles " + dir + "/a.csv", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("no run stored"), std::string::npos) << run.err;
+
+  // The truth's markers, in mm, to compare with.
+  const auto truth = io::ReadCsvMatrix(dir + "/flight/truth.csv");
+  ASSERT_TRUE(truth) << truth.error().message;
+  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
+  auto truth_mm = [&](int f) {
+    const Eigen::VectorXd q = truth->values.row(f).segment(2, bat.num_dof()).transpose();
+    return Eigen::Matrix3Xd(1000 * kinematics::MarkerPositions(bat, q));
+  };
+  auto worst_mm = [&](const std::vector<std::vector<double>>& trc) {
+    double worst = 0;
+    for (int f = 0; f < 6; ++f)
+      for (int m = 0; m < static_cast<int>(bat.markers().size()); ++m)
+        for (int a = 0; a < 3; ++a)
+          worst = std::max(worst, std::abs(trc[static_cast<size_t>(f)][static_cast<size_t>(3 * m + a)] - truth_mm(f)(a, m)));
+    return worst;
+  };
+
+  ASSERT_EQ(Chiro("project import-points " + project + " " + dir + "/flight/xypts.csv", dir).exit_code, 0);
+  run = Chiro("project export " + project + " --trc " + dir + "/labels.trc", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_LT(worst_mm(TrcRows(dir + "/labels.trc")), 1.0) << "triangulated from the synthetic pixels";
+
+  ASSERT_EQ(Chiro("project track " + project + " --method isc --name first", dir).exit_code, 0);
+  run = Chiro("project export " + project + " --trc " + dir + "/run.trc --c3d " + dir + "/run.c3d --angles " + dir + "/angles.csv", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("run 1 'first'"), std::string::npos) << run.err;
+  rows = TrcRows(dir + "/run.trc");
+  EXPECT_LT(worst_mm(rows), 30.0) << "the filter's markers";
+  const test::C3dFile c3d = test::ReadC3d(test::ReadFile(dir + "/run.c3d"));
+  ASSERT_TRUE(c3d.error.empty()) << c3d.error;
+  ASSERT_EQ(c3d.frames.size(), 6U);
+  EXPECT_NEAR(c3d.frames[3][0], rows[3][0], 1e-3) << "C3D and TRC hold the same markers";
+  const auto angles = io::ReadCsvMatrix(dir + "/angles.csv");
+  ASSERT_TRUE(angles) << angles.error().message;
+  EXPECT_EQ(angles->names[2], truth->names[2]);
+  EXPECT_EQ(angles->names[3], truth->names[2].substr(0, truth->names[2].size() - 2) + "_sigma_m");
+  EXPECT_EQ(angles->values.rows(), 6);
+
+  run = Chiro("project export " + project + " --trc " + dir + "/x.trc --run nosuch", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("stored: 1 'first'"), std::string::npos) << run.err;
+  run = Chiro("project export " + project, dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("nothing to export"), std::string::npos) << run.err;
 }
 
 TEST(ChiroCli, BenchVideoReportsStepPlaybackAndJump) {

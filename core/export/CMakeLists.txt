@@ -1,0 +1,3 @@
+chiro_add_module(export
+  SOURCES project_export.cpp
+  DEPS chiro::session chiro::io chiro::kinematics chiro::camera chiro::util Eigen3::Eigen)

@@ -1,0 +1,69 @@
+#include "core/export/project_export.h"
+
+#include <limits>
+
+#include "core/io/csv_matrix.h"
+#include "core/kinematics/forward_kinematics.h"
+
+namespace chiro::exporting {
+
+util::Expected<session::SavedRun> FindRun(const session::Project& project, const std::string& which) {
+  auto runs = project.Runs(/*with_states=*/true);
+  if (!runs) return runs.error();
+  if (runs->empty()) return util::Error{project.path() + ": no run stored yet (chiro project track, or Run in the workbench)"};
+  if (which.empty()) return runs->back();
+  for (auto run = runs->rbegin(); run != runs->rend(); ++run) {
+    if (run->name == which || std::to_string(run->id) == which) return *run;
+  }
+  std::string known;
+  for (const session::SavedRun& run : *runs) known += (known.empty() ? "" : ", ") + std::to_string(run.id) + " '" + run.name + "'";
+  return util::Error{project.path() + ": no run '" + which + "'; stored: " + known};
+}
+
+util::Expected<RunAngles> ReadRunAngles(const session::Project& project, const session::SavedRun& run) {
+  const std::string source = project.path() + " run " + std::to_string(run.id);
+  auto table = io::ParseCsvMatrix(run.states_csv, source);
+  if (!table) return table.error();
+  const kinematics::Skeleton& skeleton = project.skeleton();
+  // The stored layout: frame, time_s, then mean and sigma of each DOF, then more.
+  const Eigen::Index dofs = skeleton.num_dof();
+  if (table->values.cols() < 2 + 2 * dofs) {
+    return util::Error{source + ": " + std::to_string(table->values.cols()) + " columns; expected frame, time and " +
+                       std::to_string(2 * dofs) + " for the skeleton's " + std::to_string(dofs) + " DOF"};
+  }
+  RunAngles angles;
+  angles.columns = table->names;
+  angles.mean.resize(table->values.rows(), dofs);
+  angles.sigma.resize(table->values.rows(), dofs);
+  for (Eigen::Index d = 0; d < dofs; ++d) {
+    angles.mean.col(d) = table->values.col(2 + 2 * d);
+    angles.sigma.col(d) = table->values.col(3 + 2 * d);
+  }
+  return angles;
+}
+
+camera::PointTracks3d MarkersOfRun(const kinematics::Skeleton& skeleton, const RunAngles& angles) {
+  camera::PointTracks3d points;
+  for (const kinematics::Marker& marker : skeleton.markers()) points.point_names.push_back(marker.name);
+  const auto markers = static_cast<Eigen::Index>(points.point_names.size());
+  points.xyz = Eigen::MatrixXd::Constant(angles.mean.rows(), 3 * markers, std::numeric_limits<double>::quiet_NaN());
+  for (Eigen::Index f = 0; f < angles.mean.rows(); ++f) {
+    const Eigen::VectorXd q = angles.mean.row(f).transpose();
+    if (!q.allFinite()) continue;  // no estimate in this frame: a gap
+    const Eigen::Matrix3Xd xyz = kinematics::MarkerPositions(skeleton, q);
+    for (Eigen::Index m = 0; m < markers; ++m) points.xyz.block<1, 3>(f, 3 * m) = xyz.col(m).transpose();
+  }
+  return points;
+}
+
+util::Expected<camera::PointTracks3d> MarkersOfLabels(const session::Project& project) {
+  auto labels = project.AllLabels();
+  if (!labels) return labels.error();
+  return camera::TriangulateTracks(project.calibration().cameras, *labels);
+}
+
+double FrameRate(const session::Project& project) {
+  return project.sources().empty() ? 0 : project.sources().front().fps;
+}
+
+}  // namespace chiro::exporting
