@@ -176,13 +176,22 @@ filter::FrameMeasurements LabellingSession::FrameLabels() const {
 void LabellingSession::Refresh() {
   Stopwatch watch(guidance_ms_);
   for (Prediction& p : predictions_) p = Prediction{};
+  pose_.reset();
+  previous_pose_.reset();
+  next_pose_.reset();
   if (options_.guidance == Guidance::kNone) return;
   replay_pending_ = options_.guidance == Guidance::kFilter && !CatchUp(ReplayLimit());
   if (!replay_pending_ && options_.guidance == Guidance::kFilter && estimator_.initialized() &&
       committed_frame_ == frame_ - 1) {
     estimator_.Restore(committed_);
-    PredictFromFilter(estimator_.Step(frame_, FrameLabels()));
+    previous_pose_ = committed_.mean;
+    const filter::FrameEstimate estimate = estimator_.Step(frame_, FrameLabels());
+    pose_ = estimate.mean;
+    next_pose_ = estimator_.PredictNext().mean;
+    PredictFromFilter(estimate);
   } else {
+    // The frame the filter started at: its posterior is the committed state.
+    if (!replay_pending_ && estimator_.initialized() && committed_frame_ == frame_) pose_ = committed_.mean;
     PredictByReprojection();
   }
 }

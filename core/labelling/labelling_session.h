@@ -103,6 +103,11 @@ class LabellingSession {
   bool filter_running() const { return estimator_.initialized(); }
   const std::vector<filter::DivergenceEvent>& events() const { return estimator_.events(); }
   double guidance_ms() const { return guidance_ms_; }  // time spent computing guidance so far
+  // The filter's joint vector at this frame after its labels (nullopt when the
+  // filter does not guide this frame), at the frame before, and predicted for the next.
+  const std::optional<Eigen::VectorXd>& pose() const { return pose_; }
+  const std::optional<Eigen::VectorXd>& previous_pose() const { return previous_pose_; }
+  const std::optional<Eigen::VectorXd>& next_pose() const { return next_pose_; }
 
  private:
   size_t Index(int marker, int camera) const;
@@ -127,6 +132,7 @@ class LabellingSession {
   filter::SkeletonEstimator estimator_;
   filter::SkeletonEstimator::State committed_;  // after the last finished frame
   int committed_frame_ = -1;
+  std::optional<Eigen::VectorXd> pose_, previous_pose_, next_pose_;
   // Posteriors every kCheckpointEvery frames from the start, so a jump back or
   // an edit replays at most that many frames (a state per frame would cost
   // ~80 KB each on long videos).

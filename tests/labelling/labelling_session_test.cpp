@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/labelling/simulated_annotator.h"
 #include "core/synth/camera_rig.h"
@@ -15,6 +16,7 @@ struct Scene {
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
   std::vector<camera::Camera> cameras;
   camera::PointTracks2d truth;
+  Eigen::MatrixXd q;  // the true joint vector per frame
 };
 
 // distance_m: a far rig sees every marker in every camera (the closed-form tests).
@@ -26,7 +28,9 @@ Scene MakeScene(int num_cameras, double seconds, double distance_m = 2.5) {
   scene.cameras = synth::MakeCameraRig(rig);
   synth::FlightOptions flight;
   flight.seconds = seconds;
-  scene.truth = synth::ObserveFlight(scene.bat, synth::SynthesiseFlight(scene.bat, flight), scene.cameras, {});
+  const synth::Flight motion = synth::SynthesiseFlight(scene.bat, flight);
+  scene.q = motion.q;
+  scene.truth = synth::ObserveFlight(scene.bat, motion, scene.cameras, {});
   return scene;
 }
 
@@ -94,6 +98,31 @@ TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
   const std::vector<std::pair<int, int>> rest = session.ReviewOrder();
   EXPECT_EQ(rest.size() + 1, order.size());
   for (const auto& entry : rest) EXPECT_FALSE(entry == std::make_pair(m, k)) << "labelled cameras leave the review";
+}
+
+// The largest distance between the markers of two joint vectors, in metres.
+double MarkerDistance(const kinematics::Skeleton& bat, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (kinematics::MarkerPositions(bat, a) - kinematics::MarkerPositions(bat, b)).colwise().norm().maxCoeff();
+}
+
+TEST(LabellingSession, ThePosesOfThisFrameTheOneBeforeAndTheNextFollowTheTruth) {
+  const Scene scene = MakeScene(6, 0.05);
+  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  LabelFrameFromTruth(session, scene, 0);
+  session.BeginFrame(0);
+  ASSERT_TRUE(session.pose()) << "the start frame shows the filter's first posterior";
+  EXPECT_LT(MarkerDistance(scene.bat, *session.pose(), scene.q.row(0).transpose()), 0.01);
+  session.EndFrame();
+  LabelFrameFromTruth(session, scene, 1);
+  LabelFrameFromTruth(session, scene, 2);
+  session.BeginFrame(3);
+  ASSERT_TRUE(session.pose() && session.previous_pose() && session.next_pose());
+  const double previous = MarkerDistance(scene.bat, *session.previous_pose(), scene.q.row(2).transpose());
+  const double next = MarkerDistance(scene.bat, *session.next_pose(), scene.q.row(4).transpose());
+  EXPECT_LT(previous, 0.01) << "the posterior of frame 2, all labelled";
+  // Two frames past the last labels the wingtips are off by centimetres, but
+  // the prediction moves with the flight: nearer frame 4 than frame 2 is.
+  EXPECT_LT(next, MarkerDistance(scene.bat, *session.previous_pose(), scene.q.row(4).transpose()));
 }
 
 TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
