@@ -12,6 +12,8 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # the workbench (Qt 6 only: never Qt 5, see ../shared/reference/platform.md)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev fonts-dejavu-core
+  # the 3D views: VTK without its Qt module (never libvtk9-qt-dev, built for Qt 5)
+  libvtk9-dev
   # tests and benchmarks; xvfb runs the GUI tests and --screenshot without a display
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
 )

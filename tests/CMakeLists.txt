@@ -44,8 +44,10 @@ if(CHIRO_GUI)
     gui/gui_test_main.cpp
     gui/gui_test_support.cpp
     gui/workbench_test.cpp
+    gui/skeleton_dock_test.cpp
     gui/process_test.cpp
     widgets/overlay_geometry_test.cpp
+    widgets/skeleton_view_test.cpp
     support/scene.cpp)
   target_include_directories(chiro_gui_tests PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(chiro_gui_tests PRIVATE chiro_gui chiro::demo chiro::synth chiro::session Qt6::Test GTest::gtest

@@ -1,10 +1,18 @@
 # Reusable Qt 6 views: they know core types but never the application
 # (docs/architecture.md). Built only with CHIRO_GUI=ON.
+# VTK without its Qt module (Qt 5 in Debian): see ../shared/reference/platform.md.
+find_package(MPI COMPONENTS C)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersSources RenderingCore
+  RenderingOpenGL2 RenderingFreeType RenderingUI InteractionStyle)
+
 add_library(chiro_widgets STATIC
   overlay_geometry.cpp image_adjust.cpp marker_style.cpp
-  camera_tile.cpp camera_grid.cpp timeline_strip.cpp marker_list.cpp)
+  camera_tile.cpp camera_grid.cpp timeline_strip.cpp marker_list.cpp
+  vtk_view.cpp skeleton_view.cpp)
 add_library(chiro::widgets ALIAS chiro_widgets)
 set_target_properties(chiro_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(chiro_widgets PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(chiro_widgets PUBLIC chiro::session Qt6::Widgets Eigen3::Eigen opencv_core opencv_imgproc
-  PRIVATE chiro_warnings)
+target_link_libraries(chiro_widgets PUBLIC chiro::session Qt6::Widgets Qt6::OpenGL Eigen3::Eigen opencv_core
+  opencv_imgproc PRIVATE ${VTK_LIBRARIES} chiro_warnings)
+# Registers VTK's OpenGL and FreeType implementations (else the render window factory is empty).
+vtk_module_autoinit(TARGETS chiro_widgets MODULES ${VTK_LIBRARIES})

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "app/gui/main_window.h"
+#include "app/gui/skeleton_dock.h"
 #include "core/util/statistics.h"
 #include "widgets/camera_grid.h"
 
@@ -61,7 +62,8 @@ nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& op
   // Stepping as a labeller does: look (the prefetch catches up), then step.
   doc.SetFrame(0);
   UntilShownAndPainted(window);
-  std::vector<double> step, set_frame, shown;
+  std::vector<double> step, set_frame, shown, view3d;
+  const widgets::SkeletonView* view = window.skeleton_dock()->view();
   for (int i = 0; i < options.steps && i + 1 < frames; ++i) {
     WaitForPrefetch(window, doc.frame() + 1);
     const auto start = Clock::now();
@@ -69,10 +71,17 @@ nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& op
     set_frame.push_back(MsSince(start));
     UntilShown(window);
     shown.push_back(MsSince(start));
+    const int renders = view->renders();
     window.grid()->repaint();
     step.push_back(MsSince(start));
+    // The 3D view follows after the tiles (its dock's timer), when it is shown.
+    if (view->isVisible()) {
+      while (view->renders() == renders && MsSince(start) < 1000) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+      view3d.push_back(MsSince(start));
+    }
   }
   out["step"] = Summary(step);
+  if (!view3d.empty()) out["step"]["view3d_median_ms"] = util::Median(view3d);
   out["step"]["shown_median_ms"] = util::Median(shown);
   out["step"]["guidance_and_overlays_median_ms"] = util::Median(set_frame);
 

@@ -12,10 +12,13 @@
 #include "app/gui/demo_builder.h"
 #include "app/gui/gui_benchmark.h"
 #include "app/gui/main_window.h"
+#include "app/gui/skeleton_dock.h"
 #include "core/util/allocator.h"
+#include "widgets/vtk_view.h"
 
 int main(int argc, char** argv) {
   chiro::util::KeepLargeAllocationsInHeap();
+  chiro::widgets::UseVtkSurfaceFormat();  // before the QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("chirotrack");
   QApplication::setOrganizationName("ChiroTrack");
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
   QObject::connect(&poll, &QTimer::timeout, [&] {
     waited_ms += 50;
     if (window.VisibleFramesShown() || !window.document()) {
+      window.skeleton_dock()->RefreshNow();  // not waiting for its timer
       QApplication::processEvents();
       if (!window.grab().save(file)) {
         std::fprintf(stderr, "chirotrack: cannot write %s\n", qPrintable(file));

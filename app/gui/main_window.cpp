@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "app/gui/skeleton_dock.h"
 #include "app/gui/tile_overlays.h"
 #include "widgets/camera_grid.h"
 #include "widgets/marker_list.h"
@@ -113,6 +114,7 @@ void MainWindow::ConnectDocument() {
   group->addStack(doc->undo_stack());
   group->setActiveStack(doc->undo_stack());
   connect(doc, &WorkbenchDocument::frameChanged, this, &MainWindow::ShowFrame);
+  skeleton_dock_->SetDocument(doc);
   connect(doc, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
     timeline_->SetCompleteness(frame, document_->Completeness(frame));
     if (frame != document_->frame()) return;
@@ -318,6 +320,10 @@ void MainWindow::BuildDocks() {
   dock->setObjectName("markers");
   dock->setWidget(panel);
   addDockWidget(Qt::RightDockWidgetArea, dock);
+
+  skeleton_dock_ = new SkeletonDock(this);
+  addDockWidget(Qt::RightDockWidgetArea, skeleton_dock_);
+  splitDockWidget(dock, skeleton_dock_, Qt::Vertical);
 }
 
 void MainWindow::Report(const QString& title, const QString& message) {

@@ -26,6 +26,7 @@ class TimelineStrip;
 }  // namespace chiro::widgets
 
 namespace chiro::gui {
+class SkeletonDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   bool OpenProject(const QString& path);
   WorkbenchDocument* document() const { return document_.get(); }
   widgets::CameraGrid* grid() const { return grid_; }
+  SkeletonDock* skeleton_dock() const { return skeleton_dock_; }
   // Every visible tile shows the current frame (decoded and handed to the tile).
   bool VisibleFramesShown() const;
   // The camera the keyboard acts on: the one shown alone, else the last the mouse was over.
@@ -75,6 +77,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<WorkbenchDocument> document_;
   widgets::CameraGrid* grid_ = nullptr;
   widgets::MarkerList* markers_ = nullptr;
+  SkeletonDock* skeleton_dock_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;
   QSlider* slider_ = nullptr;
   QSpinBox* frame_box_ = nullptr;

@@ -18,6 +18,7 @@
 
 #include "app/gui/demo_builder.h"
 #include "app/gui/main_window.h"
+#include "app/gui/skeleton_dock.h"
 #include "app/gui/new_project_dialog.h"
 #include "widgets/camera_grid.h"
 
@@ -114,6 +115,11 @@ void MainWindow::BuildMenus() {
   view->addAction(tr("&One camera / all cameras"), QKeySequence(Qt::Key_F), this, [this] {
     if (grid_->count()) grid_->ShowSingle(grid_->single() >= 0 ? -1 : ActiveCamera());
   });
+  view->addSeparator();
+  QAction* view3d = skeleton_dock_->toggleViewAction();
+  view3d->setText(tr("&3D view"));
+  view3d->setShortcut(QKeySequence(Qt::Key_F3));
+  view->addAction(view3d);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Keyboard shortcuts"), QKeySequence::HelpContents, this, &MainWindow::ShowShortcuts);
@@ -138,7 +144,10 @@ void MainWindow::ShowShortcuts() {
              "<tr><td><b>Left drag a label</b></td><td>move it</td></tr>"
              "<tr><td><b>Wheel</b></td><td>zoom about the cursor</td></tr>"
              "<tr><td><b>Right or middle drag</b></td><td>pan (when zoomed)</td></tr>"
-             "<tr><td><b>Double click a tile's name</b></td><td>this camera alone / all cameras</td></tr></table>");
+             "<tr><td><b>Double click a tile's name</b></td><td>this camera alone / all cameras</td></tr>"
+             "<tr><td><b>3D view: left drag</b></td><td>orbit (Shift: pan)</td></tr>"
+             "<tr><td><b>3D view: middle drag</b></td><td>pan</td></tr>"
+             "<tr><td><b>3D view: right drag or wheel</b></td><td>zoom</td></tr></table>");
   QDialog dialog(this);
   dialog.setWindowTitle(tr("Keyboard shortcuts"));
   auto* layout = new QVBoxLayout(&dialog);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "tests/gui/gui_test_support.h"
+#include "widgets/vtk_view.h"
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(home);
   setenv("XDG_CONFIG_HOME", (home + "/config").c_str(), 1);
   setenv("XDG_CACHE_HOME", (home + "/cache").c_str(), 1);
+  chiro::widgets::UseVtkSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("ChiroTrackTests");
   if (const char* project = std::getenv("CHIRO_CRASH_PROJECT")) {  // the child of the SIGKILL test

@@ -1,0 +1,79 @@
+#include "app/gui/skeleton_dock.h"
+
+#include <QCheckBox>
+#include <algorithm>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace chiro::gui {
+
+SkeletonDock::SkeletonDock(QWidget* parent) : QDockWidget(tr("3D view"), parent) {
+  setObjectName("skeleton3d");
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+  layout->setContentsMargins(2, 2, 2, 2);
+  view_ = new widgets::SkeletonView(panel);
+  layout->addWidget(view_, 1);
+  auto* bar = new QHBoxLayout;
+  auto preset = [&](const QString& name, widgets::ViewPreset which) {
+    auto* button = new QPushButton(name, panel);
+    button->setToolTip(tr("Look at the bat from the %1").arg(name.toLower()));
+    connect(button, &QPushButton::clicked, this, [this, which] { view_->ShowPreset(which); });
+    bar->addWidget(button);
+  };
+  preset(tr("Top"), widgets::ViewPreset::kTop);
+  preset(tr("Side"), widgets::ViewPreset::kSide);
+  preset(tr("Front"), widgets::ViewPreset::kFront);
+  auto* reset = new QPushButton(tr("Reset"), panel);
+  reset->setToolTip(tr("Fit the bat again in the last preset view"));
+  connect(reset, &QPushButton::clicked, view_, &widgets::SkeletonView::ResetView);
+  bar->addWidget(reset);
+  auto* ghosts = new QCheckBox(tr("Ghosts"), panel);
+  ghosts->setToolTip(tr("The filter's pose of the frame before and its prediction for the next"));
+  ghosts->setChecked(true);
+  connect(ghosts, &QCheckBox::toggled, view_, &widgets::SkeletonView::SetGhostsShown);
+  bar->addWidget(ghosts);
+  bar->addStretch(1);
+  layout->addLayout(bar);
+  setWidget(panel);
+  later_.setSingleShot(true);
+  connect(&later_, &QTimer::timeout, this, &SkeletonDock::RefreshNow);
+}
+
+void SkeletonDock::SetDocument(WorkbenchDocument* document) {
+  document_ = document;
+  trajectory_.Clear();
+  if (!document) {
+    view_->SetScene({});
+    return;
+  }
+  connect(document, &WorkbenchDocument::frameChanged, this, &SkeletonDock::Refresh);
+  connect(document, &WorkbenchDocument::currentMarkerChanged, this, &SkeletonDock::Refresh);
+  connect(document, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
+    trajectory_.Invalidate(frame);
+    if (frame == document_->frame()) Refresh();
+  });
+  Refresh();
+}
+
+void SkeletonDock::Refresh() {
+  // From a timer, after the events in hand: the camera tiles paint first.
+  if (!later_.isActive()) {
+    const qint64 since = since_refresh_.isValid() ? since_refresh_.elapsed() : kMinIntervalMs;
+    later_.start(static_cast<int>(std::max<qint64>(0, kMinIntervalMs - since)));
+  }
+}
+
+void SkeletonDock::RefreshNow() {
+  if (!document_ || !isVisible()) return;  // showEvent catches up
+  since_refresh_.start();
+  view_->SetScene(BuildSkeletonScene(*document_, trajectory_));
+}
+
+void SkeletonDock::showEvent(QShowEvent* event) {
+  QDockWidget::showEvent(event);
+  Refresh();
+}
+
+}  // namespace chiro::gui

@@ -1,0 +1,40 @@
+// The "3D view" dock: the bat of the current frame (widgets::SkeletonView) with
+// preset views and ghosts of the neighbouring frames. It follows the frame,
+// the labels and the current marker, and rebuilds only while it is shown; at
+// most every kMinIntervalMs and after the events in hand, so that the camera
+// tiles paint first and playback keeps the cores for them (a render costs
+// about 8 ms under a software renderer).
+#pragma once
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QTimer>
+
+#include "app/gui/skeleton_scene_builder.h"
+#include "widgets/skeleton_view.h"
+
+namespace chiro::gui {
+
+class SkeletonDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  explicit SkeletonDock(QWidget* parent = nullptr);
+  void SetDocument(WorkbenchDocument* document);  // nullptr: nothing shown
+  widgets::SkeletonView* view() const { return view_; }
+  void Refresh();     // soon: after the events in hand, at most every kMinIntervalMs
+  void RefreshNow();  // for tests and screenshots
+  static constexpr int kMinIntervalMs = 50;
+
+ protected:
+  void showEvent(QShowEvent* event) override;
+
+ private:
+  widgets::SkeletonView* view_ = nullptr;
+  WorkbenchDocument* document_ = nullptr;
+  FlightTrajectory trajectory_;
+  QTimer later_;
+  QElapsedTimer since_refresh_;
+};
+
+}  // namespace chiro::gui

@@ -1,0 +1,105 @@
+#include "app/gui/skeleton_scene_builder.h"
+
+#include "app/gui/tile_overlays.h"
+#include "core/camera/triangulation.h"
+#include "core/kinematics/forward_kinematics.h"
+
+namespace chiro::gui {
+namespace {
+
+constexpr double kFrustumDepthM = 0.2;  // how far the drawn camera pyramids reach
+
+// A group's colour: that of its first marker, as in the marker list.
+QColor GroupColour(const kinematics::Skeleton& skeleton, int group) {
+  for (size_t m = 0; m < skeleton.markers().size(); ++m)
+    if (skeleton.links()[static_cast<size_t>(skeleton.markers()[m].link)].group == group) return MarkerColour(skeleton, static_cast<int>(m));
+  return Qt::white;
+}
+
+void AddSkeleton(const kinematics::Skeleton& skeleton, const Eigen::VectorXd& q, std::vector<widgets::SceneSegment>& bones,
+                 std::vector<Eigen::Vector3d>* joints) {
+  const kinematics::KinematicState state = kinematics::ForwardKinematics(skeleton, q);
+  const std::vector<kinematics::Link>& links = skeleton.links();
+  for (size_t l = 0; l < links.size(); ++l) {
+    const Eigen::Vector3d origin = state.world_from_link[l].translation();
+    if (joints) joints->push_back(origin);
+    if (links[l].parent >= 0) {
+      bones.push_back({state.world_from_link[static_cast<size_t>(links[l].parent)].translation(), origin,
+                       GroupColour(skeleton, links[l].group)});
+    }
+  }
+}
+
+std::vector<widgets::SceneCamera> SceneCameras(const std::vector<camera::Camera>& cameras) {
+  std::vector<widgets::SceneCamera> out;
+  for (const camera::Camera& camera : cameras) {
+    widgets::SceneCamera c{camera.name(), camera.Centre(), {}};
+    const camera::ImageSize size = camera.image_size();
+    if (size.Known()) {
+      const double w = size.width - 0.5, h = size.height - 0.5;
+      for (const Eigen::Vector2d& corner : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(w, -0.5), Eigen::Vector2d(w, h), Eigen::Vector2d(-0.5, h)}) {
+        const camera::Ray ray = camera.BackProject(corner);
+        c.corners.push_back(ray.origin_in_world + kFrustumDepthM * ray.direction_in_world);
+      }
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> TriangulateLabels(const WorkbenchDocument& doc, int frame, int marker) {
+  std::vector<camera::PixelObservation> observations;
+  for (int k = 0; k < doc.num_cameras(); ++k) {
+    const auto label = doc.LabelAt(frame, k, marker);
+    if (label && label->provenance != session::LabelProvenance::kUntrackable) observations.push_back({k, label->px});
+  }
+  if (observations.size() < 2) return std::nullopt;
+  const camera::TriangulatedPoint point = camera::Triangulate(doc.cameras(), observations);
+  if (!point.valid) return std::nullopt;
+  return point.x_in_world;
+}
+
+std::vector<Eigen::Vector3d> FlightTrajectory::Points(const WorkbenchDocument& doc) {
+  points_.resize(static_cast<size_t>(doc.num_frames()));
+  const kinematics::Skeleton& skeleton = doc.skeleton();
+  std::vector<Eigen::Vector3d> out;
+  for (int f = 0; f < doc.num_frames(); ++f) {
+    auto& cached = points_[static_cast<size_t>(f)];
+    if (!cached) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      int n = 0;
+      if (doc.DoneSlots(f) > 0) {
+        for (int m = 0; m < doc.num_markers(); ++m) {
+          if (skeleton.links()[static_cast<size_t>(skeleton.markers()[static_cast<size_t>(m)].link)].group != 1) continue;
+          if (const auto x = TriangulateLabels(doc, f, m)) sum += *x, ++n;
+        }
+      }
+      cached = n > 0 ? std::optional<Eigen::Vector3d>(sum / n) : std::nullopt;
+    }
+    if (*cached) out.push_back(**cached);
+  }
+  return out;
+}
+
+widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTrajectory& trajectory) {
+  widgets::SkeletonScene scene;
+  const kinematics::Skeleton& skeleton = doc.skeleton();
+  const labelling::LabellingSession& guidance = doc.guidance();
+  if (const auto& q = guidance.pose()) {
+    AddSkeleton(skeleton, *q, scene.bones, &scene.joints);
+    const Eigen::Matrix3Xd markers = kinematics::MarkerPositions(skeleton, *q);
+    for (int m = 0; m < doc.num_markers(); ++m) scene.markers.push_back({markers.col(m), MarkerColour(skeleton, m)});
+    scene.current_marker = doc.current_marker();
+  }
+  for (const auto* ghost : {&guidance.previous_pose(), &guidance.next_pose()})
+    if (*ghost) AddSkeleton(skeleton, **ghost, scene.ghost_bones, nullptr);
+  for (int m = 0; m < doc.num_markers(); ++m)
+    if (const auto x = TriangulateLabels(doc, doc.frame(), m)) scene.labelled.push_back(*x);
+  scene.trajectory = trajectory.Points(doc);
+  scene.cameras = SceneCameras(doc.cameras());
+  return scene;
+}
+
+}  // namespace chiro::gui
