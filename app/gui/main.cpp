@@ -1,6 +1,6 @@
 // chirotrack: the ChiroTrack workbench.
 //   chirotrack [PROJECT.chiro | --demo] [--frame N] [--camera K] [--zoom F]
-//              [--screenshot FILE.png] [--benchmark]
+//              [--screenshot FILE.png [--screenshot-3d FILE.png]] [--benchmark]
 // --screenshot opens the window, waits until every visible camera shows the
 // frame, saves the whole window as a PNG and exits 0 (2 on failure).
 // --benchmark prints the workbench's timings as JSON (gui_benchmark.h) and exits.
@@ -32,10 +32,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption demo("demo", "Build the demo project once (in the cache folder) and open it");
   const QCommandLineOption frame("frame", "Show this frame", "N", "0");
   const QCommandLineOption screenshot("screenshot", "Save a PNG of the window once the frames show, then exit", "FILE");
+  const QCommandLineOption screenshot_3d("screenshot-3d", "With --screenshot: also save a PNG of the 3D view", "FILE");
   const QCommandLineOption camera("camera", "Show this camera alone (1-based, natural order)", "K");
   const QCommandLineOption zoom("zoom", "Zoom the shown cameras by F about the bat (its labels and predictions)", "F");
   const QCommandLineOption benchmark("benchmark", "Print step, play, jump and click timings as JSON, then exit");
-  parser.addOptions({demo, frame, screenshot, camera, zoom, benchmark});
+  parser.addOptions({demo, frame, screenshot, screenshot_3d, camera, zoom, benchmark});
   parser.process(app);
 
   chiro::gui::MainWindow window;
@@ -69,8 +70,9 @@ int main(int argc, char** argv) {
     if (window.VisibleFramesShown() || !window.document()) {
       window.skeleton_dock()->RefreshNow();  // not waiting for its timer
       QApplication::processEvents();
-      if (!window.grab().save(file)) {
-        std::fprintf(stderr, "chirotrack: cannot write %s\n", qPrintable(file));
+      const QString file_3d = parser.value(screenshot_3d);
+      if (!window.grab().save(file) || (!file_3d.isEmpty() && !window.skeleton_dock()->view()->Snapshot().save(file_3d))) {
+        std::fprintf(stderr, "chirotrack: cannot write %s\n", qPrintable(file_3d.isEmpty() ? file : file + " or " + file_3d));
         QApplication::exit(2);
       } else {
         QApplication::exit(0);

@@ -1,6 +1,8 @@
 #include "app/gui/skeleton_dock.h"
 
 #include <QCheckBox>
+#include <QFileDialog>
+#include <QMessageBox>
 #include <algorithm>
 #include <QHBoxLayout>
 #include <QPushButton>
@@ -35,6 +37,15 @@ SkeletonDock::SkeletonDock(QWidget* parent) : QDockWidget(tr("3D view"), parent)
   connect(ghosts, &QCheckBox::toggled, view_, &widgets::SkeletonView::SetGhostsShown);
   bar->addWidget(ghosts);
   bar->addStretch(1);
+  auto* save = new QPushButton(tr("Save image…"), panel);
+  save->setToolTip(tr("Save the 3D view as a PNG"));
+  connect(save, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Save the 3D view"), "view3d.png", tr("PNG images (*.png)"));
+    if (!file.isEmpty() && !view_->Snapshot().save(file, "PNG")) {
+      QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
+    }
+  });
+  bar->addWidget(save);
   layout->addLayout(bar);
   setWidget(panel);
   later_.setSingleShot(true);
