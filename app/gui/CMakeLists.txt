@@ -5,7 +5,7 @@ add_library(chiro_gui STATIC
   skeleton_scene_builder.cpp skeleton_dock.cpp)
 set_target_properties(chiro_gui PROPERTIES AUTOMOC ON)
 target_include_directories(chiro_gui PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(chiro_gui PUBLIC chiro::widgets chiro::demo chiro::labelling chiro::session chiro::video
+target_link_libraries(chiro_gui PUBLIC chiro::widgets chiro::export chiro::demo chiro::labelling chiro::session chiro::video
   chiro::camera Qt6::Widgets nlohmann_json::nlohmann_json PRIVATE chiro_warnings)
 
 add_executable(chirotrack main.cpp)

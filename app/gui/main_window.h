@@ -11,6 +11,7 @@
 #include <set>
 
 #include "app/gui/workbench_document.h"
+#include "core/export/project_export.h"
 #include "widgets/tile_overlay.h"
 
 class QLabel;
@@ -40,6 +41,8 @@ class MainWindow : public QMainWindow {
   WorkbenchDocument* document() const { return document_.get(); }
   widgets::CameraGrid* grid() const { return grid_; }
   SkeletonDock* skeleton_dock() const { return skeleton_dock_; }
+  // What File > Export does after its dialog; false (and reported) on failure.
+  bool Export(exporting::ExportKind kind, const QString& path);
   // Every visible tile shows the current frame (decoded and handed to the tile).
   bool VisibleFramesShown() const;
   // The camera the keyboard acts on: the one shown alone, else the last the mouse was over.

@@ -41,6 +41,19 @@ void MainWindow::BuildMenus() {
   recent_menu_ = file->addMenu(tr("Open &recent"));
   RebuildRecentMenu();
   file->addSeparator();
+  QMenu* exports = file->addMenu(tr("&Export"));
+  auto add_export = [&](const QString& name, exporting::ExportKind kind, const QString& filter, const QString& suffix) {
+    exports->addAction(name, this, [this, kind, filter, suffix] {
+      if (!document_) return;
+      const QString path = QFileDialog::getSaveFileName(this, tr("Export"), QString("export.%1").arg(suffix), filter);
+      if (!path.isEmpty()) Export(kind, path);
+    });
+  };
+  add_export(tr("3D markers as &TRC (OpenSim)…"), exporting::ExportKind::kTrc, tr("TRC files (*.trc)"), "trc");
+  add_export(tr("3D markers as &C3D…"), exporting::ExportKind::kC3d, tr("C3D files (*.c3d)"), "c3d");
+  add_export(tr("Joint &angles of the latest run (CSV)…"), exporting::ExportKind::kAngles, tr("CSV files (*.csv)"), "csv");
+  add_export(tr("&Labels as DLTdv xypts…"), exporting::ExportKind::kXypts, tr("CSV files (*.csv)"), "csv");
+  file->addSeparator();
   file->addAction(tr("&Settings…"), this, &MainWindow::ShowSettings);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -159,6 +172,17 @@ void MainWindow::ShowShortcuts() {
   layout->addWidget(buttons);
   dialog.resize(520, 600);
   dialog.exec();
+}
+
+bool MainWindow::Export(exporting::ExportKind kind, const QString& path) {
+  if (!document_) return false;
+  const auto wrote = exporting::ExportProject(document_->project(), kind, path.toStdString());
+  if (!wrote) {
+    Report(tr("Export"), QString::fromStdString(wrote.error().message));
+    return false;
+  }
+  status_->setText(tr("Wrote %1: %2").arg(path, QString::fromStdString(*wrote)));
+  return true;
 }
 
 void MainWindow::ShowSettings() {

@@ -2,7 +2,12 @@
 
 #include <limits>
 
+#include "core/util/text.h"
+
+#include "core/io/c3d.h"
 #include "core/io/csv_matrix.h"
+#include "core/io/dltdv_points.h"
+#include "core/io/trc.h"
 #include "core/kinematics/forward_kinematics.h"
 
 namespace chiro::exporting {
@@ -64,6 +69,45 @@ util::Expected<camera::PointTracks3d> MarkersOfLabels(const session::Project& pr
 
 double FrameRate(const session::Project& project) {
   return project.sources().empty() ? 0 : project.sources().front().fps;
+}
+
+util::Expected<std::string> ExportProject(const session::Project& project, ExportKind kind, const std::string& path,
+                                          const ExportChoice& choice) {
+  if (kind == ExportKind::kXypts) {
+    auto labels = project.AllLabels();
+    if (!labels) return labels.error();
+    if (auto written = io::WriteXypts(path, *labels); !written) return written.error();
+    return std::string("the labels");
+  }
+  if (kind == ExportKind::kAngles) {
+    auto run = FindRun(project, choice.run);
+    if (!run) return run.error();
+    if (auto written = util::WriteTextFile(path, run->states_csv); !written) return written.error();
+    return "the angles of run " + std::to_string(run->id) + " '" + run->name + "'";
+  }
+  auto runs = project.Runs(/*with_states=*/false);
+  if (!runs) return runs.error();
+  const std::string from = choice.from.empty() ? (runs->empty() ? "labels" : "run") : choice.from;
+  camera::PointTracks3d markers;
+  std::string what;
+  if (from == "labels") {
+    auto triangulated = MarkersOfLabels(project);
+    if (!triangulated) return triangulated.error();
+    markers = std::move(*triangulated);
+    what = runs->empty() && choice.from.empty() ? "the triangulated labels (no run stored yet)" : "the triangulated labels";
+  } else {
+    auto run = FindRun(project, choice.run);
+    if (!run) return run.error();
+    auto angles = ReadRunAngles(project, *run);
+    if (!angles) return angles.error();
+    markers = MarkersOfRun(project.skeleton(), *angles);
+    what = "the markers of run " + std::to_string(run->id) + " '" + run->name + "'";
+  }
+  const util::Status written = kind == ExportKind::kTrc ? io::WriteTrc(path, markers, FrameRate(project))
+                                                        : io::WriteC3d(path, markers, FrameRate(project));
+  if (!written) return written.error();
+  return what + " (" + std::to_string(markers.xyz.rows()) + " frames, " + std::to_string(markers.point_names.size()) +
+         " markers)";
 }
 
 }  // namespace chiro::exporting

@@ -32,4 +32,16 @@ util::Expected<camera::PointTracks3d> MarkersOfLabels(const session::Project& pr
 // The project's frame rate (its first camera's); 0 when it has no cameras.
 double FrameRate(const session::Project& project);
 
+enum class ExportKind { kTrc, kC3d, kAngles, kXypts };
+
+struct ExportChoice {
+  std::string run;   // a run's id or name; empty: the latest
+  std::string from;  // markers from "run" or "labels"; empty: a run if one is stored
+};
+
+// Writes one export file; returns what it wrote ("markers of run 2 'isc'",
+// "the triangulated labels", ...) for the caller to report.
+util::Expected<std::string> ExportProject(const session::Project& project, ExportKind kind, const std::string& path,
+                                          const ExportChoice& choice = {});
+
 }  // namespace chiro::exporting

@@ -243,7 +243,7 @@ TEST(ChiroCli, ProjectExportWritesMarkersOfTheLabelsOrTheRunAndTheAngles) {
   // Nothing labelled yet: valid files of gaps; angles need a run.
   CliRun run = Chiro("project export " + project + " --trc " + dir + "/empty.trc --c3d " + dir + "/empty.c3d", dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("no run stored"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("no run stored"), std::string::npos) << run.out;
   std::vector<std::vector<double>> rows = TrcRows(dir + "/empty.trc");
   ASSERT_EQ(rows.size(), 6U);
   for (const auto& row : rows) EXPECT_TRUE(row.empty() || std::isnan(row[0]));
@@ -279,7 +279,7 @@ TEST(ChiroCli, ProjectExportWritesMarkersOfTheLabelsOrTheRunAndTheAngles) {
   ASSERT_EQ(Chiro("project track " + project + " --method isc --name first", dir).exit_code, 0);
   run = Chiro("project export " + project + " --trc " + dir + "/run.trc --c3d " + dir + "/run.c3d --angles " + dir + "/angles.csv", dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("run 1 'first'"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("run 1 'first'"), std::string::npos) << run.out;
   rows = TrcRows(dir + "/run.trc");
   EXPECT_LT(worst_mm(rows), 30.0) << "the filter's markers";
   const test::C3dFile c3d = test::ReadC3d(test::ReadFile(dir + "/run.c3d"));

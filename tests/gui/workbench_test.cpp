@@ -10,7 +10,9 @@
 
 #include "core/demo/demo_project.h"
 #include "app/gui/new_project_dialog.h"
+#include "core/io/dltdv_points.h"
 #include "core/session/project.h"
+#include "tests/io/c3d_reader.h"
 #include "tests/gui/gui_test_support.h"
 #include "tests/support/scene.h"
 
@@ -167,6 +169,28 @@ TEST_F(Workbench, UntrackableAndDeleteActOnTheCameraUnderTheMouse) {
   EXPECT_EQ(LabelInFile(project_, 2, 2, m)->provenance, session::LabelProvenance::kUntrackable);
   QTest::keyClick(&window_, Qt::Key_Delete);
   EXPECT_FALSE(doc_->LabelAt(2, 2, m));
+}
+
+TEST_F(Workbench, FileExportWritesTheLabelsTriangulatedAsTrcAndC3dAndTheXypts) {
+  const std::string dir = test::MakeTempDir();
+  ASSERT_TRUE(window_.Export(exporting::ExportKind::kTrc, QString::fromStdString(dir + "/m.trc")));
+  ASSERT_TRUE(window_.Export(exporting::ExportKind::kC3d, QString::fromStdString(dir + "/m.c3d")));
+  ASSERT_TRUE(window_.Export(exporting::ExportKind::kXypts, QString::fromStdString(dir + "/labels.csv")));
+  const test::C3dFile c3d = test::ReadC3d(test::ReadFile(dir + "/m.c3d"));
+  ASSERT_TRUE(c3d.error.empty()) << c3d.error;
+  ASSERT_EQ(static_cast<int>(c3d.frames.size()), doc_->num_frames());
+  // Frames 0 and 1 are labelled (imported from the truth): their markers are
+  // there; frame 2 on are gaps.
+  EXPECT_GE(c3d.frames[0][3], 0);
+  EXPECT_LT(c3d.frames[5][3], 0);
+  const std::string trc = test::ReadFile(dir + "/m.trc");
+  EXPECT_NE(trc.find("PathFileType\t4\t(X/Y/Z)\tm.trc"), std::string::npos);
+  const auto labels = io::ReadXypts(dir + "/labels.csv");
+  ASSERT_TRUE(labels) << labels.error().message;
+  EXPECT_EQ(labels->num_cameras, doc_->num_cameras());
+  // No run is stored: the angles say so instead of writing a file.
+  EXPECT_FALSE(window_.Export(exporting::ExportKind::kAngles, QString::fromStdString(dir + "/a.csv")));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.csv"));
 }
 
 TEST(WorkbenchFilter, AJumpFarAheadRefiltersBetweenEventsThenShowsTheEllipses) {
