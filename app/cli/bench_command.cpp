@@ -86,8 +86,8 @@ void Run(const AnnotateOptions& o) {
   options.estimator.method = *method;
   options.estimator.pixel_noise_px = o.filter_pixel_noise_px;
   options.accepted_noise_scale = o.accepted_noise_scale;
-  options.estimator.process.translation_model = ParseTranslationModel(o.translation);
-  options.estimator.process.rotation_model = ParseRotationModel(o.rotation);
+  options.estimator.process.translation_model = tracking::ParseTranslationModel(o.translation);
+  options.estimator.process.rotation_model = tracking::ParseRotationModel(o.rotation);
   if (!o.process_noise.empty()) OrThrow(filter::ParseProcessNoiseOverrides(o.process_noise, options.estimator.process));
   labelling::LabellingSession session(bat, cameras, truth.num_frames(), options);
   labelling::AnnotatorOptions annotator;

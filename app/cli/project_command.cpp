@@ -122,15 +122,9 @@ void ExportPoints(const ProjectOptions& o) {
 void Track(const ProjectOptions& o) {
   session::Project project = OpenProject(o.project);
   const camera::PointTracks2d tracks = OrThrow(project.AllLabels());
-  const TrackOutcome outcome =
-      TrackLabels(project.skeleton(), project.calibration().cameras, tracks, ToEstimatorOptions(o.estimator));
-  const double fps = project.sources().front().fps;
-  session::SavedRun run;
-  run.name = o.run_name.empty() ? o.estimator.method : o.run_name;
-  run.method = o.estimator.method;
-  run.settings_json = ToJson(o.estimator).dump();
-  run.summary_json = outcome.summary.dump();
-  run.states_csv = StatesCsv(project.skeleton(), outcome.run, fps);
+  const TrackOutcome outcome = TrackLabels(project.skeleton(), project.calibration().cameras, tracks, o.estimator);
+  const session::SavedRun run =
+      tracking::MakeSavedRun(o.run_name, o.estimator, outcome, project.skeleton(), project.sources().front().fps);
   const std::int64_t id = OrThrow(project.SaveRun(run));
   fmt::print("stored run {} '{}' in {}\n", id, run.name, o.project);
 }

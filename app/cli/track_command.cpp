@@ -25,8 +25,8 @@ void Run(const TrackOptions& o) {
   const kinematics::Skeleton s = LoadSkeleton(o.skeleton);
   auto [calibration, labels] = LoadCalibrationAndPoints(o.input, o.points, o.origin);
   const camera::PointTracks2d tracks = AlignToSkeleton(labels, s, o.points);
-  const TrackOutcome outcome = TrackLabels(s, calibration.cameras, tracks, ToEstimatorOptions(o.estimator));
-  OrThrow(util::WriteTextFile(o.out, StatesCsv(s, outcome.run, o.fps)));
+  const TrackOutcome outcome = TrackLabels(s, calibration.cameras, tracks, o.estimator);
+  OrThrow(util::WriteTextFile(o.out, tracking::StatesCsv(s, outcome.run, o.fps)));
   if (!o.summary.empty()) OrThrow(util::WriteTextFile(o.summary, outcome.summary.dump(2) + "\n"));
   fmt::print(stderr, "wrote {}\n", o.out);
 }
