@@ -45,6 +45,7 @@ if(CHIRO_GUI)
     gui/gui_test_support.cpp
     gui/workbench_test.cpp
     gui/skeleton_dock_test.cpp
+    gui/tuning_dock_test.cpp
     gui/process_test.cpp
     widgets/overlay_geometry_test.cpp
     widgets/skeleton_view_test.cpp

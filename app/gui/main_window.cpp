@@ -20,6 +20,7 @@
 #include <cstdio>
 
 #include "app/gui/skeleton_dock.h"
+#include "app/gui/tuning_dock.h"
 #include "app/gui/tile_overlays.h"
 #include "widgets/camera_grid.h"
 #include "widgets/marker_list.h"
@@ -62,7 +63,9 @@ MainWindow::MainWindow() {
   RefreshTitle();
 }
 
-MainWindow::~MainWindow() = default;
+// The docks are destroyed after the document (as children of the window): a
+// tracking run on the dock's thread must end before the document goes.
+MainWindow::~MainWindow() { tuning_dock_->SetDocument(nullptr); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   QSettings().setValue("window/geometry", saveGeometry());
@@ -78,6 +81,7 @@ bool MainWindow::OpenProject(const QString& path) {
     return false;
   }
   play_timer_.stop();
+  tuning_dock_->SetDocument(nullptr);  // its run reads the old document
   document_ = std::move(*opened);
   document_->SetAutoAdvance(QSettings().value("label/auto_advance", false).toBool());
   document_->SetSnap(QSettings().value("label/snap", false).toBool());
@@ -115,6 +119,7 @@ void MainWindow::ConnectDocument() {
   group->setActiveStack(doc->undo_stack());
   connect(doc, &WorkbenchDocument::frameChanged, this, &MainWindow::ShowFrame);
   skeleton_dock_->SetDocument(doc);
+  tuning_dock_->SetDocument(doc);
   connect(doc, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
     timeline_->SetCompleteness(frame, document_->Completeness(frame));
     if (frame != document_->frame()) return;
@@ -324,6 +329,10 @@ void MainWindow::BuildDocks() {
   skeleton_dock_ = new SkeletonDock(this);
   addDockWidget(Qt::RightDockWidgetArea, skeleton_dock_);
   splitDockWidget(dock, skeleton_dock_, Qt::Vertical);
+  tuning_dock_ = new TuningDock(this);
+  addDockWidget(Qt::RightDockWidgetArea, tuning_dock_);
+  tabifyDockWidget(dock, tuning_dock_);
+  dock->raise();  // the markers first; the estimator is a tab beside them
 }
 
 void MainWindow::Report(const QString& title, const QString& message) {

@@ -28,13 +28,15 @@ int LeadingChannel(const QColor& c) {
 class SkeletonDockTest : public testing::Test {
  protected:
   void SetUp() override {
-    test::OpenAndShow(window_, test::MakeSmallDemo(test::MakeTempDir() + "/demo"), 2);
+    dir_ = test::MakeTempDir();
+    test::OpenAndShow(window_, test::MakeSmallDemo(dir_ + "/demo"), 2);
     dock_ = window_.skeleton_dock();
     ASSERT_TRUE(dock_->isVisible());
     dock_->RefreshNow();
   }
   widgets::SkeletonView* view() { return dock_->view(); }
 
+  std::string dir_;
   MainWindow window_;
   SkeletonDock* dock_ = nullptr;
 };
@@ -46,7 +48,7 @@ TEST_F(SkeletonDockTest, TheFiltersBatIsDrawnInsideItsProjectedBoxWithItsMarkers
   EXPECT_GE(scene.labelled.size(), 0U);
   EXPECT_EQ(scene.cameras.size(), 4U);
   const QImage image = view()->Snapshot();
-  image.save(QString::fromStdString(test::MakeTempDir() + "/view3d.png"));
+  image.save(QString::fromStdString(dir_ + "/view3d.png"));  // to look at
   ASSERT_TRUE(view()->problem().isEmpty()) << view()->problem().toStdString();
   const double ratio = image.devicePixelRatio();
   auto pixel = [&](const QPointF& at) { return image.pixelColor((at * ratio).toPoint()); };

@@ -172,7 +172,7 @@ TEST_F(Workbench, UntrackableAndDeleteActOnTheCameraUnderTheMouse) {
 }
 
 TEST_F(Workbench, FileExportWritesTheLabelsTriangulatedAsTrcAndC3dAndTheXypts) {
-  const std::string dir = test::MakeTempDir();
+  const std::string dir = std::filesystem::path(project_).parent_path().parent_path().string();  // beside the demo folder
   ASSERT_TRUE(window_.Export(exporting::ExportKind::kTrc, QString::fromStdString(dir + "/m.trc")));
   ASSERT_TRUE(window_.Export(exporting::ExportKind::kC3d, QString::fromStdString(dir + "/m.c3d")));
   ASSERT_TRUE(window_.Export(exporting::ExportKind::kXypts, QString::fromStdString(dir + "/labels.csv")));

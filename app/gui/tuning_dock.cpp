@@ -1,0 +1,247 @@
+#include "app/gui/tuning_dock.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <nlohmann/json.hpp>
+
+namespace chiro::gui {
+namespace {
+
+QComboBox* Choice(QWidget* parent, const QStringList& values, const QString& tip) {
+  auto* box = new QComboBox(parent);
+  box->addItems(values);
+  box->setToolTip(tip);
+  return box;
+}
+
+QDoubleSpinBox* Number(QWidget* parent, double lo, double hi, double value, const QString& suffix, const QString& tip) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(lo, hi);
+  box->setDecimals(2);
+  box->setValue(value);
+  box->setSuffix(suffix);
+  box->setToolTip(tip);
+  return box;
+}
+
+// Only the frames from the first labelled one to the last: the live re-run's range.
+camera::PointTracks2d LabelledRange(const camera::PointTracks2d& tracks) {
+  Eigen::Index first = -1, last = -1;
+  for (Eigen::Index f = 0; f < tracks.values.rows(); ++f) {
+    if (!tracks.values.row(f).array().isFinite().any()) continue;
+    if (first < 0) first = f;
+    last = f;
+  }
+  camera::PointTracks2d range = tracks;
+  range.values = first < 0 ? Eigen::MatrixXd(0, tracks.values.cols()) : Eigen::MatrixXd(tracks.values.middleRows(first, last - first + 1));
+  return range;
+}
+
+}  // namespace
+
+TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
+  setObjectName("estimator");
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+  auto* form = new QFormLayout;
+  method_ = Choice(panel, {"isc", "ci", "std"}, tr("ISC: groups in turn, each re-correcting the ones inboard; CI: groups in turn; "
+                                                   "std: all 51 states at once"));
+  pixel_noise_ = Number(panel, 0.1, 50, 3, " px", tr("Standard deviation of a label (the paper: 3 px)"));
+  preset_ = Choice(panel, {"code", "paper"}, tr("Process noise: the authors' script, or the paper's 15 mm and 12 degrees"));
+  form->addRow(tr("Method"), method_);
+  form->addRow(tr("Pixel noise"), pixel_noise_);
+  form->addRow(tr("Process noise"), preset_);
+  for (int group = 1; group <= 5; ++group) {
+    auto* box = Number(panel, 0, 90, 0, tr(" deg"), tr("Process noise of group %1 per frame (0: the preset's)").arg(group));
+    box->setSpecialValueText(tr("preset"));
+    group_noise_.push_back(box);
+    form->addRow(tr("  group %1").arg(group), box);
+  }
+  translation_noise_ = Number(panel, 0, 200, 0, " mm", tr("Process noise of the body translation per frame (0: the preset's)"));
+  translation_noise_->setSpecialValueText(tr("preset"));
+  form->addRow(tr("  translation"), translation_noise_);
+  sigma_points_ = Choice(panel, {"authors", "merwe"}, tr("Sigma points: the authors' (lambda 2, alpha 0.25, beta 2) or van der Merwe's"));
+  translation_model_ = Choice(panel, {"random-walk", "damped-velocity"}, tr("How the body moves between frames"));
+  form->addRow(tr("Sigma points"), sigma_points_);
+  form->addRow(tr("Body translation"), translation_model_);
+  name_ = new QLineEdit(panel);
+  name_->setPlaceholderText(tr("the method"));
+  form->addRow(tr("Run name"), name_);
+  layout->addLayout(form);
+
+  live_ = new QCheckBox(tr("Re-run on the labelled frames when a setting changes"), panel);
+  layout->addWidget(live_);
+  auto* buttons = new QHBoxLayout;
+  run_ = new QPushButton(tr("Run over the sequence"), panel);
+  cancel_ = new QPushButton(tr("Cancel"), panel);
+  cancel_->setEnabled(false);
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  layout->addLayout(buttons);
+  progress_ = new QProgressBar(panel);
+  progress_->setRange(0, 1000);
+  layout->addWidget(progress_);
+  status_ = new QLabel(panel);
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+  layout->addWidget(new QLabel(tr("Runs in the project"), panel));
+  runs_ = new QListWidget(panel);
+  layout->addWidget(runs_, 1);
+  setWidget(panel);
+
+  connect(run_, &QPushButton::clicked, this, &TuningDock::RunOverSequence);
+  connect(cancel_, &QPushButton::clicked, this, &TuningDock::CancelRun);
+  live_timer_.setSingleShot(true);
+  live_timer_.setInterval(300);  // a burst of spin-box steps starts one run
+  connect(&live_timer_, &QTimer::timeout, this, [this] { Start(/*live=*/true); });
+  for (QComboBox* box : {method_, preset_, sigma_points_, translation_model_})
+    connect(box, &QComboBox::currentIndexChanged, this, &TuningDock::SettingChanged);
+  for (QDoubleSpinBox* box : group_noise_) connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
+  for (QDoubleSpinBox* box : {pixel_noise_, translation_noise_})
+    connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
+}
+
+TuningDock::~TuningDock() {
+  CancelRun();
+  Join();
+}
+
+void TuningDock::SetDocument(WorkbenchDocument* document) {
+  CancelRun();
+  Join();  // its worker reads the old document's skeleton
+  document_ = document;
+  RefreshRuns();
+}
+
+tracking::EstimatorSettings TuningDock::Settings() const {
+  tracking::EstimatorSettings s;
+  s.method = method_->currentText().toStdString();
+  s.pixel_noise = pixel_noise_->value();
+  s.noise_preset = preset_->currentText().toStdString();
+  std::string overrides;
+  auto add = [&](const std::string& key, double value) {
+    overrides += (overrides.empty() ? "" : ",") + key + "=" + QString::number(value).toStdString();
+  };
+  for (size_t g = 0; g < group_noise_.size(); ++g)
+    if (group_noise_[g]->value() > 0) add(std::to_string(g + 1), group_noise_[g]->value());
+  if (translation_noise_->value() > 0) add("translation", translation_noise_->value());
+  s.process_noise = overrides;
+  s.sigma_points = sigma_points_->currentText().toStdString();
+  s.translation = translation_model_->currentText().toStdString();
+  return s;
+}
+
+void TuningDock::RunOverSequence() { Start(/*live=*/false); }
+
+void TuningDock::CancelRun() {
+  live_timer_.stop();
+  if (cancel_token_) cancel_token_->Cancel();
+}
+
+void TuningDock::SettingChanged() {
+  if (!live_->isChecked() || !document_) return;
+  CancelRun();
+  live_timer_.start();
+}
+
+void TuningDock::Start(bool live) {
+  if (!document_) return;
+  if (running()) {
+    if (!live) return;  // a stored run is never cut short by a live one
+    CancelRun();
+    Join();
+  }
+  running_settings_ = Settings();
+  const auto options = tracking::ToEstimatorOptions(running_settings_);
+  if (!options) {
+    status_->setText(QString::fromStdString(options.error().message));
+    return;
+  }
+  auto tracks = document_->project().AllLabels();
+  if (!tracks) {
+    status_->setText(QString::fromStdString(tracks.error().message));
+    return;
+  }
+  const camera::PointTracks2d input = live ? LabelledRange(*tracks) : *tracks;
+  cancel_token_ = std::make_shared<util::CancelToken>();
+  run_->setEnabled(false);
+  cancel_->setEnabled(true);
+  progress_->setValue(0);
+  status_->setText(live ? tr("Re-running on the labelled frames…") : tr("Running over the sequence…"));
+  const kinematics::Skeleton& skeleton = document_->skeleton();  // SetDocument joins before the document goes
+  worker_ = std::thread([this, live, &skeleton, cameras = document_->cameras(), input, options = *options,
+                         token = cancel_token_] {
+    auto progress = [this](double fraction, const std::string&) {
+      QMetaObject::invokeMethod(this, [this, fraction] { progress_->setValue(static_cast<int>(1000 * fraction)); },
+                                Qt::QueuedConnection);
+    };
+    auto outcome = std::make_shared<util::Expected<tracking::TrackOutcome>>(
+        tracking::TrackLabels(skeleton, cameras, input, options, progress, token.get()));
+    QMetaObject::invokeMethod(this, [this, live, outcome] { Finished(live, outcome); }, Qt::QueuedConnection);
+  });
+}
+
+void TuningDock::Join() {
+  if (worker_.joinable()) worker_.join();
+}
+
+void TuningDock::Finished(bool live, std::shared_ptr<util::Expected<tracking::TrackOutcome>> outcome) {
+  Join();
+  run_->setEnabled(true);
+  cancel_->setEnabled(false);
+  if (!*outcome) {
+    status_->setText(QString::fromStdString(outcome->error().message));
+    return;
+  }
+  const tracking::TrackOutcome& result = **outcome;
+  if (result.run.cancelled) {
+    status_->setText(tr("Cancelled; nothing stored."));
+    return;
+  }
+  progress_->setValue(1000);
+  const QString figures = tr("%1 frames, reprojection RMSE %2 px, %3 divergence events, %4 ms per frame")
+                              .arg(result.run.frames.size())
+                              .arg(result.summary["reprojection_rmse_px"].get<double>(), 0, 'f', 3)
+                              .arg(result.run.events.size())
+                              .arg(result.summary["median_ms_per_frame"].get<double>(), 0, 'f', 2);
+  if (live) {
+    status_->setText(tr("Live, on the labelled frames: %1").arg(figures));
+    return;
+  }
+  const session::SavedRun run = tracking::MakeSavedRun(name_->text().toStdString(), running_settings_, result,
+                                                       document_->skeleton(), document_->project().sources().front().fps);
+  const auto id = document_->project().SaveRun(run);
+  if (!id) {
+    status_->setText(QString::fromStdString(id.error().message));
+    return;
+  }
+  status_->setText(tr("Stored run %1 '%2': %3").arg(*id).arg(QString::fromStdString(run.name), figures));
+  RefreshRuns();
+  emit runStored(*id);
+}
+
+void TuningDock::RefreshRuns() {
+  runs_->clear();
+  if (!document_) return;
+  const auto runs = document_->project().Runs(/*with_states=*/false);
+  if (!runs) return;
+  for (const session::SavedRun& run : *runs) {
+    const nlohmann::json summary = nlohmann::json::parse(run.summary_json, nullptr, /*allow_exceptions=*/false);
+    const double rmse = summary.is_object() && summary.contains("reprojection_rmse_px") && summary["reprojection_rmse_px"].is_number()
+                            ? summary["reprojection_rmse_px"].get<double>() : std::nan("");
+    runs_->addItem(tr("%1 · %2 · %3 · RMSE %4 px · %5").arg(run.id).arg(QString::fromStdString(run.name),
+                                                              QString::fromStdString(run.method))
+                       .arg(rmse, 0, 'f', 3).arg(QString::fromStdString(run.created_at)));
+  }
+}
+
+}  // namespace chiro::gui

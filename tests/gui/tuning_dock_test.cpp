@@ -1,0 +1,81 @@
+// The estimator dock in the real window: a run over the sequence in the
+// background lands in the project; Cancel stores nothing; a live re-run
+// follows a changed setting.
+#include <gtest/gtest.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTest>
+
+#include "app/gui/tuning_dock.h"
+#include "core/session/project.h"
+#include "tests/gui/gui_test_support.h"
+#include "tests/support/scene.h"
+
+namespace chiro::gui {
+namespace {
+
+QPushButton* Button(QWidget& parent, const QString& text) {
+  for (QPushButton* button : parent.findChildren<QPushButton*>())
+    if (button->text() == text) return button;
+  ADD_FAILURE() << "no button " << text.toStdString();
+  return nullptr;
+}
+
+std::vector<session::SavedRun> RunsInFile(const std::string& project) {
+  auto opened = session::Project::Open(project);  // a second connection, as another program would
+  EXPECT_TRUE(opened) << opened.error().message;
+  return *opened->Runs(/*with_states=*/true);
+}
+
+TEST(TuningDock, ARunOverTheSequenceIsStoredWithItsSettingsAndCancelStoresNothing) {
+  const std::string dir = test::MakeTempDir();
+  const std::string project = test::MakeSmallDemo(dir + "/demo", 4, 0.5);
+  MainWindow window;
+  test::OpenAndShow(window, project, 2);
+  TuningDock& dock = *window.tuning_dock();
+  dock.show();
+  dock.raise();
+  dock.method_box()->setCurrentText("ci");
+  dock.findChild<QLineEdit*>()->setText("ci try");
+  QTest::mouseClick(Button(dock, "Run over the sequence"), Qt::LeftButton);
+  ASSERT_TRUE(test::WaitUntil([&] { return !dock.running() && dock.runs_list()->count() == 1; }, 60000))
+      << dock.status()->text().toStdString();
+  std::vector<session::SavedRun> runs = RunsInFile(project);
+  ASSERT_EQ(runs.size(), 1U);
+  EXPECT_EQ(runs[0].name, "ci try");
+  EXPECT_EQ(runs[0].method, "ci");
+  EXPECT_NE(runs[0].settings_json.find("\"method\":\"ci\""), std::string::npos) << runs[0].settings_json;
+  EXPECT_NE(dock.status()->text().toStdString().find("Stored run"), std::string::npos);
+  EXPECT_TRUE(window.Export(exporting::ExportKind::kAngles, QString::fromStdString(dir + "/a.csv")))
+      << "the run's angles export now";
+
+  // Cancel right after the start (the worker first fits the start pose, for
+  // milliseconds): the run stops and nothing more is stored.
+  QTest::mouseClick(Button(dock, "Run over the sequence"), Qt::LeftButton);
+  dock.CancelRun();
+  ASSERT_TRUE(test::WaitUntil([&] { return !dock.running() && !dock.status()->text().contains("Running"); }, 60000));
+  EXPECT_TRUE(dock.status()->text().contains("Cancelled")) << dock.status()->text().toStdString();
+  EXPECT_EQ(RunsInFile(project).size(), 1U);
+}
+
+TEST(TuningDock, ALiveReRunFollowsAChangedSettingWithoutStoringIt) {
+  const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo");
+  MainWindow window;
+  test::OpenAndShow(window, project, 2);
+  TuningDock& dock = *window.tuning_dock();
+  dock.findChild<QCheckBox*>()->setChecked(true);
+  dock.findChildren<QDoubleSpinBox*>().front()->setValue(5);  // the pixel noise
+  ASSERT_TRUE(test::WaitUntil([&] { return dock.status()->text().startsWith("Live"); }, 30000))
+      << dock.status()->text().toStdString();
+  EXPECT_NE(dock.status()->text().toStdString().find("2 frames"), std::string::npos) << "frames 0 and 1 are labelled";
+  EXPECT_TRUE(RunsInFile(project).empty());
+}
+
+}  // namespace
+}  // namespace chiro::gui
