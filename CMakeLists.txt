@@ -37,7 +37,7 @@ add_subdirectory(core)
 add_subdirectory(app/cli)
 
 if(CHIRO_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL Charts Test)
   add_subdirectory(widgets)
   add_subdirectory(app/gui)
 endif()

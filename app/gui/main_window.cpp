@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "app/gui/plots_dock.h"
 #include "app/gui/skeleton_dock.h"
 #include "app/gui/tuning_dock.h"
 #include "app/gui/tile_overlays.h"
@@ -119,7 +120,8 @@ void MainWindow::ConnectDocument() {
   group->setActiveStack(doc->undo_stack());
   connect(doc, &WorkbenchDocument::frameChanged, this, &MainWindow::ShowFrame);
   skeleton_dock_->SetDocument(doc);
-  tuning_dock_->SetDocument(doc);
+  plots_dock_->SetDocument(doc);
+  tuning_dock_->SetDocument(doc);  // after the plots: it tells them which runs are checked
   connect(doc, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
     timeline_->SetCompleteness(frame, document_->Completeness(frame));
     if (frame != document_->frame()) return;
@@ -333,6 +335,11 @@ void MainWindow::BuildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, tuning_dock_);
   tabifyDockWidget(dock, tuning_dock_);
   dock->raise();  // the markers first; the estimator is a tab beside them
+  plots_dock_ = new PlotsDock(this);
+  addDockWidget(Qt::RightDockWidgetArea, plots_dock_);
+  tabifyDockWidget(skeleton_dock_, plots_dock_);
+  skeleton_dock_->raise();
+  connect(tuning_dock_, &TuningDock::runsChecked, plots_dock_, &PlotsDock::SetRuns);
 }
 
 void MainWindow::Report(const QString& title, const QString& message) {

@@ -29,6 +29,7 @@ class TimelineStrip;
 namespace chiro::gui {
 class SkeletonDock;
 class TuningDock;
+class PlotsDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   widgets::CameraGrid* grid() const { return grid_; }
   SkeletonDock* skeleton_dock() const { return skeleton_dock_; }
   TuningDock* tuning_dock() const { return tuning_dock_; }
+  PlotsDock* plots_dock() const { return plots_dock_; }
   // What File > Export does after its dialog; false (and reported) on failure.
   bool Export(exporting::ExportKind kind, const QString& path);
   // Every visible tile shows the current frame (decoded and handed to the tile).
@@ -84,6 +86,7 @@ class MainWindow : public QMainWindow {
   widgets::MarkerList* markers_ = nullptr;
   SkeletonDock* skeleton_dock_ = nullptr;
   TuningDock* tuning_dock_ = nullptr;
+  PlotsDock* plots_dock_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;
   QSlider* slider_ = nullptr;
   QSpinBox* frame_box_ = nullptr;

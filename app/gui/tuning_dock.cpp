@@ -99,6 +99,11 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   setWidget(panel);
 
   connect(run_, &QPushButton::clicked, this, &TuningDock::RunOverSequence);
+  connect(runs_, &QListWidget::itemChanged, this, [this] {
+    const std::vector<std::int64_t> ids = CheckedRuns();
+    checked_ = std::set<std::int64_t>(ids.begin(), ids.end());
+    emit runsChecked(ids);
+  });
   connect(cancel_, &QPushButton::clicked, this, &TuningDock::CancelRun);
   live_timer_.setSingleShot(true);
   live_timer_.setInterval(300);  // a burst of spin-box steps starts one run
@@ -119,6 +124,7 @@ void TuningDock::SetDocument(WorkbenchDocument* document) {
   CancelRun();
   Join();  // its worker reads the old document's skeleton
   document_ = document;
+  checked_.clear();
   RefreshRuns();
 }
 
@@ -225,23 +231,36 @@ void TuningDock::Finished(bool live, std::shared_ptr<util::Expected<tracking::Tr
     return;
   }
   status_->setText(tr("Stored run %1 '%2': %3").arg(*id).arg(QString::fromStdString(run.name), figures));
+  checked_.insert(*id);  // a new run is plotted beside the ones checked
   RefreshRuns();
   emit runStored(*id);
 }
 
 void TuningDock::RefreshRuns() {
+  const QSignalBlocker block(runs_);
   runs_->clear();
-  if (!document_) return;
-  const auto runs = document_->project().Runs(/*with_states=*/false);
-  if (!runs) return;
-  for (const session::SavedRun& run : *runs) {
-    const nlohmann::json summary = nlohmann::json::parse(run.summary_json, nullptr, /*allow_exceptions=*/false);
-    const double rmse = summary.is_object() && summary.contains("reprojection_rmse_px") && summary["reprojection_rmse_px"].is_number()
-                            ? summary["reprojection_rmse_px"].get<double>() : std::nan("");
-    runs_->addItem(tr("%1 · %2 · %3 · RMSE %4 px · %5").arg(run.id).arg(QString::fromStdString(run.name),
-                                                              QString::fromStdString(run.method))
-                       .arg(rmse, 0, 'f', 3).arg(QString::fromStdString(run.created_at)));
+  if (document_) {
+    const auto runs = document_->project().Runs(/*with_states=*/false);
+    for (const session::SavedRun& run : runs ? *runs : std::vector<session::SavedRun>{}) {
+      const nlohmann::json summary = nlohmann::json::parse(run.summary_json, nullptr, /*allow_exceptions=*/false);
+      const double rmse = summary.is_object() && summary.contains("reprojection_rmse_px") && summary["reprojection_rmse_px"].is_number()
+                              ? summary["reprojection_rmse_px"].get<double>() : std::nan("");
+      auto* item = new QListWidgetItem(tr("%1 · %2 · %3 · RMSE %4 px · %5").arg(run.id).arg(QString::fromStdString(run.name),
+                                                                                 QString::fromStdString(run.method))
+                                           .arg(rmse, 0, 'f', 3).arg(QString::fromStdString(run.created_at)), runs_);
+      item->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(run.id));
+      item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+      item->setCheckState(checked_.count(run.id) ? Qt::Checked : Qt::Unchecked);
+    }
   }
+  emit runsChecked(CheckedRuns());
+}
+
+std::vector<std::int64_t> TuningDock::CheckedRuns() const {
+  std::vector<std::int64_t> ids;
+  for (int i = 0; i < runs_->count(); ++i)
+    if (runs_->item(i)->checkState() == Qt::Checked) ids.push_back(runs_->item(i)->data(Qt::UserRole).toLongLong());
+  return ids;
 }
 
 }  // namespace chiro::gui

@@ -8,6 +8,8 @@
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
+#include <set>
+#include <vector>
 #include <thread>
 
 #include "app/gui/workbench_document.h"
@@ -45,6 +47,7 @@ class TuningDock : public QDockWidget {
 
  signals:
   void runStored(std::int64_t id);
+  void runsChecked(const std::vector<std::int64_t>& ids);  // the runs to compare, in the list's order
 
  private:
   void Start(bool live);
@@ -52,6 +55,7 @@ class TuningDock : public QDockWidget {
   void Join();
   void RefreshRuns();
   void SettingChanged();
+  std::vector<std::int64_t> CheckedRuns() const;
 
   WorkbenchDocument* document_ = nullptr;
   QComboBox *method_, *preset_, *sigma_points_, *translation_model_;
@@ -68,6 +72,7 @@ class TuningDock : public QDockWidget {
   std::thread worker_;
   std::shared_ptr<util::CancelToken> cancel_token_;  // one per run: a token stays cancelled
   tracking::EstimatorSettings running_settings_;
+  std::set<std::int64_t> checked_;  // kept across list refreshes
 };
 
 }  // namespace chiro::gui

@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QTest>
 
+#include "app/gui/plots_dock.h"
 #include "app/gui/tuning_dock.h"
 #include "core/session/project.h"
 #include "tests/gui/gui_test_support.h"
@@ -75,6 +76,48 @@ TEST(TuningDock, ALiveReRunFollowsAChangedSettingWithoutStoringIt) {
       << dock.status()->text().toStdString();
   EXPECT_NE(dock.status()->text().toStdString().find("2 frames"), std::string::npos) << "frames 0 and 1 are labelled";
   EXPECT_TRUE(RunsInFile(project).empty());
+}
+
+TEST(TuningDock, TwoRunsOfDifferentSettingsArePlottedSideBySideAndAClickOnThePlotJumps) {
+  const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo", 4, 0.3, 30);  // 36 frames, 30 labelled
+  MainWindow window;
+  test::OpenAndShow(window, project, 2);
+  TuningDock& dock = *window.tuning_dock();
+  auto run_with_pixel_noise = [&](double px) {
+    const int before = dock.runs_list()->count();
+    dock.findChildren<QDoubleSpinBox*>().front()->setValue(px);
+    dock.RunOverSequence();
+    ASSERT_TRUE(test::WaitUntil([&] { return !dock.running() && dock.runs_list()->count() == before + 1; }, 60000))
+        << dock.status()->text().toStdString();
+  };
+  run_with_pixel_noise(3);
+  run_with_pixel_noise(30);
+
+  PlotsDock& plots = *window.plots_dock();
+  plots.show();
+  plots.raise();
+  const int dof = window.document()->skeleton().num_dof() - 1;  // a wingtip joint, group 5
+  plots.SetDof(dof);
+  const std::vector<widgets::AngleSeries>& series = plots.plot()->series();
+  ASSERT_EQ(series.size(), 2U) << "both new runs are checked and plotted";
+  const auto runs = RunsInFile(project);
+  const auto angles = exporting::ReadRunAngles(*session::Project::Open(project), runs[0]);
+  ASSERT_TRUE(angles);
+  ASSERT_EQ(series[0].mean.size(), static_cast<size_t>(angles->mean.rows()));
+  EXPECT_NEAR(series[0].mean[10], angles->mean(10, dof) * 180 / M_PI, 1e-9) << "degrees of the stored run";
+  EXPECT_NEAR(series[0].sigma[10], angles->sigma(10, dof) * 180 / M_PI, 1e-9);
+  double largest = 0;
+  for (size_t f = 0; f < series[0].mean.size(); ++f) largest = std::max(largest, std::abs(series[0].mean[f] - series[1].mean[f]));
+  EXPECT_GT(largest, 0.01) << "ten times the pixel noise changes the estimate";
+  double sigma_a = 0, sigma_b = 0;
+  for (size_t f = 0; f < series[0].sigma.size(); ++f) sigma_a += series[0].sigma[f], sigma_b += series[1].sigma[f];
+  EXPECT_GT(sigma_b, sigma_a) << "and widens its band";
+
+  // A click in the plot moves the grid to that frame.
+  widgets::AnglePlot* plot = plots.plot();
+  const QPointF at = plot->chart()->mapToPosition(QPointF(20, series[0].mean[20]));
+  QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, plot->mapFromScene(at));
+  EXPECT_EQ(window.document()->frame(), 20);
 }
 
 }  // namespace
