@@ -1,6 +1,9 @@
 #include "app/gui/plots_dock.h"
 
 #include <QComboBox>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QLabel>
 #include <QVBoxLayout>
 #include <cmath>
@@ -25,6 +28,13 @@ PlotsDock::PlotsDock(QWidget* parent) : QDockWidget(tr("Plots"), parent) {
   layout->addWidget(note_);
   plot_ = new widgets::AnglePlot(panel);
   layout->addWidget(plot_, 1);
+  auto* save = new QPushButton(tr("Save image…"), panel);
+  save->setToolTip(tr("Save the plot as a PNG"));
+  connect(save, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Save the plot"), "plot.png", tr("PNG images (*.png)"));
+    if (!file.isEmpty() && !plot_->grab().save(file, "PNG")) QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
+  });
+  layout->addWidget(save, 0, Qt::AlignRight);
   setWidget(panel);
   connect(dof_, &QComboBox::currentIndexChanged, this, &PlotsDock::Redraw);
   connect(plot_, &widgets::AnglePlot::frameClicked, this, [this](int frame) {
