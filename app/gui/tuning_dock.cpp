@@ -10,6 +10,7 @@
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
 
@@ -95,8 +96,14 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   layout->addWidget(status_);
   layout->addWidget(new QLabel(tr("Runs in the project"), panel));
   runs_ = new QListWidget(panel);
+  runs_->setMinimumHeight(80);
   layout->addWidget(runs_, 1);
-  setWidget(panel);
+  // Scrolls rather than making the window taller than the screen allows.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(panel);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  setWidget(scroll);
 
   connect(run_, &QPushButton::clicked, this, &TuningDock::RunOverSequence);
   connect(runs_, &QListWidget::itemChanged, this, [this] {
