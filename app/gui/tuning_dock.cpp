@@ -129,7 +129,10 @@ TuningDock::~TuningDock() {
 
 void TuningDock::SetDocument(WorkbenchDocument* document) {
   CancelRun();
-  Join();  // its worker reads the old document's skeleton
+  Join();       // its worker reads the old document's skeleton
+  ++sequence_;  // and its report, still queued, must not land in the new one
+  run_->setEnabled(true);
+  cancel_->setEnabled(false);
   document_ = document;
   checked_.clear();
   RefreshRuns();
@@ -191,15 +194,17 @@ void TuningDock::Start(bool live) {
   progress_->setValue(0);
   status_->setText(live ? tr("Re-running on the labelled frames…") : tr("Running over the sequence…"));
   const kinematics::Skeleton& skeleton = document_->skeleton();  // SetDocument joins before the document goes
-  worker_ = std::thread([this, live, &skeleton, cameras = document_->cameras(), input, options = *options,
+  const int sequence = ++sequence_;
+  worker_ = std::thread([this, sequence, live, &skeleton, cameras = document_->cameras(), input, options = *options,
                          token = cancel_token_] {
-    auto progress = [this](double fraction, const std::string&) {
-      QMetaObject::invokeMethod(this, [this, fraction] { progress_->setValue(static_cast<int>(1000 * fraction)); },
-                                Qt::QueuedConnection);
+    auto progress = [this, sequence](double fraction, const std::string&) {
+      QMetaObject::invokeMethod(this, [this, sequence, fraction] {
+        if (sequence == sequence_) progress_->setValue(static_cast<int>(1000 * fraction));
+      }, Qt::QueuedConnection);
     };
     auto outcome = std::make_shared<util::Expected<tracking::TrackOutcome>>(
         tracking::TrackLabels(skeleton, cameras, input, options, progress, token.get()));
-    QMetaObject::invokeMethod(this, [this, live, outcome] { Finished(live, outcome); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, [this, sequence, live, outcome] { Finished(sequence, live, outcome); }, Qt::QueuedConnection);
   });
 }
 
@@ -207,7 +212,8 @@ void TuningDock::Join() {
   if (worker_.joinable()) worker_.join();
 }
 
-void TuningDock::Finished(bool live, std::shared_ptr<util::Expected<tracking::TrackOutcome>> outcome) {
+void TuningDock::Finished(int sequence, bool live, std::shared_ptr<util::Expected<tracking::TrackOutcome>> outcome) {
+  if (sequence != sequence_ || !document_) return;  // replaced (and joined) by a newer run or document
   Join();
   run_->setEnabled(true);
   cancel_->setEnabled(false);
