@@ -165,6 +165,7 @@ void TuningDock::CancelRun() {
 
 void TuningDock::SettingChanged() {
   if (!live_->isChecked() || !document_) return;
+  if (running() && !running_live_) return;  // a stored run is never cut short by a live one
   CancelRun();
   live_timer_.start();
 }
@@ -172,10 +173,11 @@ void TuningDock::SettingChanged() {
 void TuningDock::Start(bool live) {
   if (!document_) return;
   if (running()) {
-    if (!live) return;  // a stored run is never cut short by a live one
+    if (!live || !running_live_) return;  // one run at a time; only a live run gives way, to a newer live one
     CancelRun();
     Join();
   }
+  running_live_ = live;
   running_settings_ = Settings();
   const auto options = tracking::ToEstimatorOptions(running_settings_);
   if (!options) {

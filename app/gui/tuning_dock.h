@@ -73,6 +73,7 @@ class TuningDock : public QDockWidget {
   std::shared_ptr<util::CancelToken> cancel_token_;  // one per run: a token stays cancelled
   tracking::EstimatorSettings running_settings_;
   std::set<std::int64_t> checked_;  // kept across list refreshes
+  bool running_live_ = false;
   int sequence_ = 0;  // of the latest run: reports of a cancelled, replaced one are dropped
 };
 
