@@ -11,8 +11,7 @@ shot() {
   echo "docs/images/$out"
 }
 mkdir -p docs/images
-shot workbench-grid.png --frame 2
+shot workbench-grid.png --frame 2 --screenshot-3d docs/images/view3d-top.png
+echo docs/images/view3d-top.png
 shot predictions-zoomed.png --frame 2 --camera 5 --zoom 6
 shot labels-epipolar.png --frame 1 --camera 5 --zoom 6
-xvfb-run -a -s "-screen 0 1920x1080x24" "$app" --demo --frame 2 --screenshot /tmp/chiro-window.png --screenshot-3d docs/images/view3d-top.png
-echo docs/images/view3d-top.png
