@@ -1,7 +1,6 @@
 #include "app/gui/skeleton_scene_builder.h"
 
 #include "app/gui/tile_overlays.h"
-#include "core/camera/triangulation.h"
 #include "core/kinematics/forward_kinematics.h"
 
 namespace chiro::gui {
@@ -49,18 +48,6 @@ std::vector<widgets::SceneCamera> SceneCameras(const std::vector<camera::Camera>
 
 }  // namespace
 
-std::optional<Eigen::Vector3d> TriangulateLabels(const WorkbenchDocument& doc, int frame, int marker) {
-  std::vector<camera::PixelObservation> observations;
-  for (int k = 0; k < doc.num_cameras(); ++k) {
-    const auto label = doc.LabelAt(frame, k, marker);
-    if (label && label->provenance != session::LabelProvenance::kUntrackable) observations.push_back({k, label->px});
-  }
-  if (observations.size() < 2) return std::nullopt;
-  const camera::TriangulatedPoint point = camera::Triangulate(doc.cameras(), observations);
-  if (!point.valid) return std::nullopt;
-  return point.x_in_world;
-}
-
 std::vector<Eigen::Vector3d> FlightTrajectory::Points(const WorkbenchDocument& doc) {
   points_.resize(static_cast<size_t>(doc.num_frames()));
   const kinematics::Skeleton& skeleton = doc.skeleton();
@@ -73,7 +60,7 @@ std::vector<Eigen::Vector3d> FlightTrajectory::Points(const WorkbenchDocument& d
       if (doc.DoneSlots(f) > 0) {
         for (int m = 0; m < doc.num_markers(); ++m) {
           if (skeleton.links()[static_cast<size_t>(skeleton.markers()[static_cast<size_t>(m)].link)].group != 1) continue;
-          if (const auto x = TriangulateLabels(doc, f, m)) sum += *x, ++n;
+          if (const auto x = doc.TriangulateLabels(f, m)) sum += *x, ++n;
         }
       }
       cached = n > 0 ? std::optional<Eigen::Vector3d>(sum / n) : std::nullopt;
@@ -96,7 +83,7 @@ widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTr
   for (const auto* ghost : {&guidance.previous_pose(), &guidance.next_pose()})
     if (*ghost) AddSkeleton(skeleton, **ghost, scene.ghost_bones, nullptr);
   for (int m = 0; m < doc.num_markers(); ++m)
-    if (const auto x = TriangulateLabels(doc, doc.frame(), m)) scene.labelled.push_back(*x);
+    if (const auto x = doc.TriangulateLabels(doc.frame(), m)) scene.labelled.push_back(*x);
   scene.trajectory = trajectory.Points(doc);
   scene.cameras = SceneCameras(doc.cameras());
   return scene;

@@ -24,9 +24,6 @@ class FlightTrajectory {
   std::vector<std::optional<std::optional<Eigen::Vector3d>>> points_;  // outer: computed; inner: has a point
 };
 
-// This frame's labels of one marker, triangulated (nullopt: fewer than two cameras).
-std::optional<Eigen::Vector3d> TriangulateLabels(const WorkbenchDocument& doc, int frame, int marker);
-
 widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTrajectory& trajectory);
 
 }  // namespace chiro::gui

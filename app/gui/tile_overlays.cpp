@@ -26,16 +26,9 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
     colours.push_back(MarkerColour(skeleton, m));
   }
   // The current marker where it has a position, and its triangulation from them.
-  std::vector<camera::PixelObservation> seen;
-  for (int k = 0; k < document.num_cameras(); ++k) {
-    const auto label = document.LabelAt(frame, k, marker);
-    if (label && label->provenance != session::LabelProvenance::kUntrackable) seen.push_back({k, label->px});
-  }
-  std::optional<Eigen::Vector3d> marker_in_world;
-  if (show.reprojection && seen.size() >= 2) {
-    const camera::TriangulatedPoint point = camera::Triangulate(cameras, seen);
-    if (point.valid) marker_in_world = point.x_in_world;
-  }
+  const std::vector<camera::PixelObservation> seen = document.Observations(frame, marker);
+  const std::optional<Eigen::Vector3d> marker_in_world =
+      show.reprojection ? document.TriangulateLabels(frame, marker) : std::nullopt;
   camera::EpipolarOptions epipolar;
   epipolar.samples = 200;  // smooth at tile size, cheap enough for 20 cameras per click
 

@@ -174,6 +174,23 @@ bool WorkbenchDocument::Flagged(int frame, int camera, int marker) const {
   return flagged_.count(Index({frame, camera, marker})) > 0;
 }
 
+std::vector<camera::PixelObservation> WorkbenchDocument::Observations(int frame, int marker) const {
+  std::vector<camera::PixelObservation> seen;
+  for (int k = 0; k < num_cameras(); ++k) {
+    const auto label = LabelAt(frame, k, marker);
+    if (label && label->provenance != session::LabelProvenance::kUntrackable) seen.push_back({k, label->px});
+  }
+  return seen;
+}
+
+std::optional<Eigen::Vector3d> WorkbenchDocument::TriangulateLabels(int frame, int marker) const {
+  const std::vector<camera::PixelObservation> seen = Observations(frame, marker);
+  if (seen.size() < 2) return std::nullopt;
+  const camera::TriangulatedPoint point = camera::Triangulate(cameras(), seen);
+  if (!point.valid) return std::nullopt;
+  return point.x_in_world;
+}
+
 float WorkbenchDocument::Completeness(int frame) const {
   return static_cast<float>(slots_done_[static_cast<size_t>(frame)]) / static_cast<float>(num_cameras() * num_markers());
 }

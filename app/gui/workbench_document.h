@@ -23,6 +23,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/camera/triangulation.h"
 #include "core/labelling/labelling_session.h"
 #include "core/session/project.h"
 #include "core/util/expected.h"
@@ -70,6 +71,10 @@ class WorkbenchDocument : public QObject {
 
   std::optional<session::Label> LabelAt(int frame, int camera, int marker) const;
   bool Flagged(int frame, int camera, int marker) const;  // outside its prediction's 99% ellipse when clicked
+  // A marker's labels in one frame as pixel observations (untrackable marks left
+  // out), and their triangulation (nullopt: fewer than two cameras, or it failed).
+  std::vector<camera::PixelObservation> Observations(int frame, int marker) const;
+  std::optional<Eigen::Vector3d> TriangulateLabels(int frame, int marker) const;
   const labelling::Prediction& PredictionAt(int camera, int marker) const { return guidance_->prediction(marker, camera); }
   int DoneSlots(int frame) const { return slots_done_[static_cast<size_t>(frame)]; }  // labelled or untrackable
   float Completeness(int frame) const;  // done slots / all (marker, camera) slots
