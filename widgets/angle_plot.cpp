@@ -34,7 +34,8 @@ AnglePlot::AnglePlot(QWidget* parent) : QChartView(parent) {
 void AnglePlot::SetSeries(const QString& title, const QString& unit, const std::vector<AngleSeries>& series) {
   series_ = series;
   QChart* c = chart();
-  c->removeAllSeries();
+  c->removeAllSeries();  // deletes them, the current-frame line too
+  current_line_ = nullptr;
   for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
   c->setTitle(title);
   auto* x = new QValueAxis(c);
@@ -86,6 +87,12 @@ void AnglePlot::SetSeries(const QString& title, const QString& unit, const std::
   hi_ += pad;
   x->setRange(0, static_cast<double>(frames - 1));
   y->setRange(lo_, hi_);
+  current_line_ = new QLineSeries(c);
+  current_line_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
+  c->addSeries(current_line_);
+  current_line_->attachAxis(x);
+  current_line_->attachAxis(y);
+  for (QLegendMarker* marker : c->legend()->markers(current_line_)) marker->setVisible(false);
   DrawCurrentFrame();
 }
 
@@ -94,20 +101,9 @@ void AnglePlot::SetCurrentFrame(int frame) {
   DrawCurrentFrame();
 }
 
+// Moves the dashed line: its two points only, no series made per frame.
 void AnglePlot::DrawCurrentFrame() {
-  QChart* c = chart();
-  for (QAbstractSeries* s : c->series())
-    if (s->objectName() == "current frame") c->removeSeries(s), delete s;
-  if (c->axes().size() < 2) return;
-  auto* line = new QLineSeries(c);
-  line->setObjectName("current frame");
-  line->append(current_frame_, lo_);
-  line->append(current_frame_, hi_);
-  line->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
-  c->addSeries(line);
-  line->attachAxis(c->axes(Qt::Horizontal).front());
-  line->attachAxis(c->axes(Qt::Vertical).front());
-  for (QLegendMarker* marker : c->legend()->markers(line)) marker->setVisible(false);
+  if (current_line_) current_line_->replace({QPointF(current_frame_, lo_), QPointF(current_frame_, hi_)});
 }
 
 void AnglePlot::mousePressEvent(QMouseEvent* event) {

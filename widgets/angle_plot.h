@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QChartView>
+#include <QLineSeries>
 #include <QString>
 #include <vector>
 
@@ -35,6 +36,7 @@ class AnglePlot : public QChartView {
 
   std::vector<AngleSeries> series_;
   int current_frame_ = 0;
+  QLineSeries* current_line_ = nullptr;  // owned by the chart; made again by SetSeries
   double lo_ = 0, hi_ = 1;
 };
 

@@ -6,6 +6,7 @@
 #include <QPushButton>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace chiro::gui {
@@ -62,7 +63,8 @@ void PlotsDock::SetDof(int dof) { dof_->setCurrentIndex(dof); }
 
 void PlotsDock::SetRuns(const std::vector<std::int64_t>& ids) {
   ids_ = ids;
-  if (document_) {
+  const bool all_loaded = std::all_of(ids.begin(), ids.end(), [&](std::int64_t id) { return runs_.count(id) > 0; });
+  if (document_ && !all_loaded) {  // the states of every run are read only for a run not loaded yet
     const auto stored = document_->project().Runs(/*with_states=*/true);
     if (stored) {
       for (const session::SavedRun& run : *stored) {
