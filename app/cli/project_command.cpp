@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/track_support.h"
+#include "core/export/project_export.h"
 #include "core/io/dltdv_points.h"
 #include "core/session/project.h"
 #include "core/session/project_setup.h"
@@ -113,10 +114,7 @@ void ImportPoints(const ProjectOptions& o) {
 
 void ExportPoints(const ProjectOptions& o) {
   const session::Project project = OpenProject(o.project);
-  const camera::PointTracks2d tracks = OrThrow(project.AllLabels());
-  OrThrow(io::WriteXypts(o.out, tracks));
-  fmt::print("wrote {} ({} frames, {} markers, {} cameras)\n", o.out, tracks.num_frames(), tracks.num_points(),
-             tracks.num_cameras);
+  fmt::print("wrote {}: {}\n", o.out, OrThrow(exporting::ExportProject(project, exporting::ExportKind::kXypts, o.out)));
 }
 
 void Track(const ProjectOptions& o) {

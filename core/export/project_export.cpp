@@ -77,7 +77,8 @@ util::Expected<std::string> ExportProject(const session::Project& project, Expor
     auto labels = project.AllLabels();
     if (!labels) return labels.error();
     if (auto written = io::WriteXypts(path, *labels); !written) return written.error();
-    return std::string("the labels");
+    return "the labels (" + std::to_string(labels->num_frames()) + " frames, " + std::to_string(labels->num_points()) +
+           " markers, " + std::to_string(labels->num_cameras) + " cameras)";
   }
   if (kind == ExportKind::kAngles) {
     auto run = FindRun(project, choice.run);

@@ -174,16 +174,24 @@ std::vector<std::string> WriteVideos(const std::string& dir, int cameras, int fr
   return paths;
 }
 
-TEST(ChiroCli, ProjectNewImportTrackExport) {
-  const std::string dir = test::MakeTempDir();
-  ASSERT_EQ(Chiro("synth --out " + dir + "/flight --cameras 3 --seconds 0.05", dir).exit_code, 0);
+// A synthetic flight (6 frames, 3 cameras) in dir/flight and a project over
+// small videos of it, dir/bat.chiro, made with chiro synth and chiro project new.
+std::string MakeSynthProject(const std::string& dir) {
+  EXPECT_EQ(Chiro("synth --out " + dir + "/flight --cameras 3 --seconds 0.05", dir).exit_code, 0);
   const std::vector<std::string> videos = WriteVideos(dir, 3, 6);
   const std::string project = dir + "/bat.chiro";
-  CliRun run = Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " " +
-                         videos[1] + " " + videos[2] + " --out " + project,
-                     dir);
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  run = Chiro("project import-points " + project + " " + dir + "/flight/xypts.csv", dir);
+  const CliRun run = Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " " +
+                               videos[1] + " " + videos[2] + " --out " + project,
+                           dir);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return project;
+}
+
+TEST(ChiroCli, ProjectNewImportTrackExport) {
+  const std::string dir = test::MakeTempDir();
+  const std::string project = MakeSynthProject(dir);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  CliRun run = Chiro("project import-points " + project + " " + dir + "/flight/xypts.csv", dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   run = Chiro("project track " + project + " --method isc --name first", dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -213,7 +221,7 @@ TEST(ChiroCli, ProjectNewImportTrackExport) {
   run = Chiro("project info " + dir + "/flight/xypts.csv", dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("not a ChiroTrack project"), std::string::npos) << run.err;
-  run = Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " --out " + dir + "/x.chiro", dir);
+  run = Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + dir + "/cam1.mp4 --out " + dir + "/x.chiro", dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("3 cameras but 1 videos"), std::string::npos) << run.err;
 }
@@ -234,11 +242,8 @@ std::vector<std::vector<double>> TrcRows(const std::string& path) {
 
 TEST(ChiroCli, ProjectExportWritesMarkersOfTheLabelsOrTheRunAndTheAngles) {
   const std::string dir = test::MakeTempDir();
-  ASSERT_EQ(Chiro("synth --out " + dir + "/flight --cameras 3 --seconds 0.05", dir).exit_code, 0);
-  const std::vector<std::string> videos = WriteVideos(dir, 3, 6);
-  const std::string project = dir + "/bat.chiro";
-  ASSERT_EQ(Chiro("project new --calibration " + dir + "/flight/calibration.toml --videos " + videos[0] + " " + videos[1] +
-                      " " + videos[2] + " --out " + project, dir).exit_code, 0);
+  const std::string project = MakeSynthProject(dir);
+  ASSERT_FALSE(::testing::Test::HasFailure());
 
   // Nothing labelled yet: valid files of gaps; angles need a run.
   CliRun run = Chiro("project export " + project + " --trc " + dir + "/empty.trc --c3d " + dir + "/empty.c3d", dir);
