@@ -122,7 +122,7 @@ void Track(const ProjectOptions& o) {
   const camera::PointTracks2d tracks = OrThrow(project.AllLabels());
   const TrackOutcome outcome = TrackLabels(project.skeleton(), project.calibration().cameras, tracks, o.estimator);
   const session::SavedRun run =
-      tracking::MakeSavedRun(o.run_name, o.estimator, outcome, project.skeleton(), project.sources().front().fps);
+      tracking::MakeSavedRun(o.run_name, o.estimator, outcome, project.skeleton(), exporting::FrameRate(project));
   const std::int64_t id = OrThrow(project.SaveRun(run));
   fmt::print("stored run {} '{}' in {}\n", id, run.name, o.project);
 }

@@ -14,6 +14,8 @@
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
 
+#include "core/export/project_export.h"
+
 namespace chiro::gui {
 namespace {
 
@@ -239,7 +241,7 @@ void TuningDock::Finished(int sequence, bool live, std::shared_ptr<util::Expecte
     return;
   }
   const session::SavedRun run = tracking::MakeSavedRun(name_->text().toStdString(), running_settings_, result,
-                                                       document_->skeleton(), document_->project().sources().front().fps);
+                                                       document_->skeleton(), exporting::FrameRate(document_->project()));
   const auto id = document_->project().SaveRun(run);
   if (!id) {
     status_->setText(QString::fromStdString(id.error().message));
