@@ -16,6 +16,7 @@ add_executable(chiro_tests
   io/dltdv_points_test.cpp
   io/mocap_amc_test.cpp
   io/marker_export_test.cpp
+  export/reprojection_residuals_test.cpp
   filter/unscented_update_test.cpp
   filter/estimator_test.cpp
   gpdm/objective_test.cpp

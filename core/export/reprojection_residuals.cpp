@@ -1,0 +1,83 @@
+#include "core/export/reprojection_residuals.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+namespace chiro::exporting {
+namespace {
+
+double ChiSquare2Radius(double probability) { return std::sqrt(-2 * std::log1p(-probability)); }
+
+}  // namespace
+
+std::vector<Residual> ReprojectionResiduals(const std::vector<camera::Camera>& cameras,
+                                            const camera::PointTracks2d& labels,
+                                            const camera::PointTracks3d& markers) {
+  std::vector<Residual> residuals;
+  const int frames = std::min(labels.num_frames(), static_cast<int>(markers.xyz.rows()));
+  const int points = std::min(labels.num_points(), static_cast<int>(markers.point_names.size()));
+  const int num_cameras = std::min(labels.num_cameras, static_cast<int>(cameras.size()));
+  for (int f = 0; f < frames; ++f) {
+    for (int m = 0; m < points; ++m) {
+      const Eigen::Vector3d x = markers.xyz.block<1, 3>(f, 3 * m).transpose();
+      if (!x.allFinite()) continue;
+      for (int c = 0; c < num_cameras; ++c) {
+        const Eigen::Vector2d label = labels.Get(f, m, c);
+        if (!label.allFinite()) continue;
+        const camera::Camera& cam = cameras[static_cast<size_t>(c)];
+        if (cam.Depth(x) <= 0) continue;  // behind the camera: no reprojection to compare with
+        residuals.push_back({f, c, m, label - cam.Project(x)});
+      }
+    }
+  }
+  return residuals;
+}
+
+bool ErrorEllipse::Contains(const Eigen::Vector2d& px, double probability) const {
+  const Eigen::Vector2d d = px - mean;
+  const double r = ChiSquare2Radius(probability);
+  return d.dot(covariance.ldlt().solve(d)) <= r * r;
+}
+
+std::vector<Eigen::Vector2d> ErrorEllipse::Outline(double probability, int points) const {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance);
+  const Eigen::Vector2d axes = ChiSquare2Radius(probability) * eigen.eigenvalues().cwiseMax(0).cwiseSqrt();
+  std::vector<Eigen::Vector2d> outline;
+  for (int i = 0; i <= points; ++i) {
+    const double t = 2 * M_PI * i / points;
+    outline.push_back(mean + eigen.eigenvectors() * Eigen::Vector2d(axes.x() * std::cos(t), axes.y() * std::sin(t)));
+  }
+  return outline;
+}
+
+ErrorEllipse FitErrorEllipse(const std::vector<Residual>& residuals, int camera) {
+  ErrorEllipse ellipse;
+  double squared = 0;
+  for (const Residual& r : residuals) {
+    if (r.camera != camera) continue;
+    ++ellipse.count;
+    ellipse.mean += r.px;
+    squared += r.px.squaredNorm();
+  }
+  if (ellipse.count == 0) return ellipse;
+  ellipse.mean /= ellipse.count;
+  ellipse.rms = std::sqrt(squared / ellipse.count);
+  for (const Residual& r : residuals) {
+    if (r.camera == camera) ellipse.covariance += (r.px - ellipse.mean) * (r.px - ellipse.mean).transpose();
+  }
+  if (ellipse.count > 1) ellipse.covariance /= ellipse.count - 1;
+  return ellipse;
+}
+
+Eigen::MatrixXd WorstResidualPerFrame(const std::vector<Residual>& residuals, int frames, int cameras) {
+  Eigen::MatrixXd worst = Eigen::MatrixXd::Constant(frames, cameras, std::numeric_limits<double>::quiet_NaN());
+  for (const Residual& r : residuals) {
+    if (r.frame < 0 || r.frame >= frames || r.camera < 0 || r.camera >= cameras) continue;
+    double& cell = worst(r.frame, r.camera);
+    if (std::isnan(cell) || r.px.norm() > cell) cell = r.px.norm();
+  }
+  return worst;
+}
+
+}  // namespace chiro::exporting
