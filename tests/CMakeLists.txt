@@ -47,6 +47,7 @@ if(CHIRO_GUI)
     gui/workbench_test.cpp
     gui/skeleton_dock_test.cpp
     gui/tuning_dock_test.cpp
+    gui/residual_plots_test.cpp
     gui/process_test.cpp
     widgets/overlay_geometry_test.cpp
     widgets/skeleton_view_test.cpp

@@ -340,6 +340,7 @@ void MainWindow::BuildDocks() {
   tabifyDockWidget(skeleton_dock_, plots_dock_);
   skeleton_dock_->raise();
   connect(tuning_dock_, &TuningDock::runsChecked, plots_dock_, &PlotsDock::SetRuns);
+  connect(plots_dock_, &PlotsDock::cameraRequested, this, &MainWindow::ShowCameraAlone);
 }
 
 void MainWindow::Report(const QString& title, const QString& message) {

@@ -2,9 +2,10 @@
 
 #include <QComboBox>
 #include <QFileDialog>
+#include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QLabel>
+#include <QTabWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,12 @@ namespace {
 const QColor kRunColours[] = {QColor(30, 120, 220), QColor(230, 90, 40), QColor(40, 160, 70), QColor(150, 70, 200),
                               QColor(200, 160, 0)};
 
+QColor RunColour(size_t i) { return kRunColours[i % std::size(kRunColours)]; }
+
+QString RunTitle(std::int64_t id, const std::string& name) {
+  return QString("%1 '%2'").arg(id).arg(QString::fromStdString(name));
+}
+
 }  // namespace
 
 PlotsDock::PlotsDock(QWidget* parent) : QDockWidget(tr("Plots"), parent) {
@@ -22,44 +29,91 @@ PlotsDock::PlotsDock(QWidget* parent) : QDockWidget(tr("Plots"), parent) {
   auto* panel = new QWidget(this);
   auto* layout = new QVBoxLayout(panel);
   layout->setContentsMargins(2, 2, 2, 2);
-  dof_ = new QComboBox(panel);
-  dof_->setToolTip(tr("The joint coordinate to plot"));
-  layout->addWidget(dof_);
   note_ = new QLabel(tr("Check runs in the Estimator dock to plot them."), panel);
   layout->addWidget(note_);
-  plot_ = new widgets::AnglePlot(panel);
-  layout->addWidget(plot_, 1);
+  tabs_ = new QTabWidget(panel);
+  layout->addWidget(tabs_, 1);
+
+  auto* angles = new QWidget(tabs_);
+  auto* angles_layout = new QVBoxLayout(angles);
+  angles_layout->setContentsMargins(0, 0, 0, 0);
+  dof_ = new QComboBox(angles);
+  dof_->setToolTip(tr("The joint coordinate to plot"));
+  angles_layout->addWidget(dof_);
+  plot_ = new widgets::AnglePlot(angles);
+  angles_layout->addWidget(plot_, 1);
+  tabs_->addTab(angles, tr("Angles"));
+
+  auto* reprojection = new QWidget(tabs_);
+  auto* reprojection_layout = new QVBoxLayout(reprojection);
+  reprojection_layout->setContentsMargins(0, 0, 0, 0);
+  camera_ = new QComboBox(reprojection);
+  camera_->setToolTip(tr("The camera whose residuals are shown: label minus the run's reprojected marker"));
+  reprojection_layout->addWidget(camera_);
+  scatter_ = new widgets::ResidualScatter(reprojection);
+  reprojection_layout->addWidget(scatter_, 1);
+  tabs_->addTab(reprojection, tr("Reprojection"));
+
+  auto* residuals = new QWidget(tabs_);
+  auto* residuals_layout = new QVBoxLayout(residuals);
+  residuals_layout->setContentsMargins(0, 0, 0, 0);
+  strip_note_ = new QLabel(residuals);
+  strip_note_->setWordWrap(true);
+  residuals_layout->addWidget(strip_note_);
+  strip_ = new widgets::ResidualStrip(residuals);
+  strip_->setToolTip(tr("Click a cell to go to that frame and camera, with its worst marker selected"));
+  residuals_layout->addWidget(strip_, 1);
+  tabs_->addTab(residuals, tr("Residuals"));
+
   auto* save = new QPushButton(tr("Save image…"), panel);
-  save->setToolTip(tr("Save the plot as a PNG"));
+  save->setToolTip(tr("Save the shown plot as a PNG"));
   connect(save, &QPushButton::clicked, this, [this] {
     const QString file = QFileDialog::getSaveFileName(this, tr("Save the plot"), "plot.png", tr("PNG images (*.png)"));
-    if (!file.isEmpty() && !plot_->grab().save(file, "PNG")) QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
+    if (!file.isEmpty() && !tabs_->currentWidget()->grab().save(file, "PNG"))
+      QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
   });
   layout->addWidget(save, 0, Qt::AlignRight);
   setWidget(panel);
-  connect(dof_, &QComboBox::currentIndexChanged, this, &PlotsDock::Redraw);
+
+  labels_timer_.setSingleShot(true);
+  labels_timer_.setInterval(300);
+  connect(&labels_timer_, &QTimer::timeout, this, &PlotsDock::RedrawResiduals);
+  connect(tabs_, &QTabWidget::currentChanged, this, &PlotsDock::Redraw);
+  connect(dof_, &QComboBox::currentIndexChanged, this, &PlotsDock::RedrawAngles);
+  connect(camera_, &QComboBox::currentIndexChanged, this, &PlotsDock::RedrawResiduals);
   connect(plot_, &widgets::AnglePlot::frameClicked, this, [this](int frame) {
     if (document_) document_->SetFrame(frame);
   });
+  connect(strip_, &widgets::ResidualStrip::cellClicked, this, &PlotsDock::StripClicked);
 }
 
 void PlotsDock::SetDocument(WorkbenchDocument* document) {
   document_ = document;
   runs_.clear();
   ids_.clear();
-  const QSignalBlocker block(dof_);
+  const QSignalBlocker block_dof(dof_);
+  const QSignalBlocker block_camera(camera_);
   dof_->clear();
+  camera_->clear();
   if (document) {
     const kinematics::Skeleton& skeleton = document->skeleton();
     for (int d = 0; d < skeleton.num_dof(); ++d) {
       dof_->addItem(tr("group %1 · %2").arg(skeleton.dof_group(d)).arg(QString::fromStdString(skeleton.dof_name(d))));
     }
+    for (const camera::Camera& camera : document->cameras()) camera_->addItem(QString::fromStdString(camera.name()));
     connect(document, &WorkbenchDocument::frameChanged, plot_, &widgets::AnglePlot::SetCurrentFrame);
+    connect(document, &WorkbenchDocument::frameChanged, strip_, &widgets::ResidualStrip::SetCurrentFrame);
+    connect(document, &WorkbenchDocument::labelsChanged, this, [this] {
+      for (auto& [id, run] : runs_) run.residuals_fresh = false;
+      if (isVisible() && tabs_->currentIndex() != kAngles) labels_timer_.start();
+    });
   }
   Redraw();
 }
 
 void PlotsDock::SetDof(int dof) { dof_->setCurrentIndex(dof); }
+void PlotsDock::SetCamera(int camera) { camera_->setCurrentIndex(camera); }
+void PlotsDock::ShowTab(Tab tab) { tabs_->setCurrentIndex(tab); }
 
 void PlotsDock::SetRuns(const std::vector<std::int64_t>& ids) {
   ids_ = ids;
@@ -70,16 +124,26 @@ void PlotsDock::SetRuns(const std::vector<std::int64_t>& ids) {
       for (const session::SavedRun& run : *stored) {
         if (runs_.count(run.id) || std::find(ids.begin(), ids.end(), run.id) == ids.end()) continue;
         auto angles = exporting::ReadRunAngles(document_->project(), run);
-        if (angles) runs_[run.id] = {run.name, std::move(*angles)};
+        if (angles) runs_[run.id] = {run.name, std::move(*angles), {}, false};
       }
     }
   }
   Redraw();
 }
 
+PlotsDock::LoadedRun* PlotsDock::Run(size_t i) {
+  const auto found = runs_.find(ids_[i]);
+  return found == runs_.end() ? nullptr : &found->second;
+}
+
 void PlotsDock::Redraw() {
-  const int dof = dof_->currentIndex();
   note_->setVisible(ids_.empty());
+  if (tabs_->currentIndex() == kAngles) RedrawAngles();
+  else RedrawResiduals();
+}
+
+void PlotsDock::RedrawAngles() {
+  const int dof = dof_->currentIndex();
   if (!document_ || dof < 0) {
     plot_->SetSeries(QString(), QString(), {});
     return;
@@ -89,19 +153,94 @@ void PlotsDock::Redraw() {
   const double scale = prismatic ? 1000 : 180 / M_PI;  // mm or degrees
   std::vector<widgets::AngleSeries> series;
   for (size_t i = 0; i < ids_.size(); ++i) {
-    const auto found = runs_.find(ids_[i]);
-    if (found == runs_.end()) continue;
-    const exporting::RunAngles& angles = found->second.second;
-    widgets::AngleSeries s{QString("%1 '%2'").arg(ids_[i]).arg(QString::fromStdString(found->second.first)),
-                           kRunColours[i % std::size(kRunColours)], {}, {}};
-    for (Eigen::Index f = 0; f < angles.mean.rows(); ++f) {
-      s.mean.push_back(scale * angles.mean(f, dof));
-      s.sigma.push_back(scale * angles.sigma(f, dof));
+    const LoadedRun* run = Run(i);
+    if (!run) continue;
+    widgets::AngleSeries s{RunTitle(ids_[i], run->name), RunColour(i), {}, {}};
+    for (Eigen::Index f = 0; f < run->angles.mean.rows(); ++f) {
+      s.mean.push_back(scale * run->angles.mean(f, dof));
+      s.sigma.push_back(scale * run->angles.sigma(f, dof));
     }
     series.push_back(std::move(s));
   }
   plot_->SetSeries(QString::fromStdString(skeleton.dof_name(dof)), prismatic ? tr("mm") : tr("degrees"), series);
   plot_->SetCurrentFrame(document_->frame());
+}
+
+void PlotsDock::UpdateResiduals() {
+  std::optional<camera::PointTracks2d> labels;  // read once for all the stale runs
+  for (size_t i = 0; i < ids_.size(); ++i) {
+    LoadedRun* run = Run(i);
+    if (!run || run->residuals_fresh) continue;
+    if (!labels) {
+      auto all = document_->project().AllLabels();
+      if (!all) return;
+      labels = std::move(*all);
+    }
+    run->residuals = exporting::ReprojectionResiduals(document_->cameras(), *labels,
+                                                      exporting::MarkersOfRun(document_->skeleton(), run->angles));
+    run->residuals_fresh = true;
+  }
+}
+
+void PlotsDock::RedrawResiduals() {
+  const int camera = camera_->currentIndex();
+  if (!document_ || camera < 0) {
+    scatter_->SetClouds(QString(), {});
+    strip_->SetValues({}, {}, 1);
+    return;
+  }
+  UpdateResiduals();
+  std::vector<widgets::ResidualCloud> clouds;
+  for (size_t i = 0; i < ids_.size(); ++i) {
+    const LoadedRun* run = Run(i);
+    if (!run) continue;
+    const exporting::ErrorEllipse ellipse = exporting::FitErrorEllipse(run->residuals, camera);
+    widgets::ResidualCloud cloud{RunTitle(ids_[i], run->name), RunColour(i), {}, {}, ellipse.rms};
+    for (const exporting::Residual& r : run->residuals)
+      if (r.camera == camera) cloud.points.emplace_back(r.px.x(), r.px.y());
+    if (ellipse.count > 1)
+      for (const Eigen::Vector2d& p : ellipse.Outline()) cloud.ellipse.emplace_back(p.x(), p.y());
+    clouds.push_back(std::move(cloud));
+  }
+  scatter_->SetClouds(tr("%1: label minus reprojection, 95% ellipses").arg(camera_->currentText()), clouds);
+
+  const LoadedRun* first = ids_.empty() ? nullptr : Run(0);
+  if (!first) {
+    strip_note_->setText(tr("Check a run in the Estimator dock."));
+    strip_->SetValues({}, {}, 1);
+    return;
+  }
+  // Red from three times the run's median residual (at least 3 px): the labels that stand out.
+  std::vector<double> lengths;
+  for (const exporting::Residual& r : first->residuals) lengths.push_back(r.px.norm());
+  double median = 0;
+  if (!lengths.empty()) {
+    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+    median = lengths[lengths.size() / 2];
+  }
+  const double scale = std::max(3.0, 3 * median);
+  std::vector<QString> names;
+  for (const camera::Camera& c : document_->cameras()) names.push_back(QString::fromStdString(c.name()));
+  strip_->SetValues(exporting::WorstResidualPerFrame(first->residuals, document_->num_frames(), document_->num_cameras()),
+                    std::move(names), scale);
+  strip_->SetCurrentFrame(document_->frame());
+  strip_note_->setText(tr("Run %1: the worst residual of each frame (across) in each camera (down); red from %2 px "
+                          "(three times the median). Click a cell to go there.")
+                           .arg(RunTitle(ids_[0], first->name))
+                           .arg(scale, 0, 'f', 1));
+}
+
+void PlotsDock::StripClicked(int frame, int camera) {
+  const LoadedRun* first = ids_.empty() ? nullptr : Run(0);
+  if (!document_ || !first) return;
+  const exporting::Residual* worst = nullptr;
+  for (const exporting::Residual& r : first->residuals) {
+    if (r.frame == frame && r.camera == camera && (!worst || r.px.norm() > worst->px.norm())) worst = &r;
+  }
+  document_->SetFrame(frame);
+  if (worst) document_->SetCurrentMarker(worst->marker);
+  SetCamera(camera);
+  emit cameraRequested(camera);
 }
 
 }  // namespace chiro::gui

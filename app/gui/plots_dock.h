@@ -1,19 +1,27 @@
-// The "Plots" dock: one joint coordinate of the runs checked in the estimator
-// dock over time, each with its ±2 sigma band (degrees; mm for the body
-// translations), with the current frame marked; a click jumps there.
+// The "Plots" dock for the runs checked in the estimator dock, in three tabs:
+// one joint coordinate over time with its ±2 sigma band (degrees; mm for the
+// body translations; a click jumps to the frame); one camera's reprojection
+// residuals with a 95% ellipse per run (paper figure 11); and the first
+// checked run's worst residual per frame and camera, where a click jumps the
+// grid to that frame, camera and marker.
 #pragma once
 
 #include <QDockWidget>
+#include <QTimer>
 #include <cstdint>
 #include <map>
 #include <vector>
 
 #include "app/gui/workbench_document.h"
 #include "core/export/project_export.h"
+#include "core/export/reprojection_residuals.h"
 #include "widgets/angle_plot.h"
+#include "widgets/residual_scatter.h"
+#include "widgets/residual_strip.h"
 
 class QComboBox;
 class QLabel;
+class QTabWidget;
 
 namespace chiro::gui {
 
@@ -21,21 +29,48 @@ class PlotsDock : public QDockWidget {
   Q_OBJECT
 
  public:
+  enum Tab { kAngles, kReprojection, kResiduals };
+
   explicit PlotsDock(QWidget* parent = nullptr);
   void SetDocument(WorkbenchDocument* document);
   void SetRuns(const std::vector<std::int64_t>& ids);  // the runs to plot, in order
   void SetDof(int dof);
+  void SetCamera(int camera);  // of the reprojection scatter
+  void ShowTab(Tab tab);
   widgets::AnglePlot* plot() const { return plot_; }
+  widgets::ResidualScatter* scatter() const { return scatter_; }
+  widgets::ResidualStrip* strip() const { return strip_; }
+
+ signals:
+  void cameraRequested(int camera);  // the strip was clicked: show this camera
 
  private:
+  struct LoadedRun {
+    std::string name;
+    exporting::RunAngles angles;
+    std::vector<exporting::Residual> residuals;
+    bool residuals_fresh = false;  // false after a label edit
+  };
+
   void Redraw();
+  void RedrawAngles();
+  void RedrawResiduals();
+  void UpdateResiduals();  // of the checked runs whose residuals are stale
+  void StripClicked(int frame, int camera);
+  LoadedRun* Run(size_t i);  // the i-th checked run, if loaded
 
   WorkbenchDocument* document_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
   QComboBox* dof_ = nullptr;
+  QComboBox* camera_ = nullptr;
   QLabel* note_ = nullptr;
+  QLabel* strip_note_ = nullptr;
   widgets::AnglePlot* plot_ = nullptr;
+  widgets::ResidualScatter* scatter_ = nullptr;
+  widgets::ResidualStrip* strip_ = nullptr;
+  QTimer labels_timer_;  // residuals follow label edits, at most every 300 ms
   std::vector<std::int64_t> ids_;
-  std::map<std::int64_t, std::pair<std::string, exporting::RunAngles>> runs_;  // loaded once: name and angles
+  std::map<std::int64_t, LoadedRun> runs_;  // loaded once
 };
 
 }  // namespace chiro::gui
