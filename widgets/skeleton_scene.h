@@ -2,7 +2,8 @@
 // one frame (bones, joints, the filter's markers, in the colours the caller
 // gives: the workbench colours them by estimation group, as in its marker
 // list), the labelled markers triangulated beside them, ghosts of the
-// neighbouring frames, the flight trajectory and the cameras.
+// neighbouring frames, other skeletons overlaid (the workbench: the compared
+// runs, a GPDM pose), the flight trajectory and the cameras.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,6 +36,7 @@ struct SkeletonScene {
   int current_marker = -1;                  // highlighted; an index into markers
   std::vector<Eigen::Vector3d> labelled;    // triangulated from this frame's labels
   std::vector<SceneSegment> ghost_bones;    // the previous and the next frame
+  std::vector<SceneSegment> overlay_bones;  // other skeletons to compare, in their colours
   std::vector<Eigen::Vector3d> trajectory;  // one point per frame that has one
   std::vector<SceneCamera> cameras;
 };

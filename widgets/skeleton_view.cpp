@@ -106,7 +106,7 @@ struct SkeletonView::Actors {
   vtkNew<vtkPolyDataMapper> bone_mapper;
   vtkNew<vtkActor> bone_actor;
   GlyphLayer joints, markers, labelled, current;
-  LineLayer ghosts, trajectory, frustums;
+  LineLayer ghosts, overlays, trajectory, frustums;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> names;
 };
 
@@ -140,6 +140,8 @@ SkeletonView::SkeletonView(QWidget* parent) : VtkView(parent), actors_(std::make
   a.ghosts.Build(renderer);
   a.ghosts.actor->GetProperty()->SetOpacity(0.4);
   a.ghosts.actor->GetProperty()->SetLineWidth(2);
+  a.overlays.Build(renderer);
+  a.overlays.actor->GetProperty()->SetLineWidth(3);
   a.trajectory.Build(renderer);
   a.trajectory.actor->GetProperty()->SetLineWidth(2);
   a.frustums.Build(renderer);
@@ -170,6 +172,7 @@ void SkeletonView::SetScene(const SkeletonScene& scene) {
   std::vector<SceneSegment> ghosts = scene.ghost_bones;
   for (SceneSegment& ghost : ghosts) ghost.colour = QColor(170, 170, 190);
   SetSegments(*a.ghosts.lines, ghosts);
+  SetSegments(*a.overlays.lines, scene.overlay_bones);
 
   std::vector<SceneSegment> path;
   for (size_t i = 1; i < scene.trajectory.size(); ++i) path.push_back({scene.trajectory[i - 1], scene.trajectory[i], QColor(110, 170, 255)});
@@ -206,21 +209,40 @@ void SkeletonView::SetScene(const SkeletonScene& scene) {
     renderer.AddActor(name);
     a.names.push_back(name);
   }
-  if (!framed_ && !(scene.bones.empty() && scene.labelled.empty())) {
+  const std::optional<Eigen::Vector3d> centre = BatCentre(scene);
+  if (!framed_ && centre) {
     framed_ = true;
     ShowPreset(preset_);
+  } else if (follow_ && centre && followed_) {
+    Translate(*centre - *followed_);
   }
+  if (centre) followed_ = centre;
   impl().renderer->ResetCameraClippingRange();
   SceneChanged();
 }
 
+namespace {
+
+Eigen::AlignedBox<double, 3> BatBox(const SkeletonScene& scene) {
+  Eigen::AlignedBox<double, 3> box;
+  for (const SceneSegment& bone : scene.bones) box.extend(bone.a), box.extend(bone.b);
+  for (const ScenePoint& marker : scene.markers) box.extend(marker.x);
+  for (const Eigen::Vector3d& joint : scene.joints) box.extend(joint);
+  for (const Eigen::Vector3d& x : scene.labelled) if (x.allFinite()) box.extend(x);
+  return box;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> SkeletonView::BatCentre(const SkeletonScene& scene) {
+  const Eigen::AlignedBox<double, 3> box = BatBox(scene);
+  if (box.isEmpty()) return std::nullopt;
+  return box.center();
+}
+
 void SkeletonView::ShowPreset(ViewPreset preset) {
   preset_ = preset;
-  Eigen::AlignedBox<double, 3> box;
-  for (const SceneSegment& bone : scene_.bones) box.extend(bone.a), box.extend(bone.b);
-  for (const ScenePoint& marker : scene_.markers) box.extend(marker.x);
-  for (const Eigen::Vector3d& joint : scene_.joints) box.extend(joint);
-  for (const Eigen::Vector3d& x : scene_.labelled) if (x.allFinite()) box.extend(x);
+  Eigen::AlignedBox<double, 3> box = BatBox(scene_);
   if (box.isEmpty())
     for (const SceneCamera& camera : scene_.cameras) box.extend(camera.centre);
   if (box.isEmpty()) box.extend(Eigen::Vector3d::Zero()), box.extend(Eigen::Vector3d::Ones());

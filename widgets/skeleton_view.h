@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "widgets/skeleton_scene.h"
 #include "widgets/vtk_view.h"
@@ -21,6 +22,11 @@ class SkeletonView : public VtkView {
   void SetScene(const SkeletonScene& scene);
   const SkeletonScene& scene() const { return scene_; }
   void SetGhostsShown(bool shown);
+  // Following, the camera moves with the bat from scene to scene (the bat's
+  // centre stays where it is on screen, the orbit and zoom are kept).
+  void SetFollow(bool on) { follow_ = on; }
+  // The middle of the bat's bones, markers and labels; nullopt without a bat.
+  static std::optional<Eigen::Vector3d> BatCentre(const SkeletonScene& scene);
   // Fits the bat (bones, markers and labels; the cameras if there is nothing else).
   void ShowPreset(ViewPreset preset);
   void ResetView() { ShowPreset(preset_); }
@@ -31,6 +37,8 @@ class SkeletonView : public VtkView {
   SkeletonScene scene_;
   ViewPreset preset_ = ViewPreset::kTop;  // the wings' outline
   bool framed_ = false;  // the first scene with a bat in it sets the view
+  bool follow_ = true;
+  std::optional<Eigen::Vector3d> followed_;  // the bat's centre the camera last moved with
 };
 
 }  // namespace chiro::widgets

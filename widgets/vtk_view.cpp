@@ -171,6 +171,19 @@ void VtkView::LookFrom(ViewPreset preset, const Eigen::Vector3d& lo, const Eigen
   SceneChanged();
 }
 
+void VtkView::Translate(const Eigen::Vector3d& offset) {
+  vtkCamera* camera = impl_->renderer->GetActiveCamera();
+  Eigen::Vector3d eye, focal;
+  camera->GetPosition(eye.data());
+  camera->GetFocalPoint(focal.data());
+  eye += offset;
+  focal += offset;
+  camera->SetPosition(eye.data());
+  camera->SetFocalPoint(focal.data());
+  impl_->renderer->ResetCameraClippingRange();
+  SceneChanged();
+}
+
 std::optional<QPointF> VtkView::WidgetFromWorld(const Eigen::Vector3d& x) const {
   vtkRenderer* renderer = impl_->renderer;
   vtkCamera* camera = renderer->GetActiveCamera();

@@ -31,6 +31,8 @@ class VtkView : public QWidget {
   // Looks at the box [lo, hi] from above (-z), the side (+y) or the front (-x,
   // the flight direction's head-on view), fitting it to the view.
   void LookFrom(ViewPreset preset, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+  // Moves the eye and its focus by the same world offset (orbit and zoom kept).
+  void Translate(const Eigen::Vector3d& offset);
   // Where a world point appears in widget pixels (nullopt: behind the camera).
   std::optional<QPointF> WidgetFromWorld(const Eigen::Vector3d& x) const;
   // The picture as shown (rendered now if the scene changed).

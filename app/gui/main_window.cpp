@@ -119,9 +119,10 @@ void MainWindow::ConnectDocument() {
   group->addStack(doc->undo_stack());
   group->setActiveStack(doc->undo_stack());
   connect(doc, &WorkbenchDocument::frameChanged, this, &MainWindow::ShowFrame);
-  skeleton_dock_->SetDocument(doc);
-  plots_dock_->SetDocument(doc);
-  tuning_dock_->SetDocument(doc);  // after the plots: it tells them which runs are checked
+  compared_runs_->SetDocument(doc);
+  skeleton_dock_->SetDocument(doc, compared_runs_);
+  plots_dock_->SetDocument(doc, compared_runs_);
+  tuning_dock_->SetDocument(doc);  // after the others: it tells them which runs are checked
   connect(doc, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
     timeline_->SetCompleteness(frame, document_->Completeness(frame));
     if (frame != document_->frame()) return;
@@ -339,7 +340,8 @@ void MainWindow::BuildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, plots_dock_);
   tabifyDockWidget(skeleton_dock_, plots_dock_);
   skeleton_dock_->raise();
-  connect(tuning_dock_, &TuningDock::runsChecked, plots_dock_, &PlotsDock::SetRuns);
+  compared_runs_ = new ComparedRuns(this);
+  connect(tuning_dock_, &TuningDock::runsChecked, compared_runs_, &ComparedRuns::SetRuns);
   connect(plots_dock_, &PlotsDock::cameraRequested, this, &MainWindow::ShowCameraAlone);
 }
 

@@ -30,6 +30,7 @@ namespace chiro::gui {
 class SkeletonDock;
 class TuningDock;
 class PlotsDock;
+class ComparedRuns;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -87,6 +88,7 @@ class MainWindow : public QMainWindow {
   SkeletonDock* skeleton_dock_ = nullptr;
   TuningDock* tuning_dock_ = nullptr;
   PlotsDock* plots_dock_ = nullptr;
+  ComparedRuns* compared_runs_ = nullptr;  // the runs checked in the estimator dock
   widgets::TimelineStrip* timeline_ = nullptr;
   QSlider* slider_ = nullptr;
   QSpinBox* frame_box_ = nullptr;

@@ -11,19 +11,6 @@
 #include <cmath>
 
 namespace chiro::gui {
-namespace {
-
-const QColor kRunColours[] = {QColor(30, 120, 220), QColor(230, 90, 40), QColor(40, 160, 70), QColor(150, 70, 200),
-                              QColor(200, 160, 0)};
-
-QColor RunColour(size_t i) { return kRunColours[i % std::size(kRunColours)]; }
-
-QString RunTitle(std::int64_t id, const std::string& name) {
-  return QString("%1 '%2'").arg(id).arg(QString::fromStdString(name));
-}
-
-}  // namespace
-
 PlotsDock::PlotsDock(QWidget* parent) : QDockWidget(tr("Plots"), parent) {
   setObjectName("plots");
   auto* panel = new QWidget(this);
@@ -87,10 +74,11 @@ PlotsDock::PlotsDock(QWidget* parent) : QDockWidget(tr("Plots"), parent) {
   connect(strip_, &widgets::ResidualStrip::cellClicked, this, &PlotsDock::StripClicked);
 }
 
-void PlotsDock::SetDocument(WorkbenchDocument* document) {
+void PlotsDock::SetDocument(WorkbenchDocument* document, const ComparedRuns* runs) {
+  if (runs_) disconnect(runs_, nullptr, this, nullptr);
   document_ = document;
-  runs_.clear();
-  ids_.clear();
+  runs_ = runs;
+  residuals_.clear();
   const QSignalBlocker block_dof(dof_);
   const QSignalBlocker block_camera(camera_);
   dof_->clear();
@@ -103,8 +91,9 @@ void PlotsDock::SetDocument(WorkbenchDocument* document) {
     for (const camera::Camera& camera : document->cameras()) camera_->addItem(QString::fromStdString(camera.name()));
     connect(document, &WorkbenchDocument::frameChanged, plot_, &widgets::AnglePlot::SetCurrentFrame);
     connect(document, &WorkbenchDocument::frameChanged, strip_, &widgets::ResidualStrip::SetCurrentFrame);
+    connect(runs, &ComparedRuns::changed, this, &PlotsDock::Redraw);
     connect(document, &WorkbenchDocument::labelsChanged, this, [this] {
-      for (auto& [id, run] : runs_) run.residuals_fresh = false;
+      for (auto& [id, run] : residuals_) run.fresh = false;
       if (isVisible() && tabs_->currentIndex() != kAngles) labels_timer_.start();
     });
   }
@@ -115,36 +104,15 @@ void PlotsDock::SetDof(int dof) { dof_->setCurrentIndex(dof); }
 void PlotsDock::SetCamera(int camera) { camera_->setCurrentIndex(camera); }
 void PlotsDock::ShowTab(Tab tab) { tabs_->setCurrentIndex(tab); }
 
-void PlotsDock::SetRuns(const std::vector<std::int64_t>& ids) {
-  ids_ = ids;
-  const bool all_loaded = std::all_of(ids.begin(), ids.end(), [&](std::int64_t id) { return runs_.count(id) > 0; });
-  if (document_ && !all_loaded) {  // the states of every run are read only for a run not loaded yet
-    const auto stored = document_->project().Runs(/*with_states=*/true);
-    if (stored) {
-      for (const session::SavedRun& run : *stored) {
-        if (runs_.count(run.id) || std::find(ids.begin(), ids.end(), run.id) == ids.end()) continue;
-        auto angles = exporting::ReadRunAngles(document_->project(), run);
-        if (angles) runs_[run.id] = {run.name, std::move(*angles), {}, false};
-      }
-    }
-  }
-  Redraw();
-}
-
-PlotsDock::LoadedRun* PlotsDock::Run(size_t i) {
-  const auto found = runs_.find(ids_[i]);
-  return found == runs_.end() ? nullptr : &found->second;
-}
-
 void PlotsDock::Redraw() {
-  note_->setVisible(ids_.empty());
+  note_->setVisible(!runs_ || runs_->runs().empty());
   if (tabs_->currentIndex() == kAngles) RedrawAngles();
   else RedrawResiduals();
 }
 
 void PlotsDock::RedrawAngles() {
   const int dof = dof_->currentIndex();
-  if (!document_ || dof < 0) {
+  if (!document_ || !runs_ || dof < 0) {
     plot_->SetSeries(QString(), QString(), {});
     return;
   }
@@ -152,13 +120,11 @@ void PlotsDock::RedrawAngles() {
   const bool prismatic = skeleton.dof_row(dof).type == kinematics::JointType::kPrismatic;
   const double scale = prismatic ? 1000 : 180 / M_PI;  // mm or degrees
   std::vector<widgets::AngleSeries> series;
-  for (size_t i = 0; i < ids_.size(); ++i) {
-    const LoadedRun* run = Run(i);
-    if (!run) continue;
-    widgets::AngleSeries s{RunTitle(ids_[i], run->name), RunColour(i), {}, {}};
-    for (Eigen::Index f = 0; f < run->angles.mean.rows(); ++f) {
-      s.mean.push_back(scale * run->angles.mean(f, dof));
-      s.sigma.push_back(scale * run->angles.sigma(f, dof));
+  for (const ComparedRun& run : runs_->runs()) {
+    widgets::AngleSeries s{run.title(), run.colour, {}, {}};
+    for (Eigen::Index f = 0; f < run.angles->mean.rows(); ++f) {
+      s.mean.push_back(scale * run.angles->mean(f, dof));
+      s.sigma.push_back(scale * run.angles->sigma(f, dof));
     }
     series.push_back(std::move(s));
   }
@@ -168,35 +134,33 @@ void PlotsDock::RedrawAngles() {
 
 void PlotsDock::UpdateResiduals() {
   std::optional<camera::PointTracks2d> labels;  // read once for all the stale runs
-  for (size_t i = 0; i < ids_.size(); ++i) {
-    LoadedRun* run = Run(i);
-    if (!run || run->residuals_fresh) continue;
+  for (const ComparedRun& run : runs_->runs()) {
+    RunResiduals& cached = residuals_[run.id];
+    if (cached.fresh) continue;
     if (!labels) {
       auto all = document_->project().AllLabels();
       if (!all) return;
       labels = std::move(*all);
     }
-    run->residuals = exporting::ReprojectionResiduals(document_->cameras(), *labels,
-                                                      exporting::MarkersOfRun(document_->skeleton(), run->angles));
-    run->residuals_fresh = true;
+    cached.residuals = exporting::ReprojectionResiduals(document_->cameras(), *labels,
+                                                        exporting::MarkersOfRun(document_->skeleton(), *run.angles));
+    cached.fresh = true;
   }
 }
 
 void PlotsDock::RedrawResiduals() {
   const int camera = camera_->currentIndex();
-  if (!document_ || camera < 0) {
+  if (!document_ || !runs_ || camera < 0) {
     scatter_->SetClouds(QString(), {});
     strip_->SetValues({}, {}, 1);
     return;
   }
   UpdateResiduals();
   std::vector<widgets::ResidualCloud> clouds;
-  for (size_t i = 0; i < ids_.size(); ++i) {
-    const LoadedRun* run = Run(i);
-    if (!run) continue;
-    const exporting::ErrorEllipse ellipse = exporting::FitErrorEllipse(run->residuals, camera);
-    widgets::ResidualCloud cloud{RunTitle(ids_[i], run->name), RunColour(i), {}, {}, ellipse.rms};
-    for (const exporting::Residual& r : run->residuals)
+  for (const ComparedRun& run : runs_->runs()) {
+    const exporting::ErrorEllipse ellipse = exporting::FitErrorEllipse(ResidualsOf(run), camera);
+    widgets::ResidualCloud cloud{run.title(), run.colour, {}, {}, ellipse.rms};
+    for (const exporting::Residual& r : ResidualsOf(run))
       if (r.camera == camera) cloud.points.emplace_back(r.px.x(), r.px.y());
     if (ellipse.count > 1)
       for (const Eigen::Vector2d& p : ellipse.Outline()) cloud.ellipse.emplace_back(p.x(), p.y());
@@ -204,15 +168,15 @@ void PlotsDock::RedrawResiduals() {
   }
   scatter_->SetClouds(tr("%1: label minus reprojection, 95% ellipses").arg(camera_->currentText()), clouds);
 
-  const LoadedRun* first = ids_.empty() ? nullptr : Run(0);
-  if (!first) {
+  if (runs_->runs().empty()) {
     strip_note_->setText(tr("Check a run in the Estimator dock."));
     strip_->SetValues({}, {}, 1);
     return;
   }
   // Red from three times the run's median residual (at least 3 px): the labels that stand out.
   std::vector<double> lengths;
-  for (const exporting::Residual& r : first->residuals) lengths.push_back(r.px.norm());
+  const ComparedRun& first = runs_->runs().front();
+  for (const exporting::Residual& r : ResidualsOf(first)) lengths.push_back(r.px.norm());
   double median = 0;
   if (!lengths.empty()) {
     std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
@@ -221,20 +185,19 @@ void PlotsDock::RedrawResiduals() {
   const double scale = std::max(3.0, 3 * median);
   std::vector<QString> names;
   for (const camera::Camera& c : document_->cameras()) names.push_back(QString::fromStdString(c.name()));
-  strip_->SetValues(exporting::WorstResidualPerFrame(first->residuals, document_->num_frames(), document_->num_cameras()),
+  strip_->SetValues(exporting::WorstResidualPerFrame(ResidualsOf(first), document_->num_frames(), document_->num_cameras()),
                     std::move(names), scale);
   strip_->SetCurrentFrame(document_->frame());
   strip_note_->setText(tr("Run %1: the worst residual of each frame (across) in each camera (down); red from %2 px "
                           "(three times the median). Click a cell to go there.")
-                           .arg(RunTitle(ids_[0], first->name))
+                           .arg(first.title())
                            .arg(scale, 0, 'f', 1));
 }
 
 void PlotsDock::StripClicked(int frame, int camera) {
-  const LoadedRun* first = ids_.empty() ? nullptr : Run(0);
-  if (!document_ || !first) return;
+  if (!document_ || runs_->runs().empty()) return;
   const exporting::Residual* worst = nullptr;
-  for (const exporting::Residual& r : first->residuals) {
+  for (const exporting::Residual& r : ResidualsOf(runs_->runs().front())) {
     if (r.frame == frame && r.camera == camera && (!worst || r.px.norm() > worst->px.norm())) worst = &r;
   }
   document_->SetFrame(frame);

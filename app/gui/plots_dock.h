@@ -12,8 +12,7 @@
 #include <map>
 #include <vector>
 
-#include "app/gui/workbench_document.h"
-#include "core/export/project_export.h"
+#include "app/gui/compared_runs.h"
 #include "core/export/reprojection_residuals.h"
 #include "widgets/angle_plot.h"
 #include "widgets/residual_scatter.h"
@@ -32,8 +31,8 @@ class PlotsDock : public QDockWidget {
   enum Tab { kAngles, kReprojection, kResiduals };
 
   explicit PlotsDock(QWidget* parent = nullptr);
-  void SetDocument(WorkbenchDocument* document);
-  void SetRuns(const std::vector<std::int64_t>& ids);  // the runs to plot, in order
+  // The runs plotted are the compared ones; the dock follows their changes.
+  void SetDocument(WorkbenchDocument* document, const ComparedRuns* runs);
   void SetDof(int dof);
   void SetCamera(int camera);  // of the reprojection scatter
   void ShowTab(Tab tab);
@@ -45,11 +44,9 @@ class PlotsDock : public QDockWidget {
   void cameraRequested(int camera);  // the strip was clicked: show this camera
 
  private:
-  struct LoadedRun {
-    std::string name;
-    exporting::RunAngles angles;
+  struct RunResiduals {
     std::vector<exporting::Residual> residuals;
-    bool residuals_fresh = false;  // false after a label edit
+    bool fresh = false;  // false after a label edit
   };
 
   void Redraw();
@@ -57,9 +54,10 @@ class PlotsDock : public QDockWidget {
   void RedrawResiduals();
   void UpdateResiduals();  // of the checked runs whose residuals are stale
   void StripClicked(int frame, int camera);
-  LoadedRun* Run(size_t i);  // the i-th checked run, if loaded
+  const std::vector<exporting::Residual>& ResidualsOf(const ComparedRun& run) { return residuals_[run.id].residuals; }
 
   WorkbenchDocument* document_ = nullptr;
+  const ComparedRuns* runs_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QComboBox* dof_ = nullptr;
   QComboBox* camera_ = nullptr;
@@ -69,8 +67,7 @@ class PlotsDock : public QDockWidget {
   widgets::ResidualScatter* scatter_ = nullptr;
   widgets::ResidualStrip* strip_ = nullptr;
   QTimer labels_timer_;  // residuals follow label edits, at most every 300 ms
-  std::vector<std::int64_t> ids_;
-  std::map<std::int64_t, LoadedRun> runs_;  // loaded once
+  std::map<std::int64_t, RunResiduals> residuals_;
 };
 
 }  // namespace chiro::gui

@@ -5,6 +5,7 @@
 #include <QMessageBox>
 #include <algorithm>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -17,6 +18,9 @@ SkeletonDock::SkeletonDock(QWidget* parent) : QDockWidget(tr("3D view"), parent)
   layout->setContentsMargins(2, 2, 2, 2);
   view_ = new widgets::SkeletonView(panel);
   layout->addWidget(view_, 1);
+  legend_ = new QLabel(panel);
+  legend_->setVisible(false);
+  layout->addWidget(legend_);
   auto* bar = new QHBoxLayout;
   auto preset = [&](const QString& name, widgets::ViewPreset which) {
     auto* button = new QPushButton(name, panel);
@@ -36,6 +40,17 @@ SkeletonDock::SkeletonDock(QWidget* parent) : QDockWidget(tr("3D view"), parent)
   ghosts->setChecked(true);
   connect(ghosts, &QCheckBox::toggled, view_, &widgets::SkeletonView::SetGhostsShown);
   bar->addWidget(ghosts);
+  auto* follow = new QCheckBox(tr("Follow"), panel);
+  follow->setToolTip(tr("Move the camera with the bat from frame to frame"));
+  follow->setChecked(true);
+  connect(follow, &QCheckBox::toggled, view_, &widgets::SkeletonView::SetFollow);
+  bar->addWidget(follow);
+  runs_shown_ = new QCheckBox(tr("Runs"), panel);
+  runs_shown_->setToolTip(tr("The runs checked in the Estimator dock, overlaid in their plot colours"));
+  runs_shown_->setObjectName("runs_shown");
+  runs_shown_->setChecked(true);
+  connect(runs_shown_, &QCheckBox::toggled, this, &SkeletonDock::Refresh);
+  bar->addWidget(runs_shown_);
   bar->addStretch(1);
   auto* save = new QPushButton(tr("Save image…"), panel);
   save->setToolTip(tr("Save the 3D view as a PNG"));
@@ -52,13 +67,16 @@ SkeletonDock::SkeletonDock(QWidget* parent) : QDockWidget(tr("3D view"), parent)
   connect(&later_, &QTimer::timeout, this, &SkeletonDock::RefreshNow);
 }
 
-void SkeletonDock::SetDocument(WorkbenchDocument* document) {
+void SkeletonDock::SetDocument(WorkbenchDocument* document, const ComparedRuns* runs) {
+  if (runs_) disconnect(runs_, nullptr, this, nullptr);
   document_ = document;
+  runs_ = runs;
   trajectory_.Clear();
   if (!document) {
     view_->SetScene({});
     return;
   }
+  connect(runs, &ComparedRuns::changed, this, &SkeletonDock::Refresh);
   connect(document, &WorkbenchDocument::frameChanged, this, &SkeletonDock::Refresh);
   connect(document, &WorkbenchDocument::currentMarkerChanged, this, &SkeletonDock::Refresh);
   connect(document, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
@@ -79,7 +97,21 @@ void SkeletonDock::Refresh() {
 void SkeletonDock::RefreshNow() {
   if (!document_ || !isVisible()) return;  // showEvent catches up
   since_refresh_.start();
-  view_->SetScene(BuildSkeletonScene(*document_, trajectory_));
+  view_->SetScene(BuildSkeletonScene(*document_, trajectory_, Overlays()));
+}
+
+std::vector<OverlaidPose> SkeletonDock::Overlays() {
+  std::vector<OverlaidPose> overlays;
+  QStringList legend;
+  if (runs_ && runs_shown_->isChecked()) {
+    for (const ComparedRun& run : runs_->runs()) {
+      overlays.push_back({run.PoseAt(document_->frame()), run.colour});
+      legend << QString("<span style='color:%1'>&#9632; %2</span>").arg(run.colour.name(), run.title().toHtmlEscaped());
+    }
+  }
+  legend_->setText(legend.join("&nbsp;&nbsp;"));
+  legend_->setVisible(!legend.isEmpty());
+  return overlays;
 }
 
 void SkeletonDock::showEvent(QShowEvent* event) {

@@ -1,5 +1,6 @@
 // The "3D view" dock: the bat of the current frame (widgets::SkeletonView) with
-// preset views and ghosts of the neighbouring frames. It follows the frame,
+// preset views, ghosts of the neighbouring frames and the compared runs'
+// skeletons overlaid in their plot colours. It follows the frame,
 // the labels and the current marker, and rebuilds only while it is shown; at
 // most every kMinIntervalMs and after the events in hand, so that the camera
 // tiles paint first and playback keeps the cores for them (a render costs
@@ -10,7 +11,11 @@
 #include <QElapsedTimer>
 #include <QTimer>
 
+#include "app/gui/compared_runs.h"
 #include "app/gui/skeleton_scene_builder.h"
+
+class QCheckBox;
+class QLabel;
 #include "widgets/skeleton_view.h"
 
 namespace chiro::gui {
@@ -20,7 +25,7 @@ class SkeletonDock : public QDockWidget {
 
  public:
   explicit SkeletonDock(QWidget* parent = nullptr);
-  void SetDocument(WorkbenchDocument* document);  // nullptr: nothing shown
+  void SetDocument(WorkbenchDocument* document, const ComparedRuns* runs);  // nullptr: nothing shown
   widgets::SkeletonView* view() const { return view_; }
   void Refresh();     // soon: after the events in hand, at most every kMinIntervalMs
   void RefreshNow();  // for tests and screenshots
@@ -30,8 +35,13 @@ class SkeletonDock : public QDockWidget {
   void showEvent(QShowEvent* event) override;
 
  private:
+  std::vector<OverlaidPose> Overlays();  // and their legend
+
   widgets::SkeletonView* view_ = nullptr;
+  QCheckBox* runs_shown_ = nullptr;
+  QLabel* legend_ = nullptr;
   WorkbenchDocument* document_ = nullptr;
+  const ComparedRuns* runs_ = nullptr;
   FlightTrajectory trajectory_;
   QTimer later_;
   QElapsedTimer since_refresh_;

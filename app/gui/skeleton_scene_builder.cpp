@@ -70,7 +70,8 @@ std::vector<Eigen::Vector3d> FlightTrajectory::Points(const WorkbenchDocument& d
   return out;
 }
 
-widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTrajectory& trajectory) {
+widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTrajectory& trajectory,
+                                          const std::vector<OverlaidPose>& overlays) {
   widgets::SkeletonScene scene;
   const kinematics::Skeleton& skeleton = doc.skeleton();
   const labelling::LabellingSession& guidance = doc.guidance();
@@ -82,6 +83,12 @@ widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTr
   }
   for (const auto* ghost : {&guidance.previous_pose(), &guidance.next_pose()})
     if (*ghost) AddSkeleton(skeleton, **ghost, scene.ghost_bones, nullptr);
+  for (const OverlaidPose& overlay : overlays) {
+    if (overlay.q.size() != skeleton.num_dof()) continue;
+    const size_t first = scene.overlay_bones.size();
+    AddSkeleton(skeleton, overlay.q, scene.overlay_bones, nullptr);
+    for (size_t i = first; i < scene.overlay_bones.size(); ++i) scene.overlay_bones[i].colour = overlay.colour;
+  }
   for (int m = 0; m < doc.num_markers(); ++m)
     if (const auto x = doc.TriangulateLabels(doc.frame(), m)) scene.labelled.push_back(*x);
   scene.trajectory = trajectory.Points(doc);

@@ -1,6 +1,7 @@
 // The 3D view's scene for the document's current frame: the filter's pose
 // (its bones, joints and markers), the labels triangulated, the filter's poses
-// of the frame before and the next one as ghosts, the flight path and the cameras.
+// of the frame before and the next one as ghosts, other poses overlaid, the
+// flight path and the cameras.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,6 +25,13 @@ class FlightTrajectory {
   std::vector<std::optional<std::optional<Eigen::Vector3d>>> points_;  // outer: computed; inner: has a point
 };
 
-widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTrajectory& trajectory);
+// A skeleton drawn over the filter's, in one colour (a compared run's pose, a GPDM pose).
+struct OverlaidPose {
+  Eigen::VectorXd q;
+  QColor colour;
+};
+
+widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTrajectory& trajectory,
+                                          const std::vector<OverlaidPose>& overlays = {});
 
 }  // namespace chiro::gui

@@ -92,6 +92,17 @@ TEST_F(SkeletonDockTest, TheViewFollowsTheFrameThePresetsAndTheMouse) {
   EXPECT_GT((view()->scene().markers.front().x - before).norm(), 1e-4) << "the bat of frame 3";
   EXPECT_GT(test::DifferingPixels(view()->Snapshot(), side), 50);
 
+  // Following, the bat's centre stays put on screen while it flies on.
+  const auto centre_before = widgets::SkeletonView::BatCentre(view()->scene());
+  ASSERT_TRUE(centre_before);
+  const QPointF on_screen = *view()->WidgetFromWorld(*centre_before);
+  window_.document()->SetFrame(9);
+  dock_->RefreshNow();
+  const auto centre_after = widgets::SkeletonView::BatCentre(view()->scene());
+  ASSERT_TRUE(centre_after);
+  EXPECT_GT((*centre_after - *centre_before).norm(), 0.05) << "the bat flew on";
+  EXPECT_LT(QLineF(*view()->WidgetFromWorld(*centre_after), on_screen).length(), 2.0);
+
   QPushButton* top = nullptr;
   for (QPushButton* button : dock_->findChildren<QPushButton*>())
     if (button->text() == "Top") top = button;

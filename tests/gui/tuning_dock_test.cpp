@@ -1,6 +1,6 @@
 // The estimator dock in the real window: a run over the sequence in the
 // background lands in the project; Cancel stores nothing; a live re-run
-// follows a changed setting.
+// follows a changed setting; two runs are compared in the plots and the 3D view.
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
@@ -13,6 +13,7 @@
 #include <QTest>
 
 #include "app/gui/plots_dock.h"
+#include "app/gui/skeleton_dock.h"
 #include "app/gui/tuning_dock.h"
 #include "core/session/project.h"
 #include "tests/gui/gui_test_support.h"
@@ -78,7 +79,7 @@ TEST(TuningDock, ALiveReRunFollowsAChangedSettingWithoutStoringIt) {
   EXPECT_TRUE(RunsInFile(project).empty());
 }
 
-TEST(TuningDock, TwoRunsOfDifferentSettingsArePlottedSideBySideAndAClickOnThePlotJumps) {
+TEST(TuningDock, TwoRunsOfDifferentSettingsArePlottedAndOverlaidIn3DAndAClickOnThePlotJumps) {
   const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo", 4, 0.3, 30);  // 36 frames, 30 labelled
   MainWindow window;
   test::OpenAndShow(window, project, 2);
@@ -118,6 +119,27 @@ TEST(TuningDock, TwoRunsOfDifferentSettingsArePlottedSideBySideAndAClickOnThePlo
   const QPointF at = plot->chart()->mapToPosition(QPointF(20, series[0].mean[20]));
   QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, plot->mapFromScene(at));
   EXPECT_EQ(window.document()->frame(), 20);
+
+  // The 3D view overlays both runs' skeletons of frame 20 in the plot colours.
+  SkeletonDock& view3d = *window.skeleton_dock();
+  view3d.show();
+  view3d.raise();
+  ASSERT_TRUE(test::WaitUntil([&] { return view3d.view()->isVisible(); }));
+  view3d.RefreshNow();
+  const widgets::SkeletonScene& scene = view3d.view()->scene();
+  const size_t per_skeleton = window.document()->skeleton().links().size() - 1;
+  ASSERT_EQ(scene.overlay_bones.size(), 2 * per_skeleton);
+  EXPECT_EQ(scene.overlay_bones.front().colour, series[0].colour);
+  EXPECT_EQ(scene.overlay_bones.back().colour, series[1].colour);
+  double apart = 0;
+  for (size_t b = 0; b < per_skeleton; ++b)
+    apart = std::max(apart, (scene.overlay_bones[b].b - scene.overlay_bones[per_skeleton + b].b).norm());
+  EXPECT_GT(apart, 1e-4) << "the two runs' poses differ";
+  const QImage with_runs = view3d.view()->Snapshot();
+  view3d.findChild<QCheckBox*>("runs_shown")->setChecked(false);
+  view3d.RefreshNow();
+  EXPECT_TRUE(view3d.view()->scene().overlay_bones.empty());
+  EXPECT_GT(test::DifferingPixels(view3d.view()->Snapshot(), with_runs), 100) << "the overlaid skeletons were drawn";
 }
 
 }  // namespace
