@@ -17,10 +17,12 @@ add_executable(chiro_tests
   io/mocap_amc_test.cpp
   io/marker_export_test.cpp
   export/reprojection_residuals_test.cpp
+  export/flight_gpdm_test.cpp
   filter/unscented_update_test.cpp
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
   gpdm/trainer_test.cpp
+  gpdm/latent_phase_test.cpp
   labelling/labelling_session_test.cpp
   session/project_test.cpp
   demo/demo_project_test.cpp
