@@ -5,6 +5,7 @@
 // trajectory with the new one Z (T x q) appended to its last segment, over Z
 // only, hyperparameters fixed. Momentum p ~ N(0, I), H = U(Z) + |p|^2 / 2, leapfrog
 // integration, Metropolis acceptance. Start: the mean prediction. The step size
+// starts at min(step_size, 1 / sqrt(lambda thd4)), the dynamics noise's scale, and
 // is adapted in warm-up blocks (x0.7 when acceptance < 0.6, x1.5 when > 0.9),
 // then burn-in samples are dropped.
 //

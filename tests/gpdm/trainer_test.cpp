@@ -176,6 +176,25 @@ TEST(GpdmSampling, HmcSamplesStayOnTheManifold) {
   }
 }
 
+// A balanced model of noise-free data can learn a dynamics noise of 1e-7 (thd4
+// 1e7): the reference step size of 0.01 and ten x0.7 adaptations never get
+// below 3e-4, which then accepts nothing; the step starts at the posterior's scale.
+TEST(GpdmSampling, HmcAcceptsOnAModelWithAlmostNoDynamicsNoise) {
+  Model m = RotationModel();
+  m.thetad(3) = 1e7;
+  m.balance = 3;
+  HmcOptions options;
+  options.length = 15;
+  options.samples = 10;
+  options.burn_in = 5;
+  options.leapfrog_steps = 20;
+  options.adaptation_block = 10;
+  const auto result = SampleTrajectories(m, options);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_GT(result->acceptance_rate, 0.3);
+  EXPECT_LT(result->step_size, 1 / std::sqrt(m.balance * m.thetad(3)) * 1.5 + 1e-12);
+}
+
 TEST(GpdmSampling, InferredLatentsReproduceThePoses) {
   const Model m = RotationModel();
   const Eigen::MatrixXd poses = (m.Y.topRows(10).rowwise() + m.mean);
