@@ -50,6 +50,7 @@ if(CHIRO_GUI)
     gui/skeleton_dock_test.cpp
     gui/tuning_dock_test.cpp
     gui/residual_plots_test.cpp
+    gui/gpdm_dock_test.cpp
     gui/process_test.cpp
     widgets/overlay_geometry_test.cpp
     widgets/skeleton_view_test.cpp

@@ -29,6 +29,12 @@ AnglePlot::AnglePlot(QWidget* parent) : QChartView(parent) {
   setRenderHint(QPainter::Antialiasing);
   chart()->legend()->setAlignment(Qt::AlignBottom);
   setMinimumHeight(180);
+  // The axes live as long as the plot: axes made anew with each data set left
+  // their old labels drawn beneath the new ones.
+  x_ = new QValueAxis(chart());
+  y_ = new QValueAxis(chart());
+  chart()->addAxis(x_, Qt::AlignBottom);
+  chart()->addAxis(y_, Qt::AlignLeft);
 }
 
 void AnglePlot::SetSeries(const QString& title, const QString& unit, const std::vector<AngleSeries>& series) {
@@ -36,14 +42,11 @@ void AnglePlot::SetSeries(const QString& title, const QString& unit, const std::
   QChart* c = chart();
   c->removeAllSeries();  // deletes them, the current-frame line too
   current_line_ = nullptr;
-  for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
   c->setTitle(title);
-  auto* x = new QValueAxis(c);
-  auto* y = new QValueAxis(c);
+  QValueAxis* x = x_;
+  QValueAxis* y = y_;
   x->setTitleText(tr("frame"));
   y->setTitleText(unit);
-  c->addAxis(x, Qt::AlignBottom);
-  c->addAxis(y, Qt::AlignLeft);
   lo_ = std::numeric_limits<double>::infinity();
   hi_ = -lo_;
   size_t frames = 1;
@@ -87,6 +90,10 @@ void AnglePlot::SetSeries(const QString& title, const QString& unit, const std::
   hi_ += pad;
   x->setRange(0, static_cast<double>(frames - 1));
   y->setRange(lo_, hi_);
+  x->applyNiceNumbers();
+  y->applyNiceNumbers();
+  lo_ = y->min();  // the current-frame line spans the rounded range
+  hi_ = y->max();
   current_line_ = new QLineSeries(c);
   current_line_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
   c->addSeries(current_line_);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QChartView>
+#include <QValueAxis>
 #include <QLineSeries>
 #include <QString>
 #include <vector>
@@ -32,6 +33,8 @@ class AnglePlot : public QChartView {
   void mousePressEvent(QMouseEvent* event) override;
 
  private:
+  QValueAxis* x_ = nullptr;  // owned by the chart
+  QValueAxis* y_ = nullptr;
   void DrawCurrentFrame();
 
   std::vector<AngleSeries> series_;

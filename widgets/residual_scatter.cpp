@@ -13,20 +13,23 @@ ResidualScatter::ResidualScatter(QWidget* parent) : QChartView(parent) {
   setRenderHint(QPainter::Antialiasing);
   chart()->legend()->setAlignment(Qt::AlignBottom);
   setMinimumHeight(180);
+  // The axes live as long as the plot: axes made anew with each data set left
+  // their old labels drawn beneath the new ones.
+  x_ = new QValueAxis(chart());
+  y_ = new QValueAxis(chart());
+  chart()->addAxis(x_, Qt::AlignBottom);
+  chart()->addAxis(y_, Qt::AlignLeft);
 }
 
 void ResidualScatter::SetClouds(const QString& title, const std::vector<ResidualCloud>& clouds) {
   clouds_ = clouds;
   QChart* c = chart();
   c->removeAllSeries();
-  for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
   c->setTitle(title);
-  auto* x = new QValueAxis(c);
-  auto* y = new QValueAxis(c);
+  QValueAxis* x = x_;
+  QValueAxis* y = y_;
   x->setTitleText(tr("x residual (px)"));
   y->setTitleText(tr("y residual (px)"));
-  c->addAxis(x, Qt::AlignBottom);
-  c->addAxis(y, Qt::AlignLeft);
   // Equal, symmetric axes hold every ellipse and all but the farthest 1% of points,
   // so one wild label does not shrink the clouds to dots.
   std::vector<double> extents;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QChartView>
+#include <QValueAxis>
 #include <QColor>
 #include <QPointF>
 #include <QString>
@@ -29,6 +30,8 @@ class ResidualScatter : public QChartView {
   double half_range() const { return half_range_; }  // of both axes, pixels
 
  private:
+  QValueAxis* x_ = nullptr;  // owned by the chart
+  QValueAxis* y_ = nullptr;
   std::vector<ResidualCloud> clouds_;
   double half_range_ = 1;
 };

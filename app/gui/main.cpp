@@ -1,6 +1,7 @@
 // chirotrack: the ChiroTrack workbench.
 //   chirotrack [PROJECT.chiro | --demo] [--frame N] [--camera K] [--zoom F]
 //              [--screenshot FILE.png [--screenshot-3d FILE.png]] [--benchmark]
+//   chirotrack --doc-tour FOLDER   (the pictures of the tuning and latent guides)
 // --screenshot opens the window, waits until every visible camera shows the
 // frame, saves the whole window as a PNG and exits 0 (2 on failure).
 // --benchmark prints the workbench's timings as JSON (gui_benchmark.h) and exits.
@@ -10,6 +11,7 @@
 #include <cstdio>
 
 #include "app/gui/demo_builder.h"
+#include "app/gui/doc_tour.h"
 #include "app/gui/gui_benchmark.h"
 #include "app/gui/main_window.h"
 #include "app/gui/skeleton_dock.h"
@@ -32,14 +34,16 @@ int main(int argc, char** argv) {
   const QCommandLineOption demo("demo", "Build the demo project once (in the cache folder) and open it");
   const QCommandLineOption frame("frame", "Show this frame", "N", "0");
   const QCommandLineOption screenshot("screenshot", "Save a PNG of the window once the frames show, then exit", "FILE");
+  const QCommandLineOption doc_tour("doc-tour", "Make the tuning and latent guides' pictures in FOLDER, then exit", "FOLDER");
   const QCommandLineOption screenshot_3d("screenshot-3d", "With --screenshot: also save a PNG of the 3D view", "FILE");
   const QCommandLineOption camera("camera", "Show this camera alone (1-based, natural order)", "K");
   const QCommandLineOption zoom("zoom", "Zoom the shown cameras by F about the bat (its labels and predictions)", "F");
   const QCommandLineOption benchmark("benchmark", "Print step, play, jump and click timings as JSON, then exit");
-  parser.addOptions({demo, frame, screenshot, screenshot_3d, camera, zoom, benchmark});
+  parser.addOptions({demo, frame, screenshot, screenshot_3d, camera, zoom, benchmark, doc_tour});
   parser.process(app);
 
   chiro::gui::MainWindow window;
+  if (parser.isSet(doc_tour)) return chiro::gui::RunDocTour(window, parser.value(doc_tour));
   const bool scripted = parser.isSet(screenshot) || parser.isSet(benchmark);
   window.SetScripted(scripted);
   QString project = parser.positionalArguments().value(0);

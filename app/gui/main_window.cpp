@@ -20,6 +20,7 @@
 #include <cstdio>
 
 #include "app/gui/plots_dock.h"
+#include "app/gui/gpdm_dock.h"
 #include "app/gui/skeleton_dock.h"
 #include "app/gui/tuning_dock.h"
 #include "app/gui/tile_overlays.h"
@@ -66,7 +67,10 @@ MainWindow::MainWindow() {
 
 // The docks are destroyed after the document (as children of the window): a
 // tracking run on the dock's thread must end before the document goes.
-MainWindow::~MainWindow() { tuning_dock_->SetDocument(nullptr); }
+MainWindow::~MainWindow() {
+  tuning_dock_->SetDocument(nullptr);
+  gpdm_dock_->SetDocument(nullptr, nullptr);
+}
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   QSettings().setValue("window/geometry", saveGeometry());
@@ -83,6 +87,7 @@ bool MainWindow::OpenProject(const QString& path) {
   }
   play_timer_.stop();
   tuning_dock_->SetDocument(nullptr);  // its run reads the old document
+  gpdm_dock_->SetDocument(nullptr, nullptr);
   document_ = std::move(*opened);
   document_->SetAutoAdvance(QSettings().value("label/auto_advance", false).toBool());
   document_->SetSnap(QSettings().value("label/snap", false).toBool());
@@ -122,6 +127,7 @@ void MainWindow::ConnectDocument() {
   compared_runs_->SetDocument(doc);
   skeleton_dock_->SetDocument(doc, compared_runs_);
   plots_dock_->SetDocument(doc, compared_runs_);
+  gpdm_dock_->SetDocument(doc, compared_runs_);
   tuning_dock_->SetDocument(doc);  // after the others: it tells them which runs are checked
   connect(doc, &WorkbenchDocument::labelsChanged, this, [this](int frame) {
     timeline_->SetCompleteness(frame, document_->Completeness(frame));
@@ -340,9 +346,14 @@ void MainWindow::BuildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, plots_dock_);
   tabifyDockWidget(skeleton_dock_, plots_dock_);
   skeleton_dock_->raise();
+  gpdm_dock_ = new GpdmDock(this);
+  addDockWidget(Qt::RightDockWidgetArea, gpdm_dock_);
+  tabifyDockWidget(tuning_dock_, gpdm_dock_);
+  dock->raise();
   compared_runs_ = new ComparedRuns(this);
   connect(tuning_dock_, &TuningDock::runsChecked, compared_runs_, &ComparedRuns::SetRuns);
   connect(plots_dock_, &PlotsDock::cameraRequested, this, &MainWindow::ShowCameraAlone);
+  connect(gpdm_dock_, &GpdmDock::posePicked, skeleton_dock_, &SkeletonDock::SetExtraPose);
 }
 
 void MainWindow::Report(const QString& title, const QString& message) {

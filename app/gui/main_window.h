@@ -31,6 +31,7 @@ class SkeletonDock;
 class TuningDock;
 class PlotsDock;
 class ComparedRuns;
+class GpdmDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   SkeletonDock* skeleton_dock() const { return skeleton_dock_; }
   TuningDock* tuning_dock() const { return tuning_dock_; }
   PlotsDock* plots_dock() const { return plots_dock_; }
+  GpdmDock* gpdm_dock() const { return gpdm_dock_; }
   // What File > Export does after its dialog; false (and reported) on failure.
   bool Export(exporting::ExportKind kind, const QString& path);
   // Every visible tile shows the current frame (decoded and handed to the tile).
@@ -88,6 +90,7 @@ class MainWindow : public QMainWindow {
   SkeletonDock* skeleton_dock_ = nullptr;
   TuningDock* tuning_dock_ = nullptr;
   PlotsDock* plots_dock_ = nullptr;
+  GpdmDock* gpdm_dock_ = nullptr;
   ComparedRuns* compared_runs_ = nullptr;  // the runs checked in the estimator dock
   widgets::TimelineStrip* timeline_ = nullptr;
   QSlider* slider_ = nullptr;

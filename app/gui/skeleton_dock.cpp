@@ -100,9 +100,19 @@ void SkeletonDock::RefreshNow() {
   view_->SetScene(BuildSkeletonScene(*document_, trajectory_, Overlays()));
 }
 
+void SkeletonDock::SetExtraPose(const Eigen::VectorXd& q) {
+  extra_pose_ = q;
+  Refresh();
+}
+
 std::vector<OverlaidPose> SkeletonDock::Overlays() {
   std::vector<OverlaidPose> overlays;
   QStringList legend;
+  if (extra_pose_.size() > 0) {
+    const QColor magenta(255, 60, 220);
+    overlays.push_back({extra_pose_, magenta});
+    legend << QString("<span style='color:%1'>&#9632; %2</span>").arg(magenta.name(), tr("GPDM pose"));
+  }
   if (runs_ && runs_shown_->isChecked()) {
     for (const ComparedRun& run : runs_->runs()) {
       overlays.push_back({run.PoseAt(document_->frame()), run.colour});

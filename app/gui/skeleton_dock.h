@@ -29,6 +29,8 @@ class SkeletonDock : public QDockWidget {
   widgets::SkeletonView* view() const { return view_; }
   void Refresh();     // soon: after the events in hand, at most every kMinIntervalMs
   void RefreshNow();  // for tests and screenshots
+  // A pose from elsewhere (the GPDM dock's picked latent point), drawn in magenta; empty: none.
+  void SetExtraPose(const Eigen::VectorXd& q);
   static constexpr int kMinIntervalMs = 50;
 
  protected:
@@ -42,6 +44,7 @@ class SkeletonDock : public QDockWidget {
   QLabel* legend_ = nullptr;
   WorkbenchDocument* document_ = nullptr;
   const ComparedRuns* runs_ = nullptr;
+  Eigen::VectorXd extra_pose_;
   FlightTrajectory trajectory_;
   QTimer later_;
   QElapsedTimer since_refresh_;

@@ -6,7 +6,7 @@
 
 namespace chiro::exporting {
 
-FlightPoses RotationalPoses(const kinematics::Skeleton& skeleton, const RunAngles& angles) {
+FlightPoses RotationalPoses(const kinematics::Skeleton& skeleton, const RunAngles& angles, int first, int last) {
   FlightPoses out;
   for (int d = 0; d < skeleton.num_dof(); ++d) {
     if (skeleton.dof_row(d).type == kinematics::JointType::kPrismatic) continue;
@@ -14,7 +14,8 @@ FlightPoses RotationalPoses(const kinematics::Skeleton& skeleton, const RunAngle
     out.names.push_back(skeleton.dof_name(d) + "_rad");
   }
   std::vector<Eigen::Index> rows;
-  for (Eigen::Index f = 0; f < angles.mean.rows(); ++f) {
+  const Eigen::Index end = last < 0 ? angles.mean.rows() : std::min<Eigen::Index>(angles.mean.rows(), last + 1);
+  for (Eigen::Index f = std::max(0, first); f < end; ++f) {
     bool finite = true;
     for (int d : out.dofs) finite = finite && std::isfinite(angles.mean(f, d));
     if (!finite) continue;

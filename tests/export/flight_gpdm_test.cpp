@@ -47,6 +47,10 @@ TEST(FlightGpdm, TheRunsRotationalDofsWithANewSegmentAfterAGap) {
   EXPECT_EQ(poses.poses(4, 0), angles.mean(5, poses.dofs[0]));
   EXPECT_EQ(poses.names.front(), skeleton.dof_name(poses.dofs.front()) + "_rad");
 
+  const FlightPoses middle = RotationalPoses(skeleton, angles, 3, 8);
+  EXPECT_EQ(middle.frames, (std::vector<int>{3, 5, 6, 8}));
+  EXPECT_EQ(middle.segments, (std::vector<int>{0, 1, 3}));
+
   const Eigen::VectorXd base = angles.mean.row(0).transpose();
   const Eigen::VectorXd q = WithModelPose(base, poses.dofs, poses.poses.row(5));
   for (int d = 0; d < skeleton.num_dof(); ++d) {
