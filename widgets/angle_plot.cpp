@@ -88,7 +88,7 @@ void AnglePlot::SetSeries(const QString& title, const QString& unit, const std::
   const double pad = 0.05 * (hi_ - lo_);
   lo_ -= pad;
   hi_ += pad;
-  x->setRange(0, static_cast<double>(frames - 1));
+  x->setRange(0, std::max(1.0, static_cast<double>(frames - 1)));  // an empty range has no nice numbers
   y->setRange(lo_, hi_);
   x->applyNiceNumbers();
   y->applyNiceNumbers();

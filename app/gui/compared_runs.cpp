@@ -18,8 +18,10 @@ Eigen::VectorXd ComparedRun::PoseAt(int frame) const {
 
 void ComparedRuns::SetDocument(WorkbenchDocument* document) {
   document_ = document;
+  ids_.clear();
   runs_.clear();
   loaded_.clear();
+  live_.reset();
   emit changed();
 }
 
@@ -35,12 +37,24 @@ void ComparedRuns::SetRuns(const std::vector<std::int64_t>& ids) {
       }
     }
   }
+  ids_ = ids;
+  Rebuild();
+}
+
+void ComparedRuns::SetLive(std::shared_ptr<const exporting::RunAngles> angles) {
+  live_ = std::move(angles);
+  ++live_revision_;
+  Rebuild();
+}
+
+void ComparedRuns::Rebuild() {
   runs_.clear();
-  for (std::int64_t id : ids) {
+  for (std::int64_t id : ids_) {
     const auto found = loaded_.find(id);
     if (found == loaded_.end()) continue;
-    runs_.push_back({id, found->second.first, kRunColours[runs_.size() % std::size(kRunColours)], &found->second.second});
+    runs_.push_back({id, found->second.first, kRunColours[runs_.size() % std::size(kRunColours)], &found->second.second, 0});
   }
+  if (live_) runs_.push_back({ComparedRun::kLiveId, "live", QColor(120, 120, 120), live_.get(), live_revision_});
   emit changed();
 }
 

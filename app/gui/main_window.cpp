@@ -352,6 +352,7 @@ void MainWindow::BuildDocks() {
   dock->raise();
   compared_runs_ = new ComparedRuns(this);
   connect(tuning_dock_, &TuningDock::runsChecked, compared_runs_, &ComparedRuns::SetRuns);
+  connect(tuning_dock_, &TuningDock::liveAngles, compared_runs_, &ComparedRuns::SetLive);
   connect(plots_dock_, &PlotsDock::cameraRequested, this, &MainWindow::ShowCameraAlone);
   connect(gpdm_dock_, &GpdmDock::posePicked, skeleton_dock_, &SkeletonDock::SetExtraPose);
 }

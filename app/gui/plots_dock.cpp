@@ -136,7 +136,7 @@ void PlotsDock::UpdateResiduals() {
   std::optional<camera::PointTracks2d> labels;  // read once for all the stale runs
   for (const ComparedRun& run : runs_->runs()) {
     RunResiduals& cached = residuals_[run.id];
-    if (cached.fresh) continue;
+    if (cached.fresh && cached.revision == run.revision) continue;
     if (!labels) {
       auto all = document_->project().AllLabels();
       if (!all) return;
@@ -145,6 +145,7 @@ void PlotsDock::UpdateResiduals() {
     cached.residuals = exporting::ReprojectionResiduals(document_->cameras(), *labels,
                                                         exporting::MarkersOfRun(document_->skeleton(), *run.angles));
     cached.fresh = true;
+    cached.revision = run.revision;
   }
 }
 

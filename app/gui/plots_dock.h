@@ -47,6 +47,7 @@ class PlotsDock : public QDockWidget {
   struct RunResiduals {
     std::vector<exporting::Residual> residuals;
     bool fresh = false;  // false after a label edit
+    int revision = -1;   // of the run's angles they were computed from
   };
 
   void Redraw();

@@ -37,13 +37,15 @@ QDoubleSpinBox* Number(QWidget* parent, double lo, double hi, double value, cons
 }
 
 // Only the frames from the first labelled one to the last: the live re-run's range.
-camera::PointTracks2d LabelledRange(const camera::PointTracks2d& tracks) {
+// The frames from the first labelled one to the last; `first` says where they start.
+camera::PointTracks2d LabelledRange(const camera::PointTracks2d& tracks, int& first_frame) {
   Eigen::Index first = -1, last = -1;
   for (Eigen::Index f = 0; f < tracks.values.rows(); ++f) {
     if (!tracks.values.row(f).array().isFinite().any()) continue;
     if (first < 0) first = f;
     last = f;
   }
+  first_frame = static_cast<int>(std::max<Eigen::Index>(first, 0));
   camera::PointTracks2d range = tracks;
   range.values = first < 0 ? Eigen::MatrixXd(0, tracks.values.cols()) : Eigen::MatrixXd(tracks.values.middleRows(first, last - first + 1));
   return range;
@@ -120,6 +122,11 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   for (QComboBox* box : {method_, preset_, sigma_points_, translation_model_})
     connect(box, &QComboBox::currentIndexChanged, this, &TuningDock::SettingChanged);
   for (QDoubleSpinBox* box : group_noise_) connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
+  connect(live_, &QCheckBox::toggled, this, [this](bool on) {
+    if (on) return SettingChanged();  // the current settings, at once
+    if (running_live_) CancelRun();
+    emit liveAngles(nullptr);
+  });
   for (QDoubleSpinBox* box : {pixel_noise_, translation_noise_})
     connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
 }
@@ -191,7 +198,8 @@ void TuningDock::Start(bool live) {
     status_->setText(QString::fromStdString(tracks.error().message));
     return;
   }
-  const camera::PointTracks2d input = live ? LabelledRange(*tracks) : *tracks;
+  live_first_frame_ = 0;
+  const camera::PointTracks2d input = live ? LabelledRange(*tracks, live_first_frame_) : *tracks;
   cancel_token_ = std::make_shared<util::CancelToken>();
   run_->setEnabled(false);
   cancel_->setEnabled(true);
@@ -238,6 +246,7 @@ void TuningDock::Finished(int sequence, bool live, std::shared_ptr<util::Expecte
                               .arg(result.summary["median_ms_per_frame"].get<double>(), 0, 'f', 2);
   if (live) {
     status_->setText(tr("Live, on the labelled frames: %1").arg(figures));
+    EmitLiveAngles(result);
     return;
   }
   const session::SavedRun run = tracking::MakeSavedRun(name_->text().toStdString(), running_settings_, result,
@@ -251,6 +260,25 @@ void TuningDock::Finished(int sequence, bool live, std::shared_ptr<util::Expecte
   checked_.insert(*id);  // a new run is plotted beside the ones checked
   RefreshRuns();
   emit runStored(*id);
+}
+
+// The live run's angles over the project's frames (NaN outside the labelled range), for the plots and the 3D view.
+void TuningDock::EmitLiveAngles(const tracking::TrackOutcome& result) {
+  const session::SavedRun run = tracking::MakeSavedRun("live", running_settings_, result, document_->skeleton(),
+                                                       exporting::FrameRate(document_->project()));
+  auto angles = exporting::ReadRunAngles(document_->project(), run);
+  if (!angles) return;
+  auto aligned = std::make_shared<exporting::RunAngles>();
+  aligned->columns = angles->columns;
+  const Eigen::Index frames = document_->num_frames(), dofs = angles->mean.cols();
+  aligned->mean = Eigen::MatrixXd::Constant(frames, dofs, std::nan(""));
+  aligned->sigma = aligned->mean;
+  const Eigen::Index rows = std::min<Eigen::Index>(angles->mean.rows(), frames - live_first_frame_);
+  if (rows > 0) {
+    aligned->mean.middleRows(live_first_frame_, rows) = angles->mean.topRows(rows);
+    aligned->sigma.middleRows(live_first_frame_, rows) = angles->sigma.topRows(rows);
+  }
+  emit liveAngles(aligned);
 }
 
 void TuningDock::RefreshRuns() {

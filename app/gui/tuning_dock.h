@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "app/gui/workbench_document.h"
+#include "core/export/project_export.h"
 #include "core/tracking/track_labels.h"
 #include "core/util/progress.h"
 
@@ -48,12 +49,15 @@ class TuningDock : public QDockWidget {
  signals:
   void runStored(std::int64_t id);
   void runsChecked(const std::vector<std::int64_t>& ids);  // the runs to compare, in the list's order
+  // After each live re-run, its angles over the project's frames; nullptr when live is turned off.
+  void liveAngles(std::shared_ptr<const exporting::RunAngles> angles);
 
  private:
   void Start(bool live);
   void Finished(int sequence, bool live, std::shared_ptr<util::Expected<tracking::TrackOutcome>> outcome);
   void Join();
   void RefreshRuns();
+  void EmitLiveAngles(const tracking::TrackOutcome& result);
   void SettingChanged();
   std::vector<std::int64_t> CheckedRuns() const;
 
@@ -74,6 +78,7 @@ class TuningDock : public QDockWidget {
   tracking::EstimatorSettings running_settings_;
   std::set<std::int64_t> checked_;  // kept across list refreshes
   bool running_live_ = false;
+  int live_first_frame_ = 0;  // the project frame of the live run's first row
   int sequence_ = 0;  // of the latest run: reports of a cancelled, replaced one are dropped
 };
 

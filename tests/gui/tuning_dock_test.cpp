@@ -1,6 +1,6 @@
 // The estimator dock in the real window: a run over the sequence in the
 // background lands in the project; Cancel stores nothing; a live re-run
-// follows a changed setting; two runs are compared in the plots and the 3D view.
+// follows a changed setting in the plot; two runs are compared in the plots and the 3D view.
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
@@ -66,17 +66,36 @@ TEST(TuningDock, ARunOverTheSequenceIsStoredWithItsSettingsAndCancelStoresNothin
   EXPECT_EQ(RunsInFile(project).size(), 1U);
 }
 
-TEST(TuningDock, ALiveReRunFollowsAChangedSettingWithoutStoringIt) {
-  const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo");
+TEST(TuningDock, ALiveReRunFollowsAChangedSettingInThePlotWithoutStoringIt) {
+  const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo", 4, 0.1, 6);
   MainWindow window;
   test::OpenAndShow(window, project, 2);
   TuningDock& dock = *window.tuning_dock();
-  dock.findChild<QCheckBox*>()->setChecked(true);
-  dock.findChildren<QDoubleSpinBox*>().front()->setValue(5);  // the pixel noise
+  PlotsDock& plots = *window.plots_dock();
+  plots.show();
+  plots.raise();
+  plots.SetDof(window.document()->skeleton().num_dof() - 1);
+  dock.findChild<QCheckBox*>()->setChecked(true);  // runs live at once
   ASSERT_TRUE(test::WaitUntil([&] { return dock.status()->text().startsWith("Live"); }, 30000))
       << dock.status()->text().toStdString();
-  EXPECT_NE(dock.status()->text().toStdString().find("2 frames"), std::string::npos) << "frames 0 and 1 are labelled";
-  EXPECT_TRUE(RunsInFile(project).empty());
+  EXPECT_NE(dock.status()->text().toStdString().find("6 frames"), std::string::npos) << "frames 0 to 5 are labelled";
+  ASSERT_EQ(plots.plot()->series().size(), 1U);
+  const widgets::AngleSeries before = plots.plot()->series()[0];
+  EXPECT_EQ(before.name, "live");
+  EXPECT_TRUE(std::isfinite(before.mean[5]));
+  EXPECT_TRUE(std::isnan(before.mean[8])) << "beyond the labelled frames";
+
+  dock.findChildren<QDoubleSpinBox*>().front()->setValue(30);  // the pixel noise: 3 -> 30 px
+  ASSERT_TRUE(test::WaitUntil([&] { return plots.plot()->series().size() == 1 && plots.plot()->series()[0].sigma[5] != before.sigma[5]; }, 30000));
+  const widgets::AngleSeries after = plots.plot()->series()[0];
+  double largest = 0;
+  for (size_t f = 0; f < 6; ++f) largest = std::max(largest, std::abs(after.mean[f] - before.mean[f]));
+  EXPECT_GT(largest, 0.01) << "the plotted estimate follows the setting";
+  EXPECT_GT(after.sigma[5], before.sigma[5]) << "and its band widens";
+  EXPECT_TRUE(RunsInFile(project).empty()) << "nothing stored";
+
+  dock.findChild<QCheckBox*>()->setChecked(false);
+  EXPECT_TRUE(plots.plot()->series().empty()) << "the live curve goes with live";
 }
 
 TEST(TuningDock, TwoRunsOfDifferentSettingsArePlottedAndOverlaidIn3DAndAClickOnThePlotJumps) {
