@@ -4,6 +4,7 @@
 #include <vtkCellData.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkProperty.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -69,6 +70,7 @@ void LineLayer::Build(vtkRenderer& renderer) {
   mapper->SetInputData(lines);
   mapper->SetColorModeToDirectScalars();
   actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();  // lines have no normals: lit, they come out dim and grey
   renderer.AddActor(actor);
 }
 

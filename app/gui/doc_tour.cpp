@@ -82,8 +82,10 @@ int RunDocTour(MainWindow& window, const QString& out_dir) {
   if (!WaitFor([&] { return !gpdm.running(); }, 600000)) return fail("sampling: " + gpdm.status()->text());
   std::fprintf(stderr, "chirotrack --doc-tour: %s\n%s\n", qPrintable(trained), qPrintable(gpdm.status()->text()));
   doc.SetFrame(40);
+  window.ShowCameraAlone(4);  // one camera: the docks are the subject
+  window.ZoomOnTheBat(3);
   gpdm.colouring_box()->setCurrentIndex(1);
-  gpdm.scrub_slider()->setValue(70);
+  gpdm.scrub_slider()->setValue(72);  // frame 87: a third of a wingbeat from frame 40
   if (!WaitFor([&] { return window.VisibleFramesShown(); }, 120000)) return fail("the frames did not decode");
   Settle();
 
@@ -94,8 +96,9 @@ int RunDocTour(MainWindow& window, const QString& out_dir) {
     std::printf("%s\n", qPrintable(file));
   };
   window.skeleton_dock()->RefreshNow();
+  window.skeleton_dock()->view()->ShowPreset(widgets::ViewPreset::kFront);  // the flapping shows head-on
   Settle();
-  save(window.grab().toImage(), "workbench-gpdm.png");
+  save(window.grab().toImage().scaledToWidth(1200, Qt::SmoothTransformation), "workbench-gpdm.png");
   save(gpdm.grab().toImage(), "gpdm-dock.png");
   save(window.skeleton_dock()->view()->Snapshot(), "view3d-compare.png");
 
