@@ -168,7 +168,8 @@ void GpdmDock::SetDocument(WorkbenchDocument* document, const ComparedRuns* runs
     connect(runs, &ComparedRuns::changed, this, update_source);
     update_source();
     connect(document, &WorkbenchDocument::frameChanged, this, [this] {
-      if (isVisible()) Redraw();
+      if (picked_) PickLatent(*picked_);  // the picked pose moves with the bat
+      else if (isVisible()) Redraw();
     });
     auto loaded = exporting::LoadProjectGpdm(document->project());
     if (loaded) stored = std::move(*loaded);
@@ -181,6 +182,11 @@ void GpdmDock::SetDocument(WorkbenchDocument* document, const ComparedRuns* runs
 void GpdmDock::SetFrameRange(int first, int last) {
   first_frame_->setValue(first);
   last_frame_->setValue(last);
+}
+
+void GpdmDock::showEvent(QShowEvent* event) {
+  QDockWidget::showEvent(event);
+  Redraw();  // the current frame's point moved while hidden
 }
 
 void GpdmDock::Busy(bool busy) {

@@ -53,6 +53,9 @@ class GpdmDock : public QDockWidget {
  signals:
   void posePicked(const Eigen::VectorXd& q);  // every DOF; empty: none
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
   void SetModel(std::optional<exporting::ProjectGpdm> gpdm);
   void ReadSourceRun();

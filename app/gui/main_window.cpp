@@ -19,8 +19,8 @@
 #include <chrono>
 #include <cstdio>
 
-#include "app/gui/plots_dock.h"
 #include "app/gui/gpdm_dock.h"
+#include "app/gui/plots_dock.h"
 #include "app/gui/skeleton_dock.h"
 #include "app/gui/tuning_dock.h"
 #include "app/gui/tile_overlays.h"

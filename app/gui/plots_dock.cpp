@@ -100,6 +100,11 @@ void PlotsDock::SetDocument(WorkbenchDocument* document, const ComparedRuns* run
   Redraw();
 }
 
+void PlotsDock::showEvent(QShowEvent* event) {
+  QDockWidget::showEvent(event);
+  if (tabs_->currentIndex() != kAngles) RedrawResiduals();  // recomputes only stale residuals
+}
+
 void PlotsDock::SetDof(int dof) { dof_->setCurrentIndex(dof); }
 void PlotsDock::SetCamera(int camera) { camera_->setCurrentIndex(camera); }
 void PlotsDock::ShowTab(Tab tab) { tabs_->setCurrentIndex(tab); }

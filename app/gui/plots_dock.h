@@ -43,6 +43,9 @@ class PlotsDock : public QDockWidget {
  signals:
   void cameraRequested(int camera);  // the strip was clicked: show this camera
 
+ protected:
+  void showEvent(QShowEvent* event) override;  // catches up with label edits made while hidden
+
  private:
   struct RunResiduals {
     std::vector<exporting::Residual> residuals;

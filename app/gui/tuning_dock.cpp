@@ -36,8 +36,8 @@ QDoubleSpinBox* Number(QWidget* parent, double lo, double hi, double value, cons
   return box;
 }
 
-// Only the frames from the first labelled one to the last: the live re-run's range.
-// The frames from the first labelled one to the last; `first` says where they start.
+// Only the frames from the first labelled one to the last (the live re-run's
+// range); first_frame says where they start.
 camera::PointTracks2d LabelledRange(const camera::PointTracks2d& tracks, int& first_frame) {
   Eigen::Index first = -1, last = -1;
   for (Eigen::Index f = 0; f < tracks.values.rows(); ++f) {
@@ -122,13 +122,13 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   for (QComboBox* box : {method_, preset_, sigma_points_, translation_model_})
     connect(box, &QComboBox::currentIndexChanged, this, &TuningDock::SettingChanged);
   for (QDoubleSpinBox* box : group_noise_) connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
+  for (QDoubleSpinBox* box : {pixel_noise_, translation_noise_})
+    connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
   connect(live_, &QCheckBox::toggled, this, [this](bool on) {
     if (on) return SettingChanged();  // the current settings, at once
     if (running_live_) CancelRun();
     emit liveAngles(nullptr);
   });
-  for (QDoubleSpinBox* box : {pixel_noise_, translation_noise_})
-    connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
 }
 
 TuningDock::~TuningDock() {
