@@ -50,6 +50,8 @@ class MainWindow : public QMainWindow {
   GpdmDock* gpdm_dock() const { return gpdm_dock_; }
   // What File > Export does after its dialog; false (and reported) on failure.
   bool Export(exporting::ExportKind kind, const QString& path);
+  // File > Export > Camera grid as PNG: the tiles as shown, overlays included.
+  bool SaveGridImage(const QString& path);
   // Every visible tile shows the current frame (decoded and handed to the tile).
   bool VisibleFramesShown() const;
   // The camera the keyboard acts on: the one shown alone, else the last the mouse was over.

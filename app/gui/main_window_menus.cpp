@@ -53,6 +53,11 @@ void MainWindow::BuildMenus() {
   add_export(tr("3D markers as &C3D…"), exporting::ExportKind::kC3d, tr("C3D files (*.c3d)"), "c3d");
   add_export(tr("Joint &angles of the latest run (CSV)…"), exporting::ExportKind::kAngles, tr("CSV files (*.csv)"), "csv");
   add_export(tr("&Labels as DLTdv xypts…"), exporting::ExportKind::kXypts, tr("CSV files (*.csv)"), "csv");
+  exports->addSeparator();
+  exports->addAction(tr("Camera &grid as PNG…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the camera grid"), "grid.png", tr("PNG images (*.png)"));
+    if (!path.isEmpty()) SaveGridImage(path);
+  });
   file->addSeparator();
   file->addAction(tr("&Settings…"), this, &MainWindow::ShowSettings);
   file->addSeparator();
@@ -182,6 +187,15 @@ bool MainWindow::Export(exporting::ExportKind kind, const QString& path) {
     return false;
   }
   status_->setText(tr("Wrote %1: %2").arg(path, QString::fromStdString(*wrote)));
+  return true;
+}
+
+bool MainWindow::SaveGridImage(const QString& path) {
+  if (!grid_->grab().save(path, "PNG")) {
+    Report(tr("Save image"), tr("Cannot write %1").arg(path));
+    return false;
+  }
+  status_->setText(tr("Wrote %1").arg(path));
   return true;
 }
 

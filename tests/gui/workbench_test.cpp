@@ -171,7 +171,7 @@ TEST_F(Workbench, UntrackableAndDeleteActOnTheCameraUnderTheMouse) {
   EXPECT_FALSE(doc_->LabelAt(2, 2, m));
 }
 
-TEST_F(Workbench, FileExportWritesTheLabelsTriangulatedAsTrcAndC3dAndTheXypts) {
+TEST_F(Workbench, FileExportWritesTheLabelsTriangulatedAsTrcAndC3dAndTheXyptsAndTheGridAsPng) {
   const std::string dir = std::filesystem::path(project_).parent_path().parent_path().string();  // beside the demo folder
   ASSERT_TRUE(window_.Export(exporting::ExportKind::kTrc, QString::fromStdString(dir + "/m.trc")));
   ASSERT_TRUE(window_.Export(exporting::ExportKind::kC3d, QString::fromStdString(dir + "/m.c3d")));
@@ -191,6 +191,14 @@ TEST_F(Workbench, FileExportWritesTheLabelsTriangulatedAsTrcAndC3dAndTheXypts) {
   // No run is stored: the angles say so instead of writing a file.
   EXPECT_FALSE(window_.Export(exporting::ExportKind::kAngles, QString::fromStdString(dir + "/a.csv")));
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.csv"));
+
+  // The camera grid as a PNG: the tiles as shown, so it matches a grab of the grid.
+  ASSERT_TRUE(window_.SaveGridImage(QString::fromStdString(dir + "/grid.png")));
+  const QImage saved(QString::fromStdString(dir + "/grid.png"));
+  const QImage shown = window_.grid()->grab().toImage().convertToFormat(saved.format());
+  ASSERT_EQ(saved.size(), shown.size());
+  EXPECT_LT(test::DifferingPixels(saved, shown), saved.width() * saved.height() / 100);
+  EXPECT_FALSE(window_.SaveGridImage("/nonexistent-folder/grid.png")) << "reported, not crashed";
 }
 
 TEST(WorkbenchFilter, AJumpFarAheadRefiltersBetweenEventsThenShowsTheEllipses) {
