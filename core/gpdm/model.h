@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,23 @@ DynamicsPairs MakeDynamicsPairs(const Model& model);
 Eigen::MatrixXd DynamicsInputs(const Model& model, const DynamicsPairs& pairs, const Eigen::MatrixXd& X);
 Eigen::MatrixXd DynamicsOutputs(const Model& model, const DynamicsPairs& pairs, const Eigen::MatrixXd& X);
 
-// Kernel matrices: kY between the rows of A and B, and kX between inputs.
+// The reference code's thetaConstrain, applied inside its kernels: values
+// below 1e-6 are raised to it, or else values above 1e6 are lowered to it
+// (one side per call, as there). The hyperprior sees the values unconstrained.
+// `active` (optional) says which kept their value, i.e. which the kernel depends on.
+template <int n>
+Eigen::Matrix<double, n, 1> ConstrainHyperparameters(const Eigen::Matrix<double, n, 1>& theta,
+                                                     Eigen::Matrix<double, n, 1>* active = nullptr) {
+  constexpr double kMin = 1e-6, kMax = 1e6;
+  Eigen::Matrix<double, n, 1> out = theta;
+  const bool low = (theta.array() < kMin).any();
+  for (int i = 0; i < n; ++i) out(i) = low ? std::max(theta(i), kMin) : std::min(theta(i), kMax);
+  if (active) *active = (out.array() == theta.array()).template cast<double>();
+  return out;
+}
+
+// Kernel matrices: kY between the rows of A and B, and kX between inputs
+// (with the hyperparameters constrained as above).
 // noise adds delta / th3 (delta / thd4) on the diagonal (A and B the same rows).
 Eigen::MatrixXd MappingKernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::Vector3d& theta, bool noise);
 Eigen::MatrixXd DynamicsKernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::Vector4d& thetad, bool noise);

@@ -55,10 +55,12 @@ DynamicsTerm EvaluateDynamics(const Model& m, bool with_gradient) {
   const DynamicsPairs pairs = MakeDynamicsPairs(m);
   const Eigen::MatrixXd Xin = DynamicsInputs(m, pairs, m.X), Xout = DynamicsOutputs(m, pairs, m.X);
   const double P = static_cast<double>(Xin.rows()), S = static_cast<double>(m.segments.size());
+  Eigen::Vector4d active;  // the kernel does not depend on a hyperparameter held at its bound
+  const Eigen::Vector4d td = ConstrainHyperparameters(m.thetad, &active);
   const Eigen::MatrixXd r2_in = SquaredDistances(Xin);
-  const Eigen::MatrixXd rbf_in = (-0.5 * m.thetad(1) * r2_in).array().exp();
-  Eigen::MatrixXd KX = m.thetad(0) * Xin * Xin.transpose() + m.thetad(2) * rbf_in;
-  KX.diagonal().array() += 1 / m.thetad(3);
+  const Eigen::MatrixXd rbf_in = (-0.5 * td(1) * r2_in).array().exp();
+  Eigen::MatrixXd KX = td(0) * Xin * Xin.transpose() + td(2) * rbf_in;
+  KX.diagonal().array() += 1 / td(3);
   const Eigen::LLT<Eigen::MatrixXd> llt_x(KX);
   if (P > 0 && llt_x.info() != Eigen::Success) return result;
   const Eigen::MatrixXd KinvXout = P > 0 ? Eigen::MatrixXd(llt_x.solve(Xout)) : Eigen::MatrixXd(0, m.q());
@@ -80,13 +82,14 @@ DynamicsTerm EvaluateDynamics(const Model& m, bool with_gradient) {
   if (P > 0) {
     const Eigen::MatrixXd KXinv = llt_x.solve(Eigen::MatrixXd::Identity(Xin.rows(), Xin.rows()));
     const Eigen::MatrixXd GX = m.balance * (q / 2 * KXinv - 0.5 * KinvXout * KinvXout.transpose());
-    const Eigen::MatrixXd GX_rbf = GX.cwiseProduct(rbf_in) * m.thetad(2);
-    const Eigen::MatrixXd dXin = 2 * m.thetad(0) * GX * Xin + RbfGradient(GX_rbf, Xin, m.thetad(1));
+    const Eigen::MatrixXd GX_rbf = GX.cwiseProduct(rbf_in) * td(2);
+    const Eigen::MatrixXd dXin = 2 * td(0) * GX * Xin + RbfGradient(GX_rbf, Xin, td(1));
     const Eigen::MatrixXd dXout = m.balance * KinvXout;
-    result.d_ln_thetad(0) = m.thetad(0) * GX.cwiseProduct(Xin * Xin.transpose()).sum();
-    result.d_ln_thetad(1) = m.thetad(1) * GX_rbf.cwiseProduct(-0.5 * r2_in).sum();
+    result.d_ln_thetad(0) = td(0) * GX.cwiseProduct(Xin * Xin.transpose()).sum();
+    result.d_ln_thetad(1) = td(1) * GX_rbf.cwiseProduct(-0.5 * r2_in).sum();
     result.d_ln_thetad(2) = GX_rbf.sum();
-    result.d_ln_thetad(3) = -GX.trace() / m.thetad(3);
+    result.d_ln_thetad(3) = -GX.trace() / td(3);
+    result.d_ln_thetad = result.d_ln_thetad.cwiseProduct(active);
     const Eigen::Index qi = m.q();
     for (size_t i = 0; i < pairs.input_rows.size(); ++i) {
       const Eigen::Index r = static_cast<Eigen::Index>(i);
@@ -113,10 +116,12 @@ Objective EvaluateObjective(const Model& m, bool with_gradient) {
   const double kappa2 = m.kappa * m.kappa;
 
   // Mapping: Y | X.
+  Eigen::Vector3d active;
+  const Eigen::Vector3d th = ConstrainHyperparameters(m.theta, &active);
   const Eigen::MatrixXd r2 = SquaredDistances(m.X);
-  const Eigen::MatrixXd rbf = (-0.5 * m.theta(0) * r2).array().exp();
-  Eigen::MatrixXd KY = m.theta(1) * rbf;
-  KY.diagonal().array() += 1 / m.theta(2);
+  const Eigen::MatrixXd rbf = (-0.5 * th(0) * r2).array().exp();
+  Eigen::MatrixXd KY = th(1) * rbf;
+  KY.diagonal().array() += 1 / th(2);
   const Eigen::LLT<Eigen::MatrixXd> llt_y(KY);
   if (llt_y.info() != Eigen::Success) return result;
   const Eigen::MatrixXd Yw = m.Y * m.w.asDiagonal();
@@ -137,10 +142,11 @@ Objective EvaluateObjective(const Model& m, bool with_gradient) {
   // dE/dKY and its chain to X, ln th1, ln th3.
   const Eigen::MatrixXd KYinv = llt_y.solve(Eigen::MatrixXd::Identity(m.N(), m.N()));
   const Eigen::MatrixXd GY = D / 2 * KYinv - 0.5 * KinvYw * KinvYw.transpose();
-  const Eigen::MatrixXd GY_rbf = GY.cwiseProduct(rbf) * m.theta(1);
-  Eigen::MatrixXd dX = RbfGradient(GY_rbf, m.X, m.theta(0));
-  const double d_ln_th1 = m.theta(0) * (GY_rbf.cwiseProduct(-0.5 * r2)).sum() + 1;
-  const double d_ln_th3 = -GY.trace() / m.theta(2) + 1;
+  const Eigen::MatrixXd GY_rbf = GY.cwiseProduct(rbf) * th(1);
+  Eigen::MatrixXd dX = RbfGradient(GY_rbf, m.X, th(0));
+  // The hyperprior's +1 stays where the kernel no longer depends on the parameter.
+  const double d_ln_th1 = active(0) * th(0) * (GY_rbf.cwiseProduct(-0.5 * r2)).sum() + 1;
+  const double d_ln_th3 = -active(2) * GY.trace() / th(2) + 1;
 
   dX += dynamics.dX;
   const Eigen::Vector4d d_ln_thd = dynamics.d_ln_thetad + Eigen::Vector4d::Ones();

@@ -52,7 +52,7 @@ util::Expected<HmcResult> SampleTrajectories(const Model& model, const HmcOption
   // Leapfrog is unstable above about twice the target's narrowest scale, here
   // the dynamics noise's standard deviation under the balance: 1 / sqrt(lambda thd4).
   // A model that learnt almost no noise would otherwise never accept.
-  double step = std::min(o.step_size, 1 / std::sqrt(model.balance * model.thetad(3)));
+  double step = std::min(o.step_size, 1 / std::sqrt(model.balance * ConstrainHyperparameters(model.thetad)(3)));
   auto propose = [&]() {
     Eigen::MatrixXd p(z.rows(), z.cols());
     for (Eigen::Index i = 0; i < p.size(); ++i) p(i) = normal(random);

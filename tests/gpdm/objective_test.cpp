@@ -55,6 +55,39 @@ TEST(GpdmObjective, GradientMatchesFiniteDifferences) {
   }
 }
 
+// Hyperparameters beyond [1e-6, 1e6]: the reference code's kernels hold them at
+// the bound (its thetaConstrain, one side per call) while its hyperprior takes
+// them as they are. The expected values are the reference code's
+// gpdmlikelihood.m on these models, run in GNU Octave 7.3 (docs/gpdm.md).
+Model BoundsModel(const Eigen::Vector3d& theta, const Eigen::Vector4d& thetad) {
+  Model m;
+  m.X.resize(6, 2);
+  m.Y.resize(6, 2);
+  for (int t = 0; t < 6; ++t) {
+    m.X.row(t) << std::cos(0.9 * t) + 0.1 * t, std::sin(0.9 * t);
+    m.Y.row(t) << 0.3 * std::cos(0.9 * t) - 0.1, 0.5 * std::sin(0.9 * t) + 0.05 * t;
+  }
+  m.mean = Eigen::RowVector2d::Zero();
+  m.w = Eigen::Vector2d(1.5, 0.8);
+  m.theta = theta;
+  m.thetad = thetad;
+  return m;
+}
+
+TEST(GpdmObjective, HyperparametersBeyondTheBoundsEvaluateAsInTheReferenceCode) {
+  const Objective upper = EvaluateObjective(BoundsModel({0.7, 1, 2e6}, {0.5, 0.8, 0.2, 3e7}), true);
+  ASSERT_TRUE(upper.ok);
+  EXPECT_NEAR(upper.terms.total(), 52.2613028884, 1e-9);
+  // th1 below the bound: only the low side is applied, so th3 = 5e6 stays.
+  const Objective lower = EvaluateObjective(BoundsModel({1e-7, 1, 5e6}, {0.5, 0.8, 0.2, 4}), false);
+  ASSERT_TRUE(lower.ok);
+  EXPECT_NEAR(lower.terms.total(), 217268.637691, 217268.637691 * 1e-10);
+  // A held hyperparameter moves only the hyperprior: its gradient is the prior's +1.
+  const Eigen::Index ln_th3 = upper.gradient.size() - 5, ln_thd4 = upper.gradient.size() - 1;
+  EXPECT_EQ(upper.gradient(ln_th3), 1);
+  EXPECT_EQ(upper.gradient(ln_thd4), 1);
+}
+
 TEST(GpdmObjective, TinyCaseByHand) {
   // N = 2 frames, D = 1, q = 1, first order: one dynamics pair x1 -> x2.
   Model m;

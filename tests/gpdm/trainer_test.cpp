@@ -176,13 +176,14 @@ TEST(GpdmSampling, HmcSamplesStayOnTheManifold) {
   }
 }
 
-// A balanced model of noise-free data can learn a dynamics noise of 1e-7 (thd4
-// 1e7): the reference step size of 0.01 and ten x0.7 adaptations never get
-// below 3e-4, which then accepts nothing; the step starts at the posterior's scale.
+// A balanced model of noise-free data learns the least dynamics noise the
+// reference bounds allow (thd4 = 1e6); with lambda = 16 the target's scale is
+// 2.5e-4, below where the reference step size of 0.01 gets in ten x0.7
+// adaptations (2.8e-4), and nothing was accepted; the step starts at the scale.
 TEST(GpdmSampling, HmcAcceptsOnAModelWithAlmostNoDynamicsNoise) {
   Model m = RotationModel();
-  m.thetad(3) = 1e7;
-  m.balance = 3;
+  m.thetad(3) = 1e6;
+  m.balance = 16;
   HmcOptions options;
   options.length = 15;
   options.samples = 10;
