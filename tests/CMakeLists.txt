@@ -18,6 +18,7 @@ add_executable(chiro_tests
   io/marker_export_test.cpp
   export/reprojection_residuals_test.cpp
   export/flight_gpdm_test.cpp
+  tracking/estimator_settings_test.cpp
   filter/unscented_update_test.cpp
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
@@ -32,7 +33,7 @@ add_executable(chiro_tests
   synth/h264_writer_test.cpp
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::export chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
+target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::tracking chiro::export chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
   GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)
 # The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"

@@ -49,6 +49,10 @@ void AddEstimatorOptions(CLI::App& command, EstimatorFlags& f) {
   command.add_option("--process-noise", f.process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
   command.add_option("--sigma-points", f.sigma_points, "authors (lambda 2, alpha 0.25, beta 2) or merwe")
       ->check(CLI::IsMember({"authors", "merwe"}))->capture_default_str();
+  command.add_option("--sigma-alpha", f.sigma_alpha, "Sigma-point alpha, in (0, 1] (default: the set's)")->check(CLI::NonNegativeNumber);
+  command.add_option("--sigma-beta", f.sigma_beta, "Sigma-point beta, >= 0 (default: the set's, 2)")->check(CLI::NonNegativeNumber);
+  command.add_option("--sigma-lambda", f.sigma_lambda, "The authors' set's lambda, >= 0 (default 2)")->check(CLI::NonNegativeNumber);
+  command.add_option("--sigma-kappa", f.sigma_kappa, "van der Merwe's kappa, >= 0 (default 0)")->check(CLI::NonNegativeNumber);
   command.add_option("--square-root", f.square_root, "Sigma-point square root: symmetric (the authors') or cholesky")
       ->check(CLI::IsMember({"symmetric", "cholesky"}))->capture_default_str();
   command.add_option("--translation", f.translation, "Body translation model: random-walk or damped-velocity")

@@ -77,6 +77,22 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   sigma_points_ = Choice(panel, {"authors", "merwe"}, tr("Sigma points: the authors' (lambda 2, alpha 0.25, beta 2) or van der Merwe's"));
   translation_model_ = Choice(panel, {"random-walk", "damped-velocity"}, tr("How the body moves between frames"));
   form->addRow(tr("Sigma points"), sigma_points_);
+  auto sigma_number = [&](double hi, const QString& tip) {
+    auto* box = Number(panel, -0.01, hi, -0.01, QString(), tip);
+    box->setDecimals(3);
+    box->setSingleStep(0.05);
+    box->setSpecialValueText(tr("set's"));  // the lowest value: the chosen set's own
+    return box;
+  };
+  sigma_alpha_ = sigma_number(1, tr("Sigma-point alpha, in (0, 1]: the spread's effect on the centre weight (set's: 0.25 authors, 1 merwe)"));
+  sigma_beta_ = sigma_number(10, tr("Sigma-point beta, >= 0 (set's: 2, best for Gaussians)"));
+  sigma_spread_ = sigma_number(100, tr("lambda of the authors' set (set's: 2) or kappa of van der Merwe's (set's: 0)"));
+  auto* sigma_row = new QHBoxLayout;
+  for (auto [label, box] : {std::pair{tr("alpha"), sigma_alpha_}, {tr("beta"), sigma_beta_}, {tr("lambda/kappa"), sigma_spread_}}) {
+    sigma_row->addWidget(new QLabel(label, panel));
+    sigma_row->addWidget(box, 1);
+  }
+  form->addRow(QString(), sigma_row);
   form->addRow(tr("Body translation"), translation_model_);
   name_ = new QLineEdit(panel);
   name_->setPlaceholderText(tr("the method"));
@@ -122,7 +138,7 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   for (QComboBox* box : {method_, preset_, sigma_points_, translation_model_})
     connect(box, &QComboBox::currentIndexChanged, this, &TuningDock::SettingChanged);
   for (QDoubleSpinBox* box : group_noise_) connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
-  for (QDoubleSpinBox* box : {pixel_noise_, translation_noise_})
+  for (QDoubleSpinBox* box : {pixel_noise_, translation_noise_, sigma_alpha_, sigma_beta_, sigma_spread_})
     connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
   connect(live_, &QCheckBox::toggled, this, [this](bool on) {
     if (on) return SettingChanged();  // the current settings, at once
@@ -161,6 +177,10 @@ tracking::EstimatorSettings TuningDock::Settings() const {
   if (translation_noise_->value() > 0) add("translation", translation_noise_->value());
   s.process_noise = overrides;
   s.sigma_points = sigma_points_->currentText().toStdString();
+  auto given = [](const QDoubleSpinBox* box) { return box->value() > box->minimum() ? box->value() : -1.0; };
+  s.sigma_alpha = given(sigma_alpha_);
+  s.sigma_beta = given(sigma_beta_);
+  (s.sigma_points == "merwe" ? s.sigma_kappa : s.sigma_lambda) = given(sigma_spread_);
   s.translation = translation_model_->currentText().toStdString();
   return s;
 }

@@ -66,6 +66,7 @@ class TuningDock : public QDockWidget {
   QDoubleSpinBox* pixel_noise_;
   std::vector<QDoubleSpinBox*> group_noise_;  // degrees per group; 0: the preset's
   QDoubleSpinBox* translation_noise_;          // mm; 0: the preset's
+  QDoubleSpinBox *sigma_alpha_, *sigma_beta_, *sigma_spread_;  // lowest value: the sigma-point set's own
   QLineEdit* name_;
   QCheckBox* live_;
   QPushButton *run_, *cancel_;

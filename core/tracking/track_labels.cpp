@@ -30,6 +30,13 @@ util::Expected<filter::EstimatorOptions> ToEstimatorOptions(const EstimatorSetti
   if (auto parsed = filter::ParseProcessNoiseOverrides(s.process_noise, options.process); !parsed) return parsed.error();
   options.sigma.weights = s.sigma_points == "merwe" ? filter::SigmaWeights::kMerwe : filter::SigmaWeights::kAuthors;
   if (options.sigma.weights == filter::SigmaWeights::kMerwe) options.sigma.alpha = 1;
+  if (s.sigma_alpha >= 0) {
+    if (!(s.sigma_alpha > 0 && s.sigma_alpha <= 1)) return util::Error{"sigma-point alpha must be in (0, 1]"};
+    options.sigma.alpha = s.sigma_alpha;
+  }
+  if (s.sigma_beta >= 0) options.sigma.beta = s.sigma_beta;
+  if (s.sigma_lambda >= 0) options.sigma.lambda = s.sigma_lambda;
+  if (s.sigma_kappa >= 0) options.sigma.kappa = s.sigma_kappa;
   options.sigma.square_root =
       s.square_root == "cholesky" ? filter::MatrixSquareRoot::kCholesky : filter::MatrixSquareRoot::kSymmetric;
   return options;
@@ -38,7 +45,9 @@ util::Expected<filter::EstimatorOptions> ToEstimatorOptions(const EstimatorSetti
 nlohmann::json ToJson(const EstimatorSettings& s) {
   return {{"method", s.method},           {"pixel_noise_px", s.pixel_noise}, {"process_noise", s.process_noise},
           {"noise_preset", s.noise_preset}, {"sigma_points", s.sigma_points}, {"square_root", s.square_root},
-          {"translation", s.translation},   {"rotation", s.rotation}};
+          {"translation", s.translation},   {"rotation", s.rotation},
+          {"sigma_alpha", s.sigma_alpha},   {"sigma_beta", s.sigma_beta}, {"sigma_lambda", s.sigma_lambda},
+          {"sigma_kappa", s.sigma_kappa}};
 }
 
 util::Expected<TrackOutcome> TrackLabels(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,

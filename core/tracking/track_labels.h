@@ -24,6 +24,9 @@ struct EstimatorSettings {
   std::string process_noise;             // overrides, e.g. "2=8,5=4,translation=10" (degrees; mm)
   std::string noise_preset = "code";     // code (the authors' script) | paper
   std::string sigma_points = "authors";  // authors | merwe
+  // The sigma-point parameters; negative: the set's (authors: lambda 2, alpha
+  // 0.25, beta 2; merwe: alpha 1, beta 2, kappa 0). lambda is the authors' set's, kappa van der Merwe's.
+  double sigma_alpha = -1, sigma_beta = -1, sigma_lambda = -1, sigma_kappa = -1;
   std::string square_root = "symmetric"; // symmetric | cholesky
   std::string translation = "random-walk";  // random-walk | damped-velocity
   std::string rotation = "random-walk";     // random-walk | constant-velocity

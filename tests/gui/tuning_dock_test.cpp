@@ -45,6 +45,11 @@ TEST(TuningDock, ARunOverTheSequenceIsStoredWithItsSettingsAndCancelStoresNothin
   dock.raise();
   dock.method_box()->setCurrentText("ci");
   dock.findChild<QLineEdit*>()->setText("ci try");
+  QDoubleSpinBox* alpha = nullptr;
+  for (QDoubleSpinBox* box : dock.findChildren<QDoubleSpinBox*>())
+    if (box->toolTip().startsWith("Sigma-point alpha")) alpha = box;
+  ASSERT_TRUE(alpha);
+  alpha->setValue(0.5);
   QTest::mouseClick(Button(dock, "Run over the sequence"), Qt::LeftButton);
   ASSERT_TRUE(test::WaitUntil([&] { return !dock.running() && dock.runs_list()->count() == 1; }, 60000))
       << dock.status()->text().toStdString();
@@ -53,6 +58,7 @@ TEST(TuningDock, ARunOverTheSequenceIsStoredWithItsSettingsAndCancelStoresNothin
   EXPECT_EQ(runs[0].name, "ci try");
   EXPECT_EQ(runs[0].method, "ci");
   EXPECT_NE(runs[0].settings_json.find("\"method\":\"ci\""), std::string::npos) << runs[0].settings_json;
+  EXPECT_NE(runs[0].settings_json.find("\"sigma_alpha\":0.5"), std::string::npos) << runs[0].settings_json;
   EXPECT_NE(dock.status()->text().toStdString().find("Stored run"), std::string::npos);
   EXPECT_TRUE(window.Export(exporting::ExportKind::kAngles, QString::fromStdString(dir + "/a.csv")))
       << "the run's angles export now";
