@@ -132,7 +132,8 @@ util::Expected<Eigen::MatrixXd> InferLatents(const Model& model, const Eigen::Ma
     };
     Eigen::Index nearest = 0;
     (training.rowwise() - y).rowwise().squaredNorm().minCoeff(&nearest);
-    Eigen::VectorXd x = model.X.row(nearest).transpose();
+    const Eigen::VectorXd start = model.X.row(nearest).transpose();
+    Eigen::VectorXd x = start;
     LBFGSpp::LBFGSParam<double> param;
     param.max_iterations = 200;
     LBFGSpp::LBFGSSolver<double> solver(param);
@@ -140,8 +141,12 @@ util::Expected<Eigen::MatrixXd> InferLatents(const Model& model, const Eigen::Ma
     try {
       solver.minimize(f_with_gradient, x, fx);
     } catch (const std::exception&) {
-      // The line search stopped: x holds the last accepted point.
+      // The line search stopped.
     }
+    // Never worse than the start: near a training point the variance is at its
+    // floor and the search can leave x at a trial point, even a non-finite one
+    // (seen in the sanitizer build, whose rounding differs).
+    if (!x.allFinite() || !(f(x) <= f(start))) x = start;
     latents.row(r) = x.transpose();
   }
   return latents;
