@@ -24,6 +24,7 @@ add_executable(chiro_tests
   gpdm/objective_test.cpp
   gpdm/trainer_test.cpp
   gpdm/latent_phase_test.cpp
+  gpdm/reference_fit_test.cpp
   labelling/labelling_session_test.cpp
   session/project_test.cpp
   demo/demo_project_test.cpp
@@ -37,7 +38,7 @@ target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::tracking chiro::exp
   GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)
 # The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"
-  CHIRO_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  CHIRO_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared" CHIRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(chiro_tests chiro)
 gtest_discover_tests(chiro_tests DISCOVERY_TIMEOUT 60)
 
