@@ -34,9 +34,11 @@ Eigen::MatrixXd Walking() {
   return io::SelectMotion(motion.value(), selection).value().values;
 }
 
-void BM_Train(benchmark::State& state, Eigen::MatrixXd (*data)()) {
+// balance <= 0: balanced GPDM (D / q); 1: the reference code's example.m (docs/gpdm.md).
+void BM_Train(benchmark::State& state, Eigen::MatrixXd (*data)(), double balance) {
   const Eigen::MatrixXd Y = data();
   gpdm::TrainOptions options;
+  if (balance > 0) options.balance = balance;
   options.max_iterations = static_cast<int>(state.range(0));
   gpdm::TrainSummary summary;
   for (auto _ : state) benchmark::DoNotOptimize(gpdm::Train(Y, {0}, options, summary));
@@ -46,8 +48,10 @@ void BM_Train(benchmark::State& state, Eigen::MatrixXd (*data)()) {
   state.counters["D"] = static_cast<double>(Y.cols());
 }
 
-BENCHMARK_CAPTURE(BM_Train, flight_80x48, SyntheticFlight)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Train, walking_130x50, Walking)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Train, flight_80x48, SyntheticFlight, 0.0)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Train, walking_130x50, Walking, 0.0)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(3);
+// Against the reference code's 1000 SCG iterations: -3539.255973 in 42.7 s under Octave.
+BENCHMARK_CAPTURE(BM_Train, walking_130x50_balance1, Walking, 1.0)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace chiro
