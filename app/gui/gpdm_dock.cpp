@@ -138,8 +138,7 @@ GpdmDock::GpdmDock(QWidget* parent) : QDockWidget(tr("GPDM"), parent) {
     view_->ResetView();
   });
   connect(simulate_steps_, &QSpinBox::valueChanged, this, [this] {
-    simulated_ = predictor_ && simulate_steps_->value() > 0 ? predictor_->Simulate(simulate_steps_->value(), gpdm_->model.N() - 1)
-                                                            : Eigen::MatrixXd();
+    Resimulate();
     Redraw();
   });
   connect(scrub_, &QSlider::valueChanged, this, [this](int row) {
@@ -294,8 +293,7 @@ void GpdmDock::SetModel(std::optional<exporting::ProjectGpdm> gpdm) {
   picked_.reset();
   const int q = gpdm_ ? gpdm_->model.q() : 0;
   if (gpdm_) predictor_ = std::make_unique<gpdm::Predictor>(gpdm_->model);
-  simulated_ = predictor_ && simulate_steps_->value() > 0 ? predictor_->Simulate(simulate_steps_->value(), gpdm_->model.N() - 1)
-                                                          : Eigen::MatrixXd();
+  Resimulate();
   for (size_t axis = 0; axis < dims_.size(); ++axis) {
     const QSignalBlocker block(dims_[axis]);
     dims_[axis]->clear();
@@ -315,6 +313,12 @@ void GpdmDock::SetModel(std::optional<exporting::ProjectGpdm> gpdm) {
   Redraw();
   view_->ResetView();
   emit posePicked({});
+}
+
+// The mean simulation from the model's last frame, for the steps asked (none: 0).
+void GpdmDock::Resimulate() {
+  simulated_ = predictor_ && simulate_steps_->value() > 0 ? predictor_->Simulate(simulate_steps_->value(), gpdm_->model.N() - 1)
+                                                          : Eigen::MatrixXd();
 }
 
 void GpdmDock::ReadSourceRun() {

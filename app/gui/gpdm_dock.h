@@ -58,6 +58,7 @@ class GpdmDock : public QDockWidget {
 
  private:
   void SetModel(std::optional<exporting::ProjectGpdm> gpdm);
+  void Resimulate();
   void ReadSourceRun();
   void Redraw();
   void Busy(bool busy);

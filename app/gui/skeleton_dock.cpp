@@ -108,17 +108,13 @@ void SkeletonDock::SetExtraPose(const Eigen::VectorXd& q) {
 std::vector<OverlaidPose> SkeletonDock::Overlays() {
   std::vector<OverlaidPose> overlays;
   QStringList legend;
-  if (extra_pose_.size() > 0) {
-    const QColor magenta(255, 60, 220);
-    overlays.push_back({extra_pose_, magenta});
-    legend << QString("<span style='color:%1'>&#9632; %2</span>").arg(magenta.name(), tr("GPDM pose"));
-  }
-  if (runs_ && runs_shown_->isChecked()) {
-    for (const ComparedRun& run : runs_->runs()) {
-      overlays.push_back({run.PoseAt(document_->frame()), run.colour});
-      legend << QString("<span style='color:%1'>&#9632; %2</span>").arg(run.colour.name(), run.title().toHtmlEscaped());
-    }
-  }
+  auto add = [&](const Eigen::VectorXd& q, const QColor& colour, const QString& name) {
+    overlays.push_back({q, colour});
+    legend << QString("<span style='color:%1'>&#9632; %2</span>").arg(colour.name(), name.toHtmlEscaped());
+  };
+  if (extra_pose_.size() > 0) add(extra_pose_, QColor(255, 60, 220), tr("GPDM pose"));
+  if (runs_ && runs_shown_->isChecked())
+    for (const ComparedRun& run : runs_->runs()) add(run.PoseAt(document_->frame()), run.colour, run.title());
   legend_->setText(legend.join("&nbsp;&nbsp;"));
   legend_->setVisible(!legend.isEmpty());
   return overlays;
