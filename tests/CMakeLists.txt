@@ -36,9 +36,9 @@ add_executable(chiro_tests
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::tracking chiro::export chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
   GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)
-# The CLI tests run the real chiro executable.
+# The CLI tests run the real chiro executable; real data files are in tests/data (its README).
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"
-  CHIRO_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared" CHIRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  CHIRO_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 add_dependencies(chiro_tests chiro)
 gtest_discover_tests(chiro_tests DISCOVERY_TIMEOUT 60)
 

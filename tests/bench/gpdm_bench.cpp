@@ -1,6 +1,6 @@
 // Google Benchmark: GPDM training to the iteration budget, with the final objective.
 //   80 x 48 (the paper's size: 5 wingbeats of the synthetic flight, q = 3) and the
-//   reference walking data, 130 x 50 (../shared/data/cmu), q = 3.
+//   reference walking data, 130 x 50 (tests/data/cmu), q = 3.
 #include <benchmark/benchmark.h>
 
 #include "core/gpdm/trainer.h"
@@ -24,7 +24,7 @@ Eigen::MatrixXd SyntheticFlight() {
 }
 
 Eigen::MatrixXd Walking() {
-  const std::string cmu = std::string(CHIRO_SHARED_DIR) + "/data/cmu";
+  const std::string cmu = std::string(CHIRO_TEST_DATA_DIR) + "/cmu";
   const auto skeleton = io::ReadAsf(cmu + "/07-walk.asf");
   const auto motion = io::ReadAmc(cmu + "/07_01.amc", skeleton.value());
   io::MotionSelection selection;

@@ -17,7 +17,7 @@ namespace {
 constexpr double kReferenceObjective = -3539.255973;
 
 TEST(GpdmReferenceFit, ItsModelEvaluatesToTheReferenceCodesObjective) {
-  const auto model = ReadModelFile(std::string(CHIRO_SOURCE_DIR) + "/tests/data/gpdm/walking_reference_fit.json");
+  const auto model = ReadModelFile(std::string(CHIRO_TEST_DATA_DIR) + "/gpdm/walking_reference_fit.json");
   ASSERT_TRUE(model) << model.error().message;
   EXPECT_EQ(model->N(), 130);
   EXPECT_EQ(model->D(), 50);
@@ -27,7 +27,7 @@ TEST(GpdmReferenceFit, ItsModelEvaluatesToTheReferenceCodesObjective) {
 }
 
 TEST(GpdmReferenceFit, OurFitOfTheSameDataGoesLowerInTheSameIterationBudget) {
-  const std::string cmu = std::string(CHIRO_SHARED_DIR) + "/data/cmu";
+  const std::string cmu = std::string(CHIRO_TEST_DATA_DIR) + "/cmu";
   const auto skeleton = io::ReadAsf(cmu + "/07-walk.asf");
   ASSERT_TRUE(skeleton) << skeleton.error().message;
   const auto motion = io::ReadAmc(cmu + "/07_01.amc", *skeleton);

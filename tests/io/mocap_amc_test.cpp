@@ -9,10 +9,10 @@
 namespace chiro::io {
 namespace {
 
-const std::string kCmu = std::string(CHIRO_SHARED_DIR) + "/data/cmu";
+const std::string kCmu = std::string(CHIRO_TEST_DATA_DIR) + "/cmu";
 
 TEST(MocapAmc, ReproducesTheReferenceWalkingData) {
-  ASSERT_TRUE(std::filesystem::exists(kCmu + "/07_01.amc")) << "the CMU trial ships in ../shared/data/cmu";
+  ASSERT_TRUE(std::filesystem::exists(kCmu + "/07_01.amc")) << "the CMU trial ships in tests/data/cmu";
   const auto skeleton = ReadAsf(kCmu + "/07-walk.asf");
   ASSERT_TRUE(skeleton.ok()) << skeleton.error().message;
   const auto motion = ReadAmc(kCmu + "/07_01.amc", *skeleton);
