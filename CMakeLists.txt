@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because VTK's MPI dependency needs it (see ../shared/reference/platform.md).
+# C is enabled because VTK's MPI dependency needs it (see docs/platform.md).
 project(ChiroTrack VERSION 0.1.0 LANGUAGES C CXX)
 
 option(CHIRO_GUI "Build the Qt6 workbench (widgets/, app/gui/)" ON)

@@ -1,6 +1,6 @@
 # Reusable Qt 6 views: they know core types but never the application
 # (docs/architecture.md). Built only with CHIRO_GUI=ON.
-# VTK without its Qt module (Qt 5 in Debian): see ../shared/reference/platform.md.
+# VTK without its Qt module (Qt 5 in Debian) and MPI's C component first: see docs/platform.md.
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersSources RenderingCore
   RenderingOpenGL2 RenderingFreeType RenderingUI InteractionStyle)

@@ -12,7 +12,7 @@
 //     corrected this frame with the predicted group g, covariance
 //     blkdiag(P_1..g-1, P_g) (cross-covariance reset to zero), update the stack
 //     with the markers of groups 1..g, and write all of groups 1..g back.
-// (../shared/reference/bat-model-and-filters.md; paper Sect. 4.2.)
+// (Paper Sect. 4.2, settled by the authors' code: docs/filters.md, "Sources".)
 // A failed or implausible update (non-finite, or NIS per row above a threshold)
 // is reported with its frame and group; a failed one leaves the prior in place,
 // so no NaN ever leaves the estimator.

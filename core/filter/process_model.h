@@ -1,7 +1,7 @@
 // The motion model: a random walk q_k+1 = q_k + w, w ~ N(0, Q), Q diagonal.
 //
-// Noise presets (standard deviations per frame), from
-// ../shared/reference/bat-model-and-filters.md:
+// Noise presets (standard deviations per frame), from the paper and the
+// authors' code (docs/filters.md, "Sources"):
 //   kPaper:      15 mm body translation, 12 degrees for every rotational DOF;
 //   kAuthorsCode: 5 mm translation, 1 degree body roll and pitch, 10 degrees for
 //                the humerus, radius, body yaw and flex, 5 degrees for the

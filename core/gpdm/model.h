@@ -1,5 +1,5 @@
 // A Gaussian process dynamical model (Wang, Fleet and Hertzmann), in the
-// formulation of their reference code (../shared/reference/gpdm.md).
+// formulation of their reference code (docs/gpdm.md, "Formulation").
 //
 //   Y (N x D): centred pose data (mean removed), w (D): per-dimension weights,
 //   X (N x q): latent trajectory, one row per frame.

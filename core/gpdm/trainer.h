@@ -1,5 +1,5 @@
 // Fitting a GPDM: PCA start, then L-BFGS on X and the log hyperparameters,
-// alternating with the closed-form refresh of w (../shared/reference/gpdm.md).
+// alternating with the closed-form refresh of w (docs/gpdm.md, "How the reference code fits").
 #pragma once
 
 #include <Eigen/Core>

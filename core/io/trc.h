@@ -1,5 +1,5 @@
 // OpenSim's TRC marker-trajectory file: tab-separated, a five-line header (see
-// ../shared/reference/formats.md), a blank line, then one row per frame of
+// docs/user-guide.md, "chiro project export"), a blank line, then one row per frame of
 // frame number (from 1), time and X Y Z per marker. Missing markers are
 // empty fields, which OpenSim, Mokka and Vicon Nexus read as gaps.
 #pragma once

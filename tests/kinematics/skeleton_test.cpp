@@ -42,7 +42,7 @@ TEST(BuiltinBat, HasThePapersStructure) {
 }
 
 TEST(BuiltinBat, BoneLengthsAtZeroAndAnyPose) {
-  // Lengths (mm) of H. pratti from ../shared/reference/bat-model-and-filters.md.
+  // Lengths (mm) of H. pratti from docs/skeleton-format.md ("The built-in bat").
   const Skeleton& bat = BuiltinBat();
   for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(bat.num_dof())), RandomPose(bat, 4), RandomPose(bat, 5)}) {
     const Eigen::Matrix3Xd p = MarkerPositions(bat, q);
