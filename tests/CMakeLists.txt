@@ -5,6 +5,7 @@ include(GoogleTest)
 # ctest still sees every test case.
 add_executable(chiro_tests
   support/scene.cpp
+  support/test_data.cpp
   support/test_main.cpp
   util/natural_sort_test.cpp
   camera/lens_distortion_test.cpp

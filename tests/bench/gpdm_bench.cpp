@@ -4,9 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include "core/gpdm/trainer.h"
-#include "core/io/motion_capture.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/flight.h"
+#include "tests/support/test_data.h"
 
 namespace chiro {
 namespace {
@@ -23,16 +23,7 @@ Eigen::MatrixXd SyntheticFlight() {
   return Y;
 }
 
-Eigen::MatrixXd Walking() {
-  const std::string cmu = std::string(CHIRO_TEST_DATA_DIR) + "/cmu";
-  const auto skeleton = io::ReadAsf(cmu + "/07-walk.asf");
-  const auto motion = io::ReadAmc(cmu + "/07_01.amc", skeleton.value());
-  io::MotionSelection selection;
-  (void)io::ParseFrameRange("1:2:260", selection);
-  selection.exclude = {"rhand", "rfingers", "rthumb", "lhand", "lfingers", "lthumb", "rtoes", "ltoes"};
-  selection.root_differences = true;
-  return io::SelectMotion(motion.value(), selection).value().values;
-}
+Eigen::MatrixXd Walking() { return test::ReferenceWalkingData().value().values; }
 
 // balance <= 0: balanced GPDM (D / q); 1: the reference code's example.m (docs/gpdm.md).
 void BM_Train(benchmark::State& state, Eigen::MatrixXd (*data)(), double balance) {

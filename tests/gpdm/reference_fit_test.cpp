@@ -9,7 +9,7 @@
 #include "core/gpdm/model_file.h"
 #include "core/gpdm/objective.h"
 #include "core/gpdm/trainer.h"
-#include "core/io/motion_capture.h"
+#include "tests/support/test_data.h"
 
 namespace chiro::gpdm {
 namespace {
@@ -17,7 +17,7 @@ namespace {
 constexpr double kReferenceObjective = -3539.255973;
 
 TEST(GpdmReferenceFit, ItsModelEvaluatesToTheReferenceCodesObjective) {
-  const auto model = ReadModelFile(std::string(CHIRO_TEST_DATA_DIR) + "/gpdm/walking_reference_fit.json");
+  const auto model = ReadModelFile(test::TestDataPath("gpdm/walking_reference_fit.json"));
   ASSERT_TRUE(model) << model.error().message;
   EXPECT_EQ(model->N(), 130);
   EXPECT_EQ(model->D(), 50);
@@ -27,16 +27,7 @@ TEST(GpdmReferenceFit, ItsModelEvaluatesToTheReferenceCodesObjective) {
 }
 
 TEST(GpdmReferenceFit, OurFitOfTheSameDataGoesLowerInTheSameIterationBudget) {
-  const std::string cmu = std::string(CHIRO_TEST_DATA_DIR) + "/cmu";
-  const auto skeleton = io::ReadAsf(cmu + "/07-walk.asf");
-  ASSERT_TRUE(skeleton) << skeleton.error().message;
-  const auto motion = io::ReadAmc(cmu + "/07_01.amc", *skeleton);
-  ASSERT_TRUE(motion) << motion.error().message;
-  io::MotionSelection selection;
-  ASSERT_TRUE(io::ParseFrameRange("1:2:260", selection));
-  selection.exclude = {"rhand", "rfingers", "rthumb", "lhand", "lfingers", "lthumb", "rtoes", "ltoes"};
-  selection.root_differences = true;
-  const auto walking = io::SelectMotion(*motion, selection);
+  const auto walking = test::ReferenceWalkingData();
   ASSERT_TRUE(walking) << walking.error().message;
   TrainOptions options;
   options.balance = 1;            // as example.m

@@ -2,20 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "tests/support/scene.h"
+#include "tests/support/test_data.h"
 
 namespace chiro::io {
 namespace {
 
-const std::string kCmu = std::string(CHIRO_TEST_DATA_DIR) + "/cmu";
-
 TEST(MocapAmc, ReproducesTheReferenceWalkingData) {
-  ASSERT_TRUE(std::filesystem::exists(kCmu + "/07_01.amc")) << "the CMU trial ships in tests/data/cmu";
-  const auto skeleton = ReadAsf(kCmu + "/07-walk.asf");
-  ASSERT_TRUE(skeleton.ok()) << skeleton.error().message;
-  const auto motion = ReadAmc(kCmu + "/07_01.amc", *skeleton);
+  const auto motion = test::ReadCmuWalk();
   ASSERT_TRUE(motion.ok()) << motion.error().message;
   EXPECT_EQ(motion->values.cols(), 62);
   EXPECT_EQ(motion->values.rows(), 316);
@@ -23,11 +17,7 @@ TEST(MocapAmc, ReproducesTheReferenceWalkingData) {
   // Frame 1, root: 8.87208 15.7511 -31.7081 5.5217 4.9122 3.70117.
   EXPECT_DOUBLE_EQ(motion->values(0, 0), 8.87208);
   EXPECT_DOUBLE_EQ(motion->values(0, 5), 3.70117);
-  MotionSelection selection;
-  ASSERT_TRUE(ParseFrameRange("1:2:260", selection).ok());
-  selection.exclude = {"rhand", "rfingers", "rthumb", "lhand", "lfingers", "lthumb", "rtoes", "ltoes"};
-  selection.root_differences = true;
-  const auto walk = SelectMotion(*motion, selection);
+  const auto walk = test::ReferenceWalkingData();
   ASSERT_TRUE(walk.ok()) << walk.error().message;
   EXPECT_EQ(walk->values.rows(), 130);
   EXPECT_EQ(walk->values.cols(), 50);
