@@ -12,7 +12,7 @@ add_library(chiro_widgets STATIC
 add_library(chiro::widgets ALIAS chiro_widgets)
 set_target_properties(chiro_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(chiro_widgets PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(chiro_widgets PUBLIC chiro::session Qt6::Widgets Qt6::OpenGL Qt6::Charts Eigen3::Eigen opencv_core
+target_link_libraries(chiro_widgets PUBLIC chiro::camera Qt6::Widgets Qt6::OpenGL Qt6::Charts Eigen3::Eigen opencv_core
   opencv_imgproc PRIVATE ${VTK_LIBRARIES} chiro_warnings)
 # Registers VTK's OpenGL and FreeType implementations (else the render window factory is empty).
 vtk_module_autoinit(TARGETS chiro_widgets MODULES ${VTK_LIBRARIES})

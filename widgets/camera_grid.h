@@ -25,7 +25,7 @@ class CameraGrid : public QWidget {
 
  signals:
   void tileClicked(int camera, Eigen::Vector2d image_px);
-  void labelMoved(int camera, int marker, Eigen::Vector2d image_px);
+  void labelMoved(camera::MarkerIndex marker, camera::CameraIndex camera, Eigen::Vector2d image_px);
   void tileHovered(int camera);
 
  protected:

@@ -243,7 +243,7 @@ void CameraTile::DrawOverlay(QPainter& painter) {
   }
   if (o.show.labels) {
     for (const LabelMark& label : o.labels) {
-      if (label.provenance == session::LabelProvenance::kUntrackable) continue;  // no position; listed in the marker list
+      if (!camera::HasPixel(label.provenance)) continue;  // no position; listed in the marker list
       const bool current = label.marker == o.current_marker;
       const QPointF at = WidgetFromImage(label.px);
       DrawLabelShape(painter, at, current ? 6 : 4, label.provenance, label.color);
@@ -288,7 +288,7 @@ int CameraTile::LabelNear(const QPointF& widget_px) const {
   int best = -1;
   double best_distance = kGrabRadiusPx;
   for (const LabelMark& label : overlay_.labels) {
-    if (label.provenance == session::LabelProvenance::kUntrackable) continue;
+    if (!camera::HasPixel(label.provenance)) continue;
     double d = QLineF(WidgetFromImage(label.px), widget_px).length();
     if (label.marker == overlay_.current_marker) d -= 2;  // the current marker wins ties
     if (d < best_distance) {
@@ -325,7 +325,7 @@ void CameraTile::mouseReleaseEvent(QMouseEvent* event) {
   const bool on_header = press_->y() <= 2 * fontMetrics().height() + 4 && press_->x() <= width() / 2.0;
   if (press_button_ == Qt::LeftButton && !image_.empty() && !on_header) {
     if (dragged_marker_ >= 0 && moved) {
-      emit labelMoved(camera_, dragged_marker_, ImageFromWidget(event->position()));
+      emit labelMoved(camera::MarkerIndex(dragged_marker_), camera::CameraIndex(camera_), ImageFromWidget(event->position()));
     } else if (!moved) {
       emit clicked(camera_, ImageFromWidget(event->position()));
     }

@@ -14,6 +14,7 @@
 #include <QWidget>
 #include <opencv2/core.hpp>
 
+#include "core/camera/label_key.h"
 #include "widgets/image_adjust.h"
 #include "widgets/tile_overlay.h"
 
@@ -45,7 +46,7 @@ class CameraTile : public QWidget {
 
  signals:
   void clicked(int camera, Eigen::Vector2d image_px);
-  void labelMoved(int camera, int marker, Eigen::Vector2d image_px);
+  void labelMoved(camera::MarkerIndex marker, camera::CameraIndex camera, Eigen::Vector2d image_px);
   void doubleClicked(int camera);
   void hovered(int camera);  // the mouse moved over this tile
 

@@ -4,9 +4,9 @@
 
 namespace chiro::widgets {
 
-void DrawLabelShape(QPainter& painter, const QPointF& at, double r, session::LabelProvenance provenance,
+void DrawLabelShape(QPainter& painter, const QPointF& at, double r, camera::LabelProvenance provenance,
                     const QColor& color) {
-  using P = session::LabelProvenance;
+  using P = camera::LabelProvenance;
   painter.setPen(QPen(Qt::black, 1));
   painter.setBrush(color);
   switch (provenance) {

@@ -6,13 +6,13 @@
 #include <QPainter>
 #include <QPointF>
 
-#include "core/session/project.h"
+#include "core/camera/label_provenance.h"
 
 namespace chiro::widgets {
 
 // Manual: filled disc; accepted prediction: ring; snapped: filled diamond;
 // imported: square; interpolated: triangle; untrackable: a cross.
-void DrawLabelShape(QPainter& painter, const QPointF& at, double radius, session::LabelProvenance provenance,
+void DrawLabelShape(QPainter& painter, const QPointF& at, double radius, camera::LabelProvenance provenance,
                     const QColor& color);
 
 }  // namespace chiro::widgets

@@ -9,14 +9,14 @@
 #include <optional>
 #include <vector>
 
-#include "core/session/project.h"
+#include "core/camera/label_provenance.h"
 
 namespace chiro::widgets {
 
 struct LabelMark {
   int marker = 0;
   Eigen::Vector2d px = Eigen::Vector2d::Zero();
-  session::LabelProvenance provenance = session::LabelProvenance::kManual;
+  camera::LabelProvenance provenance = camera::LabelProvenance::kManual;
   QColor color;
   bool flagged = false;  // far outside the prediction it was given (Mahalanobis gate)
 };

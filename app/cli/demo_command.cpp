@@ -81,7 +81,7 @@ void Run(const DemoOptions& options) {
                             px.y() <= c.image_size().height - 1;
         if (!inside) continue;
         if (options.noise_px > 0) px += Eigen::Vector2d(noise(random), noise(random));
-        tracks.Set(f, m, k, px);
+        tracks.Set(camera::FrameIndex(f), camera::MarkerIndex(m), camera::CameraIndex(k), px);
       }
     }
   }

@@ -108,7 +108,7 @@ void ImportPoints(const ProjectOptions& o) {
                               camera::PixelOrigin::kTopLeft));
   }
   const camera::PointTracks2d aligned = AlignToSkeleton(tracks, project.skeleton(), o.points);
-  const int imported = OrThrow(project.ImportLabels(aligned, session::LabelProvenance::kImported));
+  const int imported = OrThrow(project.ImportLabels(aligned, camera::LabelProvenance::kImported));
   fmt::print("imported {} labels from {}\n", imported, o.points);
 }
 

@@ -33,8 +33,9 @@ camera::PointTracks2d AlignToSkeleton(const camera::PointTracks2d& tracks, const
   aligned.values.resize(tracks.num_frames(), 2 * static_cast<Eigen::Index>(markers) * tracks.num_cameras);
   for (size_t m = 0; m < markers; ++m) {
     for (int k = 0; k < tracks.num_cameras; ++k) {
-      aligned.values.middleCols(aligned.Column(static_cast<int>(m), k), 2) =
-          tracks.values.middleCols(tracks.Column(source[m], k), 2);
+      const camera::CameraIndex camera(k);
+      aligned.values.middleCols(aligned.Column(camera::MarkerIndex(static_cast<int>(m)), camera), 2) =
+          tracks.values.middleCols(tracks.Column(camera::MarkerIndex(source[m]), camera), 2);
     }
   }
   return aligned;

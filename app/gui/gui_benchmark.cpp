@@ -118,8 +118,8 @@ nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& op
   for (int i = 0; i < options.clicks; ++i) {
     const int camera = i % doc.num_cameras(), marker = (i * 7) % doc.num_markers();
     doc.SetCurrentMarker(marker);
-    const labelling::Prediction& p = doc.PredictionAt(camera, marker);
-    if (!p.shown || doc.LabelAt(doc.frame(), camera, marker)) continue;
+    const labelling::Prediction& p = doc.PredictionAt(MarkerIndex(marker), CameraIndex(camera));
+    if (!p.shown || doc.LabelAt({FrameIndex(doc.frame()), MarkerIndex(marker), CameraIndex(camera)})) continue;
     const Eigen::Vector2d px = p.mean_px;
     window.grid()->repaint();
     const auto start = Clock::now();

@@ -8,12 +8,12 @@ LabelCommand::LabelCommand(WorkbenchDocument* document, LabelKey key, State befo
 
 // Undo and redo show the frame they change, so the person sees what happened.
 void LabelCommand::redo() {
-  document_->SetFrame(key_.frame);
+  document_->SetFrame(key_.frame.value);
   document_->ApplyLabel(key_, after_.label, after_.flagged);
 }
 
 void LabelCommand::undo() {
-  document_->SetFrame(key_.frame);
+  document_->SetFrame(key_.frame.value);
   document_->ApplyLabel(key_, before_.label, before_.flagged);
 }
 

@@ -43,10 +43,11 @@ MainWindow::MainWindow() {
     if (document_) document_->ClickLabel(camera, px);
   });
   connect(grid_, &widgets::CameraGrid::tileHovered, this, [this](int camera) { last_camera_ = camera; });
-  connect(grid_, &widgets::CameraGrid::labelMoved, this, [this](int camera, int marker, Eigen::Vector2d px) {
-    last_camera_ = camera;
-    if (document_) document_->MoveLabel(camera, marker, px);
-  });
+  connect(grid_, &widgets::CameraGrid::labelMoved, this,
+          [this](camera::MarkerIndex marker, camera::CameraIndex camera, Eigen::Vector2d px) {
+            last_camera_ = camera.value;
+            if (document_) document_->MoveLabel(marker, camera, px);
+          });
   // Decoded frames arrive one camera at a time; handing them to the tiles in
   // batches (at most every 15 ms) repaints the window a few times per step, not 21.
   decoded_timer_.setSingleShot(true);
@@ -175,7 +176,8 @@ void MainWindow::RefreshTileImage(int camera) {
   QString detail = offset == 0 ? tr("frame %1").arg(frame) : tr("frame %1 (video %2)").arg(frame).arg(frame + offset);
   if (!problem.isEmpty()) detail += " · " + problem;
   int labelled = 0;
-  for (int m = 0; m < document_->num_markers(); ++m) labelled += document_->LabelAt(frame, camera, m) ? 1 : 0;
+  for (int m = 0; m < document_->num_markers(); ++m)
+    labelled += document_->LabelAt({FrameIndex(frame), MarkerIndex(m), CameraIndex(camera)}) ? 1 : 0;
   detail += tr(" · %1 labels").arg(labelled);
   const bool settled = document_->loader().IsSettled(camera, frame);  // before Get: a frame decoded in between is not lost
   if (const auto image = document_->loader().Get(camera, frame)) {
@@ -207,10 +209,10 @@ void MainWindow::RefreshMarkerStatus() {
     widgets::MarkerStatus& s = status[static_cast<size_t>(m)];
     s.cameras = document_->num_cameras();
     for (int k = 0; k < document_->num_cameras(); ++k) {
-      const auto label = document_->LabelAt(frame, k, m);
-      if (label && label->provenance == session::LabelProvenance::kUntrackable) ++s.untrackable;
+      const auto label = document_->LabelAt({FrameIndex(frame), MarkerIndex(m), CameraIndex(k)});
+      if (label && !camera::HasPixel(label->provenance)) ++s.untrackable;
       else if (label) ++s.labelled;
-      else if (document_->PredictionAt(k, m).shown) ++s.predicted;
+      else if (document_->PredictionAt(MarkerIndex(m), CameraIndex(k)).shown) ++s.predicted;
     }
   }
   markers_->SetStatus(status);
@@ -233,7 +235,7 @@ void MainWindow::ZoomOnTheBat(double zoom) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int n = 0;
     for (const auto& label : overlay.labels)
-      if (label.provenance != session::LabelProvenance::kUntrackable) sum += label.px, ++n;
+      if (camera::HasPixel(label.provenance)) sum += label.px, ++n;
     for (const auto& prediction : overlay.predictions) sum += prediction.px, ++n;
     if (n > 0) grid_->tile(k)->ZoomAt(zoom, sum / n);
   }

@@ -72,16 +72,16 @@ void MainWindow::BuildMenus() {
   edit->addAction(redo_action_);
   edit->addSeparator();
   edit->addAction(tr("&Accept prediction (this camera)"), QKeySequence(Qt::Key_A), this, [this] {
-    if (document_) document_->AcceptPrediction(ActiveCamera(), document_->current_marker());
+    if (document_) document_->AcceptPrediction(MarkerIndex(document_->current_marker()), CameraIndex(ActiveCamera()));
   });
   edit->addAction(tr("Accept prediction in &all cameras"), QKeySequence(Qt::SHIFT | Qt::Key_A), this, [this] {
     if (document_) document_->AcceptPredictionEverywhere(document_->current_marker());
   });
   edit->addAction(tr("&Delete label (this camera)"), QKeySequence::Delete, this, [this] {
-    if (document_) document_->DeleteLabel(ActiveCamera(), document_->current_marker());
+    if (document_) document_->DeleteLabel(MarkerIndex(document_->current_marker()), CameraIndex(ActiveCamera()));
   });
   edit->addAction(tr("Mark &untrackable (this camera)"), QKeySequence(Qt::Key_U), this, [this] {
-    if (document_) document_->MarkUntrackable(ActiveCamera(), document_->current_marker());
+    if (document_) document_->MarkUntrackable(MarkerIndex(document_->current_marker()), CameraIndex(ActiveCamera()));
   });
 
   QMenu* go = menuBar()->addMenu(tr("&Go"));

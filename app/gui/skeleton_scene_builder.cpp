@@ -60,7 +60,7 @@ std::vector<Eigen::Vector3d> FlightTrajectory::Points(const WorkbenchDocument& d
       if (doc.DoneSlots(f) > 0) {
         for (int m = 0; m < doc.num_markers(); ++m) {
           if (skeleton.links()[static_cast<size_t>(skeleton.markers()[static_cast<size_t>(m)].link)].group != 1) continue;
-          if (const auto x = doc.TriangulateLabels(f, m)) sum += *x, ++n;
+          if (const auto x = doc.TriangulateLabels(FrameIndex(f), MarkerIndex(m))) sum += *x, ++n;
         }
       }
       cached = n > 0 ? std::optional<Eigen::Vector3d>(sum / n) : std::nullopt;
@@ -90,7 +90,7 @@ widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTr
     for (size_t i = first; i < scene.overlay_bones.size(); ++i) scene.overlay_bones[i].colour = overlay.colour;
   }
   for (int m = 0; m < doc.num_markers(); ++m)
-    if (const auto x = doc.TriangulateLabels(doc.frame(), m)) scene.labelled.push_back(*x);
+    if (const auto x = doc.TriangulateLabels(FrameIndex(doc.frame()), MarkerIndex(m))) scene.labelled.push_back(*x);
   scene.trajectory = trajectory.Points(doc);
   scene.cameras = SceneCameras(doc.cameras());
   return scene;

@@ -26,9 +26,9 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
     colours.push_back(MarkerColour(skeleton, m));
   }
   // The current marker where it has a position, and its triangulation from them.
-  const std::vector<camera::PixelObservation> seen = document.Observations(frame, marker);
+  const std::vector<camera::PixelObservation> seen = document.Observations(FrameIndex(frame), MarkerIndex(marker));
   const std::optional<Eigen::Vector3d> marker_in_world =
-      show.reprojection ? document.TriangulateLabels(frame, marker) : std::nullopt;
+      show.reprojection ? document.TriangulateLabels(FrameIndex(frame), MarkerIndex(marker)) : std::nullopt;
   camera::EpipolarOptions epipolar;
   epipolar.samples = 200;  // smooth at tile size, cheap enough for 20 cameras per click
 
@@ -40,9 +40,10 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
     overlay.marker_names = names;
     for (int m = 0; m < document.num_markers(); ++m) {
       const QColor& colour = colours[static_cast<size_t>(m)];
-      if (const auto label = document.LabelAt(frame, camera, m)) {
-        overlay.labels.push_back({m, label->px, label->provenance, colour, document.Flagged(frame, camera, m)});
-      } else if (const labelling::Prediction& p = document.PredictionAt(camera, m); p.shown) {
+      const LabelKey key{FrameIndex(frame), MarkerIndex(m), CameraIndex(camera)};
+      if (const auto label = document.LabelAt(key)) {
+        overlay.labels.push_back({m, label->px, label->provenance, colour, document.Flagged(key)});
+      } else if (const labelling::Prediction& p = document.PredictionAt(key.marker, key.camera); p.shown) {
         overlay.predictions.push_back({m, p.mean_px, p.cov_px2, colour});
       }
     }

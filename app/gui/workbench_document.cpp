@@ -39,14 +39,6 @@ util::Expected<std::unique_ptr<video::FrameSource>> OpenSource(const session::Pr
   return std::unique_ptr<video::FrameSource>(std::move(*opened));
 }
 
-labelling::Provenance ForGuidance(session::LabelProvenance provenance) {
-  switch (provenance) {
-    case session::LabelProvenance::kAcceptedPrediction: return labelling::Provenance::kAcceptedPrediction;
-    case session::LabelProvenance::kUntrackable: return labelling::Provenance::kAbsent;
-    default: return labelling::Provenance::kManual;  // a person's or an import's position
-  }
-}
-
 constexpr double kUnguidedSnapRadiusPx = 4;
 constexpr int kReplayFramesPerEvent = 16;  // ~50 ms of ISC steps
 
@@ -121,8 +113,8 @@ util::Expected<std::unique_ptr<WorkbenchDocument>> WorkbenchDocument::Open(const
     auto labels = doc->project_.LabelsInFrame(f);
     if (!labels) return labels.error();
     for (const session::Label& label : *labels) {
-      doc->labels_[doc->Index({label.frame, label.camera, label.marker})] = label;
-      doc->guidance_->Put(label.frame, label.marker, label.camera, label.px, ForGuidance(label.provenance));
+      doc->labels_[doc->Index(label.key)] = label;
+      doc->guidance_->Put(label.key, label.px, label.provenance);
       ++doc->slots_done_[static_cast<size_t>(f)];
     }
   }
@@ -142,7 +134,8 @@ util::Expected<std::unique_ptr<WorkbenchDocument>> WorkbenchDocument::Open(const
 }
 
 std::int64_t WorkbenchDocument::Index(const LabelKey& key) const {
-  return (static_cast<std::int64_t>(key.frame) * num_cameras() + key.camera) * num_markers() + key.marker;
+  const std::int64_t frame = key.frame.value;
+  return (frame * num_markers() + key.marker.value) * num_cameras() + key.camera.value;
 }
 
 void WorkbenchDocument::SetFrame(int frame) {
@@ -164,26 +157,24 @@ void WorkbenchDocument::SetCurrentMarker(int marker) {
   emit currentMarkerChanged(marker);
 }
 
-std::optional<session::Label> WorkbenchDocument::LabelAt(int frame, int camera, int marker) const {
-  const auto found = labels_.find(Index({frame, camera, marker}));
+std::optional<session::Label> WorkbenchDocument::LabelAt(const LabelKey& key) const {
+  const auto found = labels_.find(Index(key));
   if (found == labels_.end()) return std::nullopt;
   return found->second;
 }
 
-bool WorkbenchDocument::Flagged(int frame, int camera, int marker) const {
-  return flagged_.count(Index({frame, camera, marker})) > 0;
-}
+bool WorkbenchDocument::Flagged(const LabelKey& key) const { return flagged_.count(Index(key)) > 0; }
 
-std::vector<camera::PixelObservation> WorkbenchDocument::Observations(int frame, int marker) const {
+std::vector<camera::PixelObservation> WorkbenchDocument::Observations(FrameIndex frame, MarkerIndex marker) const {
   std::vector<camera::PixelObservation> seen;
   for (int k = 0; k < num_cameras(); ++k) {
-    const auto label = LabelAt(frame, k, marker);
-    if (label && label->provenance != session::LabelProvenance::kUntrackable) seen.push_back({k, label->px});
+    const auto label = LabelAt({frame, marker, CameraIndex(k)});
+    if (label && camera::HasPixel(label->provenance)) seen.push_back({k, label->px});
   }
   return seen;
 }
 
-std::optional<Eigen::Vector3d> WorkbenchDocument::TriangulateLabels(int frame, int marker) const {
+std::optional<Eigen::Vector3d> WorkbenchDocument::TriangulateLabels(FrameIndex frame, MarkerIndex marker) const {
   const std::vector<camera::PixelObservation> seen = Observations(frame, marker);
   if (seen.size() < 2) return std::nullopt;
   const camera::TriangulatedPoint point = camera::Triangulate(cameras(), seen);
@@ -204,7 +195,7 @@ int WorkbenchDocument::NextIncompleteFrame(int after) const {
 }
 
 bool WorkbenchDocument::ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label, bool flagged) {
-  const util::Status written = label ? project_.SetLabel(*label) : project_.RemoveLabel(key.frame, key.camera, key.marker);
+  const util::Status written = label ? project_.SetLabel(*label) : project_.RemoveLabel(key);
   if (!written) {
     emit problem(QString::fromStdString(written.error().message));
     return false;
@@ -214,26 +205,25 @@ bool WorkbenchDocument::ApplyLabel(const LabelKey& key, const std::optional<sess
   if (flagged && label) flagged_.insert(index); else flagged_.erase(index);
   if (label) {
     labels_[index] = *label;
-    guidance_->Put(key.frame, key.marker, key.camera, label->px, ForGuidance(label->provenance));
+    guidance_->Put(key, label->px, label->provenance);
   } else {
     labels_.erase(index);
-    guidance_->Put(key.frame, key.marker, key.camera, Eigen::Vector2d::Zero(), labelling::Provenance::kNone);
+    guidance_->Remove(key);
   }
-  slots_done_[static_cast<size_t>(key.frame)] += (label ? 1 : 0) - (had ? 1 : 0);
+  slots_done_[static_cast<size_t>(key.frame.value)] += (label ? 1 : 0) - (had ? 1 : 0);
   ScheduleReplay();
-  emit labelsChanged(key.frame);
+  emit labelsChanged(key.frame.value);
   return true;
 }
 
 void WorkbenchDocument::PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text,
                                  bool flagged) {
-  undo_.push(new LabelCommand(this, key, {LabelAt(key.frame, key.camera, key.marker), Flagged(key.frame, key.camera, key.marker)},
-                              {std::move(after), flagged}, text));
+  undo_.push(new LabelCommand(this, key, {LabelAt(key), Flagged(key)}, {std::move(after), flagged}, text));
 }
 
-std::optional<Eigen::Vector2d> WorkbenchDocument::Snap(int camera, const Eigen::Vector2d& px,
+std::optional<Eigen::Vector2d> WorkbenchDocument::Snap(CameraIndex camera, const Eigen::Vector2d& px,
                                                       const labelling::Prediction& prediction) {
-  const auto image = loader_->Get(camera, frame_);
+  const auto image = loader_->Get(camera.value, frame_);
   if (!image) return std::nullopt;
   const bool guided = prediction.shown && prediction.cov_px2.trace() > 0;
   const Eigen::Matrix2d search = guided ? prediction.cov_px2 : Eigen::Matrix2d::Identity() * kUnguidedSnapRadiusPx *
@@ -241,13 +231,13 @@ std::optional<Eigen::Vector2d> WorkbenchDocument::Snap(int camera, const Eigen::
   return video::BlobCentroid(*image, px, search, widgets::kChi2TwoDof95);
 }
 
-session::Label WorkbenchDocument::NewLabel(int camera, int marker, const Eigen::Vector2d& px,
-                                          session::LabelProvenance provenance, const labelling::Prediction& prediction) {
-  session::Label label{frame_, camera, marker, px, provenance, {}};
+session::Label WorkbenchDocument::NewLabel(const LabelKey& key, const Eigen::Vector2d& px,
+                                          camera::LabelProvenance provenance, const labelling::Prediction& prediction) {
+  session::Label label{key, px, provenance, {}};
   if (snap_) {
-    if (const auto snapped = Snap(camera, px, prediction)) {
+    if (const auto snapped = Snap(key.camera, px, prediction)) {
       label.px = *snapped;
-      label.provenance = session::LabelProvenance::kSnapped;
+      label.provenance = camera::LabelProvenance::kSnapped;
     }
   }
   return label;
@@ -258,56 +248,61 @@ QString WorkbenchDocument::MarkerName(int marker) const {
 }
 
 void WorkbenchDocument::ClickLabel(int camera, const Eigen::Vector2d& px) {
-  const int marker = current_marker_;
-  const labelling::Prediction prediction = PredictionAt(camera, marker);  // before this click corrects it
-  const session::Label label = NewLabel(camera, marker, px, session::LabelProvenance::kManual, prediction);
-  const LabelKey key{frame_, camera, marker};
+  const LabelKey key = Here(MarkerIndex(current_marker_), CameraIndex(camera));
+  const labelling::Prediction prediction = PredictionAt(key.marker, key.camera);  // before this click corrects it
+  const session::Label label = NewLabel(key, px, camera::LabelProvenance::kManual, prediction);
   const bool gated = prediction.shown && prediction.cov_px2.trace() > 0 &&
                      widgets::MahalanobisSquared(label.px - prediction.mean_px, prediction.cov_px2) > widgets::kChi2TwoDof99;
-  PushEdit(key, label, tr("Label %1 in %2").arg(MarkerName(marker), QString::fromStdString(cameras()[static_cast<size_t>(camera)].name())),
-           gated);
+  const QString camera_name = QString::fromStdString(cameras()[static_cast<size_t>(camera)].name());
+  PushEdit(key, label, tr("Label %1 in %2").arg(MarkerName(current_marker_), camera_name), gated);
   if (auto_advance_) Advance();
 }
 
 void WorkbenchDocument::Advance() { SetCurrentMarker((current_marker_ + 1) % num_markers()); }
 
-void WorkbenchDocument::MoveLabel(int camera, int marker, const Eigen::Vector2d& px) {
-  auto label = LabelAt(frame_, camera, marker);
+void WorkbenchDocument::MoveLabel(MarkerIndex marker, CameraIndex camera, const Eigen::Vector2d& px) {
+  const LabelKey key = Here(marker, camera);
+  auto label = LabelAt(key);
   if (!label) return;
   label->px = px;
-  label->provenance = session::LabelProvenance::kManual;  // a deliberate move: no longer flagged
-  PushEdit({frame_, camera, marker}, label, tr("Move %1").arg(MarkerName(marker)));
+  label->provenance = camera::LabelProvenance::kManual;  // a deliberate move: no longer flagged
+  PushEdit(key, label, tr("Move %1").arg(MarkerName(marker.value)));
 }
 
-void WorkbenchDocument::DeleteLabel(int camera, int marker) {
-  if (!LabelAt(frame_, camera, marker)) return;
-  PushEdit({frame_, camera, marker}, std::nullopt, tr("Delete %1").arg(MarkerName(marker)));
+void WorkbenchDocument::DeleteLabel(MarkerIndex marker, CameraIndex camera) {
+  const LabelKey key = Here(marker, camera);
+  if (!LabelAt(key)) return;
+  PushEdit(key, std::nullopt, tr("Delete %1").arg(MarkerName(marker.value)));
 }
 
-void WorkbenchDocument::MarkUntrackable(int camera, int marker) {
-  session::Label label{frame_, camera, marker, Eigen::Vector2d::Zero(), session::LabelProvenance::kUntrackable, {}};
-  PushEdit({frame_, camera, marker}, label, tr("Mark %1 untrackable").arg(MarkerName(marker)));
+void WorkbenchDocument::MarkUntrackable(MarkerIndex marker, CameraIndex camera) {
+  const LabelKey key = Here(marker, camera);
+  const session::Label label{key, Eigen::Vector2d::Zero(), camera::LabelProvenance::kUntrackable, {}};
+  PushEdit(key, label, tr("Mark %1 untrackable").arg(MarkerName(marker.value)));
 }
 
-bool WorkbenchDocument::AcceptPrediction(int camera, int marker) {
-  const labelling::Prediction prediction = PredictionAt(camera, marker);
-  if (!prediction.shown || LabelAt(frame_, camera, marker)) return false;
-  PushEdit({frame_, camera, marker},
-           NewLabel(camera, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, prediction),
-           tr("Accept %1").arg(MarkerName(marker)));
+bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera) {
+  const LabelKey key = Here(marker, camera);
+  const labelling::Prediction prediction = PredictionAt(marker, camera);
+  if (!prediction.shown || LabelAt(key)) return false;
+  PushEdit(key, NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction),
+           tr("Accept %1").arg(MarkerName(marker.value)));
   return true;
 }
 
 int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   // The predictions are taken as they stand before any of them corrects the filter.
-  std::vector<std::pair<int, labelling::Prediction>> shown;
-  for (int k = 0; k < num_cameras(); ++k)
-    if (PredictionAt(k, marker).shown && !LabelAt(frame_, k, marker)) shown.emplace_back(k, PredictionAt(k, marker));
+  std::vector<std::pair<LabelKey, labelling::Prediction>> shown;
+  for (int k = 0; k < num_cameras(); ++k) {
+    const LabelKey key = Here(MarkerIndex(marker), CameraIndex(k));
+    const labelling::Prediction& prediction = PredictionAt(key.marker, key.camera);
+    if (prediction.shown && !LabelAt(key)) shown.emplace_back(key, prediction);
+  }
   if (shown.empty()) return 0;
   auto* all = new QUndoCommand(tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(shown.size()));
-  for (const auto& [k, prediction] : shown) {
-    new LabelCommand(this, {frame_, k, marker}, {},
-                     {NewLabel(k, marker, prediction.mean_px, session::LabelProvenance::kAcceptedPrediction, prediction)},
+  for (const auto& [key, prediction] : shown) {
+    new LabelCommand(this, key, {},
+                     {NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction)},
                      QString(), all);
   }
   undo_.push(all);

@@ -9,7 +9,8 @@
 // filter replays at most 16 frames per event (after a jump, or an edit of an
 // earlier frame), and only once the shown frame is decoded, so the window stays
 // responsive; until it has caught up the frame is guided by reprojection, then
-// labelsChanged brings its predictions.
+// labelsChanged brings its predictions. Labels are addressed by
+// camera::LabelKey (frame, marker, camera), with typed indices.
 #pragma once
 
 #include <QObject>
@@ -23,6 +24,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/camera/label_key.h"
 #include "core/camera/triangulation.h"
 #include "core/labelling/labelling_session.h"
 #include "core/session/project.h"
@@ -31,10 +33,10 @@
 
 namespace chiro::gui {
 
-struct LabelKey {
-  int frame = 0, camera = 0, marker = 0;
-  bool operator==(const LabelKey&) const = default;
-};
+using camera::CameraIndex;
+using camera::FrameIndex;
+using camera::LabelKey;
+using camera::MarkerIndex;
 
 class WorkbenchDocument : public QObject {
   Q_OBJECT
@@ -69,23 +71,26 @@ class WorkbenchDocument : public QObject {
   bool auto_advance() const { return auto_advance_; }
   bool snap() const { return snap_; }
 
-  std::optional<session::Label> LabelAt(int frame, int camera, int marker) const;
-  bool Flagged(int frame, int camera, int marker) const;  // outside its prediction's 99% ellipse when clicked
+  std::optional<session::Label> LabelAt(const LabelKey& key) const;
+  bool Flagged(const LabelKey& key) const;  // outside its prediction's 99% ellipse when clicked
   // A marker's labels in one frame as pixel observations (untrackable marks left
   // out), and their triangulation (nullopt: fewer than two cameras, or it failed).
-  std::vector<camera::PixelObservation> Observations(int frame, int marker) const;
-  std::optional<Eigen::Vector3d> TriangulateLabels(int frame, int marker) const;
-  const labelling::Prediction& PredictionAt(int camera, int marker) const { return guidance_->prediction(marker, camera); }
+  std::vector<camera::PixelObservation> Observations(FrameIndex frame, MarkerIndex marker) const;
+  std::optional<Eigen::Vector3d> TriangulateLabels(FrameIndex frame, MarkerIndex marker) const;
+  // The current frame's prediction.
+  const labelling::Prediction& PredictionAt(MarkerIndex marker, CameraIndex camera) const {
+    return guidance_->prediction(marker, camera);
+  }
   int DoneSlots(int frame) const { return slots_done_[static_cast<size_t>(frame)]; }  // labelled or untrackable
   float Completeness(int frame) const;  // done slots / all (marker, camera) slots
   int NextIncompleteFrame(int after) const;  // -1: none
 
-  // What a person does; each is one undo step.
-  void ClickLabel(int camera, const Eigen::Vector2d& px);
-  void MoveLabel(int camera, int marker, const Eigen::Vector2d& px);
-  void DeleteLabel(int camera, int marker);
-  void MarkUntrackable(int camera, int marker);
-  bool AcceptPrediction(int camera, int marker);
+  // What a person does in the current frame; each is one undo step.
+  void ClickLabel(int camera, const Eigen::Vector2d& px);  // the current marker
+  void MoveLabel(MarkerIndex marker, CameraIndex camera, const Eigen::Vector2d& px);
+  void DeleteLabel(MarkerIndex marker, CameraIndex camera);
+  void MarkUntrackable(MarkerIndex marker, CameraIndex camera);
+  bool AcceptPrediction(MarkerIndex marker, CameraIndex camera);
   int AcceptPredictionEverywhere(int marker);
 
   // The one write path, for LabelCommand. Returns false (and reports) when the file refused it.
@@ -102,9 +107,11 @@ class WorkbenchDocument : public QObject {
   explicit WorkbenchDocument(session::Project project);
   std::int64_t Index(const LabelKey& key) const;
   void PushEdit(const LabelKey& key, std::optional<session::Label> after, const QString& text, bool flagged = false);
-  std::optional<Eigen::Vector2d> Snap(int camera, const Eigen::Vector2d& px, const labelling::Prediction& prediction);
+  LabelKey Here(MarkerIndex marker, CameraIndex camera) const { return {FrameIndex(frame_), marker, camera}; }
+  std::optional<Eigen::Vector2d> Snap(CameraIndex camera, const Eigen::Vector2d& px,
+                                      const labelling::Prediction& prediction);
   // A label of this frame at px, snapped to the blob (provenance "snapped") when snapping is on and finds one.
-  session::Label NewLabel(int camera, int marker, const Eigen::Vector2d& px, session::LabelProvenance provenance,
+  session::Label NewLabel(const LabelKey& key, const Eigen::Vector2d& px, camera::LabelProvenance provenance,
                           const labelling::Prediction& prediction);
   QString MarkerName(int marker) const;
   void Advance();

@@ -9,15 +9,15 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-Eigen::Vector2d PointTracks2d::Get(int frame, int point, int camera) const {
+Eigen::Vector2d PointTracks2d::Get(FrameIndex frame, MarkerIndex point, CameraIndex camera) const {
   const Eigen::Index c = Column(point, camera);
-  return {values(frame, c), values(frame, c + 1)};
+  return {values(frame.value, c), values(frame.value, c + 1)};
 }
 
-void PointTracks2d::Set(int frame, int point, int camera, const Eigen::Vector2d& px) {
+void PointTracks2d::Set(FrameIndex frame, MarkerIndex point, CameraIndex camera, const Eigen::Vector2d& px) {
   const Eigen::Index c = Column(point, camera);
-  values(frame, c) = px.x();
-  values(frame, c + 1) = px.y();
+  values(frame.value, c) = px.x();
+  values(frame.value, c + 1) = px.y();
 }
 
 PointTracks2d PointTracks2d::Empty(std::vector<std::string> point_names, int num_cameras, int num_frames) {
@@ -40,7 +40,7 @@ PointTracks3d TriangulateTracks(const std::vector<Camera>& cameras, const PointT
     for (int p = 0; p < tracks.num_points(); ++p) {
       observations.clear();
       for (int k = 0; k < tracks.num_cameras; ++k) {
-        const Eigen::Vector2d px = tracks.Get(f, p, k);
+        const Eigen::Vector2d px = tracks.Get(FrameIndex(f), MarkerIndex(p), CameraIndex(k));
         if (px.allFinite()) observations.push_back({k, px});
       }
       const TriangulatedPoint point = Triangulate(cameras, observations, options);

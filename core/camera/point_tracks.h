@@ -2,7 +2,8 @@
 //
 // The column layout is DLTdv's (point-major, then camera, X before Y), so the
 // tables read from and write to xypts.csv without reshuffling. NaN marks a
-// missing observation. Pixels are raw (distorted) pixels.
+// missing observation. Pixels are raw (distorted) pixels. Indices are typed
+// (label_key.h) and in that order: frame, point (marker), camera.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/camera/camera.h"
+#include "core/camera/label_key.h"
 #include "core/camera/triangulation.h"
 
 namespace chiro::camera {
@@ -21,9 +23,13 @@ struct PointTracks2d {
 
   int num_points() const { return static_cast<int>(point_names.size()); }
   int num_frames() const { return static_cast<int>(values.rows()); }
-  Eigen::Index Column(int point, int camera) const { return 2 * (static_cast<Eigen::Index>(point) * num_cameras + camera); }
-  Eigen::Vector2d Get(int frame, int point, int camera) const;
-  void Set(int frame, int point, int camera, const Eigen::Vector2d& px);
+  Eigen::Index Column(MarkerIndex point, CameraIndex camera) const {
+    return 2 * (static_cast<Eigen::Index>(point.value) * num_cameras + camera.value);
+  }
+  Eigen::Vector2d Get(FrameIndex frame, MarkerIndex point, CameraIndex camera) const;
+  void Set(FrameIndex frame, MarkerIndex point, CameraIndex camera, const Eigen::Vector2d& px);
+  Eigen::Vector2d Get(const LabelKey& key) const { return Get(key.frame, key.marker, key.camera); }
+  void Set(const LabelKey& key, const Eigen::Vector2d& px) { Set(key.frame, key.marker, key.camera, px); }
   static PointTracks2d Empty(std::vector<std::string> point_names, int num_cameras, int num_frames);
 };
 

@@ -60,7 +60,7 @@ util::Expected<std::string> EnsureDemoProject(const std::string& folder, const D
     camera::PointTracks2d truth = synth::ObserveFlight(bat, flight, cameras, {});
     const int unlabelled = truth.num_frames() - std::min(options.labelled_frames, truth.num_frames());
     truth.values.bottomRows(unlabelled).setConstant(std::numeric_limits<double>::quiet_NaN());
-    if (auto imported = project->ImportLabels(truth, session::LabelProvenance::kImported); !imported) {
+    if (auto imported = project->ImportLabels(truth, camera::LabelProvenance::kImported); !imported) {
       return imported.error();
     }
   }

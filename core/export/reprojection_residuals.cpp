@@ -23,7 +23,7 @@ std::vector<Residual> ReprojectionResiduals(const std::vector<camera::Camera>& c
       const Eigen::Vector3d x = markers.xyz.block<1, 3>(f, 3 * m).transpose();
       if (!x.allFinite()) continue;
       for (int c = 0; c < num_cameras; ++c) {
-        const Eigen::Vector2d label = labels.Get(f, m, c);
+        const Eigen::Vector2d label = labels.Get(camera::FrameIndex(f), camera::MarkerIndex(m), camera::CameraIndex(c));
         if (!label.allFinite()) continue;
         const camera::Camera& cam = cameras[static_cast<size_t>(c)];
         if (cam.Depth(x) <= 0) continue;  // behind the camera: no reprojection to compare with

@@ -11,7 +11,7 @@ std::vector<FrameMeasurements> PrepareMeasurements(const camera::PointTracks2d& 
     FrameMeasurements& frame = frames[static_cast<size_t>(f)];
     for (int m = 0; m < tracks.num_points(); ++m) {
       for (int k = 0; k < tracks.num_cameras; ++k) {
-        const Eigen::Vector2d raw = tracks.Get(f, m, k);
+        const Eigen::Vector2d raw = tracks.Get(camera::FrameIndex(f), camera::MarkerIndex(m), camera::CameraIndex(k));
         if (!raw.allFinite()) continue;
         const Eigen::Vector2d linear = cameras[static_cast<size_t>(k)].Undistort(raw);
         if (!linear.allFinite()) continue;

@@ -63,7 +63,8 @@ ReprojectionStats Reprojection(const kinematics::Skeleton& skeleton, const std::
     const Eigen::Matrix3Xd x = kinematics::MarkerPositions(skeleton, frames[f].mean);
     for (int m = 0; m < tracks.num_points(); ++m) {
       for (int k = 0; k < tracks.num_cameras; ++k) {
-        const Eigen::Vector2d label = tracks.Get(static_cast<int>(f), m, k);
+        const Eigen::Vector2d label =
+            tracks.Get(camera::FrameIndex(static_cast<int>(f)), camera::MarkerIndex(m), camera::CameraIndex(k));
         if (!label.allFinite()) continue;
         const double e2 = (cameras[static_cast<size_t>(k)].Project(x.col(m)) - label).squaredNorm();
         sum[static_cast<size_t>(k)] += e2;

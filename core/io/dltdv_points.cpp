@@ -134,7 +134,7 @@ util::Status ConvertOrigin(PointTracks2d& tracks, const std::vector<camera::Came
     }
     const double height = camera.image_size().height;
     for (int p = 0; p < tracks.num_points(); ++p) {
-      const Eigen::Index y = tracks.Column(p, k) + 1;
+      const Eigen::Index y = tracks.Column(camera::MarkerIndex(p), camera::CameraIndex(k)) + 1;
       tracks.values.col(y) = (height - tracks.values.col(y).array()).matrix();
     }
   }

@@ -71,7 +71,7 @@ LabellingSession::LabellingSession(const kinematics::Skeleton& skeleton, std::ve
       estimator_(skeleton_, cameras_, options_.estimator),
       labels_(camera::PointTracks2d::Empty(MarkerNames(skeleton), static_cast<int>(cameras_.size()), num_frames)) {
   CHIRO_CHECK(num_frames > 0 && !cameras_.empty(), "a labelling session needs frames and cameras");
-  provenance_.assign(static_cast<size_t>(num_frames) * skeleton_.markers().size() * cameras_.size(), Provenance::kNone);
+  provenance_.assign(static_cast<size_t>(num_frames) * skeleton_.markers().size() * cameras_.size(), std::nullopt);
   predictions_.assign(skeleton_.markers().size() * cameras_.size(), Prediction{});
 }
 
@@ -81,28 +81,48 @@ size_t LabellingSession::Index(int marker, int camera) const {
   return static_cast<size_t>(marker) * cameras_.size() + static_cast<size_t>(camera);
 }
 
-void LabellingSession::Store(int marker, int camera, const Eigen::Vector2d& px, Provenance provenance) {
-  labels_.Set(frame_, marker, camera, px);
-  provenance_[static_cast<size_t>(frame_) * predictions_.size() + Index(marker, camera)] = provenance;
+std::optional<LabelProvenance>& LabellingSession::Slot(int frame, int marker, int camera) {
+  CHIRO_CHECK(frame >= 0 && frame < labels_.num_frames(), "frame out of range");
+  return provenance_[static_cast<size_t>(frame) * predictions_.size() + Index(marker, camera)];
+}
+
+const std::optional<LabelProvenance>& LabellingSession::Slot(int frame, int marker, int camera) const {
+  CHIRO_CHECK(frame >= 0 && frame < labels_.num_frames(), "frame out of range (BeginFrame first?)");
+  return provenance_[static_cast<size_t>(frame) * predictions_.size() + Index(marker, camera)];
+}
+
+void LabellingSession::Store(int marker, int camera, const Eigen::Vector2d& px, LabelProvenance provenance) {
+  labels_.Set(camera::FrameIndex(frame_), MarkerIndex(marker), CameraIndex(camera), px);
+  Slot(frame_, marker, camera) = provenance;
   Invalidate(frame_);
 }
 
-void LabellingSession::Put(int frame, int marker, int camera, const Eigen::Vector2d& px, Provenance provenance) {
-  CHIRO_CHECK(frame >= 0 && frame < labels_.num_frames(), "frame out of range");
-  const bool has_pixel = provenance == Provenance::kManual || provenance == Provenance::kAcceptedPrediction;
+void LabellingSession::Put(const LabelKey& key, const Eigen::Vector2d& px, LabelProvenance provenance) {
+  const int frame = key.frame.value;
+  const bool has_pixel = camera::HasPixel(provenance);
   CHIRO_CHECK(!has_pixel || px.allFinite(), "a label must be a finite pixel");
   const bool filtered_past = estimator_.initialized() && frame < frame_ && frame >= start_frame_;
-  labels_.Set(frame, marker, camera, has_pixel ? px : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-  provenance_[static_cast<size_t>(frame) * predictions_.size() + Index(marker, camera)] = provenance;
+  Slot(frame, key.marker.value, key.camera.value) = provenance;
+  labels_.Set(key, has_pixel ? px : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
   Invalidate(frame);
   if (frame_ >= 0 && (frame == frame_ || filtered_past)) Refresh();
 }
 
-const Prediction& LabellingSession::prediction(int marker, int camera) const { return predictions_[Index(marker, camera)]; }
+void LabellingSession::Remove(const LabelKey& key) {
+  const int frame = key.frame.value;
+  const bool filtered_past = estimator_.initialized() && frame < frame_ && frame >= start_frame_;
+  Slot(frame, key.marker.value, key.camera.value).reset();
+  labels_.Set(key, Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  Invalidate(frame);
+  if (frame_ >= 0 && (frame == frame_ || filtered_past)) Refresh();
+}
 
-Provenance LabellingSession::provenance(int marker, int camera) const {
-  CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
-  return provenance_[static_cast<size_t>(frame_) * predictions_.size() + Index(marker, camera)];
+const Prediction& LabellingSession::prediction(MarkerIndex marker, CameraIndex camera) const {
+  return predictions_[Index(marker.value, camera.value)];
+}
+
+std::optional<LabelProvenance> LabellingSession::provenance(MarkerIndex marker, CameraIndex camera) const {
+  return Slot(frame_, marker.value, camera.value);
 }
 
 void LabellingSession::BeginFrame(int frame) {
@@ -169,7 +189,8 @@ camera::PointTracks2d LabellingSession::CurrentFrameTracks() const {
 filter::FrameMeasurements LabellingSession::FrameLabels() const {
   filter::FrameMeasurements measurements = filter::PrepareMeasurements(CurrentFrameTracks(), cameras_)[0];
   for (filter::MeasurementRow& row : measurements.rows)
-    if (provenance(row.marker, row.camera) == Provenance::kAcceptedPrediction) row.noise_scale = options_.accepted_noise_scale;
+    if (Slot(frame_, row.marker, row.camera) == LabelProvenance::kAcceptedPrediction)
+      row.noise_scale = options_.accepted_noise_scale;
   return measurements;
 }
 
@@ -214,7 +235,7 @@ void LabellingSession::PredictByReprojection() {
   for (int m = 0; m < labels_.num_points(); ++m) {
     std::vector<camera::PixelObservation> observations;
     for (int k = 0; k < labels_.num_cameras; ++k) {
-      const Eigen::Vector2d px = labels_.Get(frame_, m, k);
+      const Eigen::Vector2d px = labels_.Get(camera::FrameIndex(frame_), MarkerIndex(m), CameraIndex(k));
       if (px.allFinite()) observations.push_back({k, px});
     }
     if (observations.size() < 2) continue;
@@ -230,17 +251,17 @@ void LabellingSession::PredictByReprojection() {
   }
 }
 
-void LabellingSession::Click(int marker, int camera, const Eigen::Vector2d& px) {
+void LabellingSession::Click(MarkerIndex marker, CameraIndex camera, const Eigen::Vector2d& px) {
   CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
   CHIRO_CHECK(px.allFinite(), "a label must be a finite pixel");
-  Store(marker, camera, px, Provenance::kManual);
+  Store(marker.value, camera.value, px, LabelProvenance::kManual);
   Refresh();
 }
 
-void LabellingSession::Accept(int marker, int camera) {
+void LabellingSession::Accept(MarkerIndex marker, CameraIndex camera) {
   const Prediction& p = prediction(marker, camera);
   CHIRO_CHECK(p.shown, "only a shown prediction can be accepted");
-  Store(marker, camera, p.mean_px, Provenance::kAcceptedPrediction);
+  Store(marker.value, camera.value, p.mean_px, LabelProvenance::kAcceptedPrediction);
   Refresh();
 }
 
@@ -249,9 +270,9 @@ int LabellingSession::AcceptAllPredictions() {
   int accepted = 0;
   for (int m = 0; m < labels_.num_points(); ++m) {
     for (int k = 0; k < labels_.num_cameras; ++k) {
-      const Prediction& p = prediction(m, k);
-      if (!p.shown || provenance(m, k) != Provenance::kNone) continue;
-      Store(m, k, p.mean_px, Provenance::kAcceptedPrediction);
+      const Prediction& p = predictions_[Index(m, k)];
+      if (!p.shown || Slot(frame_, m, k)) continue;
+      Store(m, k, p.mean_px, LabelProvenance::kAcceptedPrediction);
       ++accepted;
     }
   }
@@ -259,16 +280,17 @@ int LabellingSession::AcceptAllPredictions() {
   return accepted;
 }
 
-void LabellingSession::MarkAbsent(int marker, int camera) {
-  Store(marker, camera, Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()), Provenance::kAbsent);
+void LabellingSession::MarkAbsent(MarkerIndex marker, CameraIndex camera) {
+  Store(marker.value, camera.value, Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()),
+        LabelProvenance::kUntrackable);
   Refresh();
 }
 
-std::vector<std::pair<int, int>> LabellingSession::ReviewOrder() const {
-  std::vector<std::pair<int, int>> order;
+std::vector<std::pair<MarkerIndex, CameraIndex>> LabellingSession::ReviewOrder() const {
+  std::vector<std::pair<MarkerIndex, CameraIndex>> order;
   for (int m = 0; m < labels_.num_points(); ++m)
     for (int k = 0; k < labels_.num_cameras; ++k)
-      if (prediction(m, k).shown && provenance(m, k) == Provenance::kNone) order.emplace_back(m, k);
+      if (predictions_[Index(m, k)].shown && !Slot(frame_, m, k)) order.emplace_back(MarkerIndex(m), CameraIndex(k));
   std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
     return prediction(a.first, a.second).cov_px2.trace() > prediction(b.first, b.second).cov_px2.trace();
   });

@@ -3,7 +3,8 @@
 // The workbench's grid and the simulated annotator (simulated_annotator.h) drive the same
 // controller. A person works frame by frame:
 //   BeginFrame(f)        the controller predicts every marker in every camera;
-//   Click(m, k, px)      a label by hand; with filter guidance the estimator
+//   Click(m, k, px)      a label by hand (marker m, camera k: label_key.h's
+//                        order and types); with filter guidance the estimator
 //                        corrects this frame's prior again with every label of
 //                        the frame, and the predictions are refreshed;
 //   Accept(m, k) / AcceptAllPredictions()   take predictions as labels;
@@ -21,13 +22,14 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/camera/camera.h"
+#include "core/camera/label_key.h"
+#include "core/camera/label_provenance.h"
 #include "core/camera/point_tracks.h"
 #include "core/filter/estimator.h"
 #include "core/filter/guidance.h"
@@ -39,7 +41,10 @@ enum class Guidance { kNone, kReproject, kFilter };
 std::optional<Guidance> ParseGuidance(const std::string& text);  // "none" | "reproject" | "filter"
 const char* GuidanceName(Guidance guidance);
 
-enum class Provenance : std::uint8_t { kNone, kManual, kAcceptedPrediction, kAbsent };
+using camera::CameraIndex;
+using camera::LabelKey;
+using camera::LabelProvenance;
+using camera::MarkerIndex;
 
 struct Prediction {
   bool shown = false;  // in front of the camera and inside its image
@@ -73,15 +78,18 @@ class LabellingSession {
                    LabellingOptions options);
 
   void BeginFrame(int frame);
-  void Click(int marker, int camera, const Eigen::Vector2d& px);
-  void Accept(int marker, int camera);  // the shown prediction becomes the label
-  int AcceptAllPredictions();           // every shown prediction not yet labelled; returns how many
-  void MarkAbsent(int marker, int camera);
+  void Click(MarkerIndex marker, CameraIndex camera, const Eigen::Vector2d& px);
+  void Accept(MarkerIndex marker, CameraIndex camera);  // the shown prediction becomes the label
+  int AcceptAllPredictions();  // every shown prediction not yet labelled; returns how many
+  void MarkAbsent(MarkerIndex marker, CameraIndex camera);  // stored as untrackable
   void EndFrame();
-  // Sets (or with kNone clears) a label of any frame: labels loaded from a
+  // Sets (Put) or clears (Remove) a label of any frame: labels loaded from a
   // project, undo and redo, edits of earlier frames. Predictions of the current
   // frame are refreshed when it, or a frame the filter already passed, changes.
-  void Put(int frame, int marker, int camera, const Eigen::Vector2d& px, Provenance provenance);
+  // Only accepted predictions weigh less in the filter (accepted_noise_scale);
+  // every other provenance with a pixel counts as a click.
+  void Put(const LabelKey& key, const Eigen::Vector2d& px, LabelProvenance provenance);
+  void Remove(const LabelKey& key);
   // After labels were Put: starts the filter at the first frame with enough
   // labelled markers, as finishing that frame would have. Returns that frame or -1.
   int StartFilterFromLabels();
@@ -93,10 +101,10 @@ class LabellingSession {
 
   int frame() const { return frame_; }
   Guidance guidance() const { return options_.guidance; }
-  const Prediction& prediction(int marker, int camera) const;
-  Provenance provenance(int marker, int camera) const;
+  const Prediction& prediction(MarkerIndex marker, CameraIndex camera) const;
+  std::optional<LabelProvenance> provenance(MarkerIndex marker, CameraIndex camera) const;  // nullopt: no label
   // Unlabelled cameras with a shown prediction, most uncertain first (the order to check them in).
-  std::vector<std::pair<int, int>> ReviewOrder() const;
+  std::vector<std::pair<MarkerIndex, CameraIndex>> ReviewOrder() const;
 
   const camera::PointTracks2d& labels() const { return labels_; }
   const std::vector<camera::Camera>& cameras() const { return cameras_; }
@@ -110,8 +118,10 @@ class LabellingSession {
   const std::optional<Eigen::VectorXd>& next_pose() const { return next_pose_; }
 
  private:
-  size_t Index(int marker, int camera) const;
-  void Store(int marker, int camera, const Eigen::Vector2d& px, Provenance provenance);
+  size_t Index(int marker, int camera) const;  // into this frame's predictions_
+  std::optional<LabelProvenance>& Slot(int frame, int marker, int camera);
+  const std::optional<LabelProvenance>& Slot(int frame, int marker, int camera) const;
+  void Store(int marker, int camera, const Eigen::Vector2d& px, LabelProvenance provenance);
   void Refresh();  // re-correct this frame (filter) and recompute the predictions
   void PredictFromFilter(const filter::FrameEstimate& estimate);
   void PredictByReprojection();
@@ -143,8 +153,8 @@ class LabellingSession {
   int frame_ = -1;
   bool replay_pending_ = false;
   camera::PointTracks2d labels_;
-  std::vector<Provenance> provenance_;  // this frame, [marker * cameras + camera]
-  std::vector<Prediction> predictions_;  // this frame, same index
+  std::vector<std::optional<LabelProvenance>> provenance_;  // [(frame * markers + marker) * cameras + camera]
+  std::vector<Prediction> predictions_;  // this frame, [marker * cameras + camera]
   double guidance_ms_ = 0;
 };
 

@@ -51,18 +51,23 @@ class Annotator {
   AnnotationResult& result() { return result_; }
 
  private:
-  Eigen::Vector2d Truth(int m, int k) const { return truth_.Get(frame_, m, k); }
+  // The annotator loops over int indices; the session's typed ones are made here.
+  Eigen::Vector2d Truth(int m, int k) const {
+    return truth_.Get(camera::FrameIndex(frame_), MarkerIndex(m), CameraIndex(k));
+  }
   bool Visible(int m, int k) const { return Truth(m, k).allFinite(); }
+  const Prediction& PredictionOf(int m, int k) const { return session_.prediction(MarkerIndex(m), CameraIndex(k)); }
+  bool Labelled(int m, int k) const { return session_.provenance(MarkerIndex(m), CameraIndex(k)).has_value(); }
 
   void ClickTruth(int m, int k) {
     const Eigen::Vector2d noise(noise_(rng_), noise_(rng_));
-    session_.Click(m, k, Truth(m, k) + noise);
+    session_.Click(MarkerIndex(m), CameraIndex(k), Truth(m, k) + noise);
     ++effort_.clicks;
     ++result_.clicks_per_group[static_cast<size_t>(marker_group_[static_cast<size_t>(m)] - 1)];
   }
 
   void MarkAbsent(int m, int k) {
-    session_.MarkAbsent(m, k);
+    session_.MarkAbsent(MarkerIndex(m), CameraIndex(k));
     ++effort_.absent_marks;
     ++result_.clicks_per_group[static_cast<size_t>(marker_group_[static_cast<size_t>(m)] - 1)];
   }
@@ -71,7 +76,7 @@ class Annotator {
   // the pixel error when off by more than the tolerance, infinity when the
   // prediction is missing or shown where nothing is visible.
   double Wrongness(int m, int k) const {
-    const Prediction& p = session_.prediction(m, k);
+    const Prediction& p = PredictionOf(m, k);
     if (!Visible(m, k)) return p.shown ? kMissing : 0;
     if (!p.shown) return kMissing;
     const double error = (p.mean_px - Truth(m, k)).norm();
@@ -112,7 +117,7 @@ class Annotator {
     for (int m = 0; m < truth_.num_points(); ++m) {
       std::vector<int> visible;
       for (int k = 0; k < truth_.num_cameras; ++k)
-        if (Visible(m, k) && session_.provenance(m, k) == Provenance::kNone) visible.push_back(k);
+        if (Visible(m, k) && !Labelled(m, k)) visible.push_back(k);
       if (visible.empty()) continue;
       if (visible.size() == 1) {
         ClickTruth(m, visible[0]);
@@ -124,7 +129,7 @@ class Annotator {
       while (CorrectWorst(m, m + 1)) {
       }
       for (int k = 0; k < truth_.num_cameras; ++k)
-        if (session_.prediction(m, k).shown && session_.provenance(m, k) == Provenance::kNone) session_.Accept(m, k);
+        if (PredictionOf(m, k).shown && !Labelled(m, k)) session_.Accept(MarkerIndex(m), CameraIndex(k));
     }
   }
 
@@ -134,7 +139,7 @@ class Annotator {
     int worst_m = -1, worst_k = -1;
     for (int m = first; m < last; ++m) {
       for (int k = 0; k < truth_.num_cameras; ++k) {
-        if (session_.provenance(m, k) != Provenance::kNone) continue;
+        if (Labelled(m, k)) continue;
         const double w = Wrongness(m, k);
         if (w > worst) {
           worst = w;
@@ -156,7 +161,7 @@ class Annotator {
       ++result_.first_look_markers[g];
       result_.first_look_markers_right[g] += right;
       for (int k = 0; k < truth_.num_cameras; ++k) {
-        const Prediction& p = session_.prediction(m, k);
+        const Prediction& p = PredictionOf(m, k);
         if (!p.shown || !Visible(m, k)) continue;
         const Eigen::Vector2d e = p.mean_px - Truth(m, k);
         result_.first_look_error_px[g].push_back(e.norm());
@@ -179,7 +184,8 @@ class Annotator {
     for (int f = 0; f < static_cast<int>(result_.frames.size()); ++f) {
       for (int m = 0; m < truth_.num_points(); ++m) {
         for (int k = 0; k < truth_.num_cameras; ++k) {
-          const Eigen::Vector2d t = truth_.Get(f, m, k), l = labels.Get(f, m, k);
+          const camera::LabelKey key{camera::FrameIndex(f), MarkerIndex(m), CameraIndex(k)};
+          const Eigen::Vector2d t = truth_.Get(key), l = labels.Get(key);
           if (!t.allFinite()) {
             result_.spurious += l.allFinite();
             continue;

@@ -1,7 +1,6 @@
 #include "core/session/project.h"
 
 #include <algorithm>
-#include <array>
 #include <filesystem>
 
 #include "core/camera/calibration_formats.h"
@@ -11,13 +10,13 @@
 
 namespace chiro::session {
 
+using camera::LabelKey;
+using camera::LabelProvenance;
 using util::Error;
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::array<const char*, 6> kProvenanceNames = {"manual", "accepted", "snapped", "imported", "interpolated",
-                                                         "untrackable"};
 constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 
 // Sets a label (replacing the one of the same frame, camera and marker), stamped now.
@@ -37,14 +36,6 @@ std::string StoredPath(const std::string& project_path, const std::string& sourc
 }
 
 }  // namespace
-
-const char* ProvenanceName(LabelProvenance provenance) { return kProvenanceNames[static_cast<size_t>(provenance)]; }
-
-std::optional<LabelProvenance> ParseProvenance(const std::string& text) {
-  for (size_t i = 0; i < kProvenanceNames.size(); ++i)
-    if (text == kProvenanceNames[i]) return static_cast<LabelProvenance>(i);
-  return std::nullopt;
-}
 
 util::Expected<Project> Project::Create(const std::string& path, const ProjectSetup& setup) {
   if (fs::exists(path)) return Error{path + ": already exists (a project is never overwritten)"};
@@ -147,19 +138,20 @@ int Project::num_frames() const {
   return frames;
 }
 
-void Project::CheckIndices(int camera, int marker) const {
-  CHIRO_CHECK(camera >= 0 && static_cast<size_t>(camera) < sources_.size(), "camera index out of range");
-  CHIRO_CHECK(marker >= 0 && static_cast<size_t>(marker) < skeleton_.markers().size(), "marker index out of range");
+void Project::CheckIndices(const LabelKey& key) const {
+  CHIRO_CHECK(key.camera.value >= 0 && static_cast<size_t>(key.camera.value) < sources_.size(), "camera index out of range");
+  CHIRO_CHECK(key.marker.value >= 0 && static_cast<size_t>(key.marker.value) < skeleton_.markers().size(),
+              "marker index out of range");
 }
 
 util::Status Project::SetLabel(const Label& label) {
-  CheckIndices(label.camera, label.marker);
+  CheckIndices(label.key);
   auto statement = db_.Prepare(kUpsertLabel);
   if (!statement) return statement.error();
-  statement->Bind(1, static_cast<std::int64_t>(label.frame))
-      .Bind(2, static_cast<std::int64_t>(label.camera))
-      .Bind(3, static_cast<std::int64_t>(label.marker))
-      .Bind(6, std::string(ProvenanceName(label.provenance)));
+  statement->Bind(1, static_cast<std::int64_t>(label.key.frame.value))
+      .Bind(2, static_cast<std::int64_t>(label.key.camera.value))
+      .Bind(3, static_cast<std::int64_t>(label.key.marker.value))
+      .Bind(6, std::string(camera::ProvenanceName(label.provenance)));
   if (label.provenance == LabelProvenance::kUntrackable) {
     statement->BindNull(4).BindNull(5);
   } else {
@@ -169,29 +161,29 @@ util::Status Project::SetLabel(const Label& label) {
   return statement->Run();  // autocommit: one edit, one transaction
 }
 
-util::Status Project::RemoveLabel(int frame, int camera, int marker) {
-  CheckIndices(camera, marker);
+util::Status Project::RemoveLabel(const LabelKey& key) {
+  CheckIndices(key);
   auto statement = db_.Prepare("DELETE FROM labels WHERE frame = ?1 AND camera = ?2 AND marker = ?3");
   if (!statement) return statement.error();
-  return statement->Bind(1, static_cast<std::int64_t>(frame))
-      .Bind(2, static_cast<std::int64_t>(camera))
-      .Bind(3, static_cast<std::int64_t>(marker))
+  return statement->Bind(1, static_cast<std::int64_t>(key.frame.value))
+      .Bind(2, static_cast<std::int64_t>(key.camera.value))
+      .Bind(3, static_cast<std::int64_t>(key.marker.value))
       .Run();
 }
 
 util::Expected<std::vector<Label>> Project::LabelsInFrame(int frame) const {
   auto statement = db_.Prepare(
-      "SELECT frame, camera, marker, x, y, provenance, edited_at FROM labels WHERE frame = ?1 ORDER BY camera, marker");
+      "SELECT frame, marker, camera, x, y, provenance, edited_at FROM labels WHERE frame = ?1 ORDER BY marker, camera");
   if (!statement) return statement.error();
   statement->Bind(1, static_cast<std::int64_t>(frame));
   std::vector<Label> labels;
   while (statement->Step()) {
     Label label;
-    label.frame = static_cast<int>(statement->Int(0));
-    label.camera = static_cast<int>(statement->Int(1));
-    label.marker = static_cast<int>(statement->Int(2));
+    label.key = {camera::FrameIndex(static_cast<int>(statement->Int(0))),
+                 camera::MarkerIndex(static_cast<int>(statement->Int(1))),
+                 camera::CameraIndex(static_cast<int>(statement->Int(2)))};
     label.px = {statement->Double(3), statement->Double(4)};
-    label.provenance = ParseProvenance(statement->Text(5)).value_or(LabelProvenance::kManual);
+    label.provenance = camera::ParseProvenance(statement->Text(5)).value_or(LabelProvenance::kManual);
     label.edited_at = statement->Text(6);
     labels.push_back(label);
   }
@@ -216,8 +208,8 @@ util::Expected<camera::PointTracks2d> Project::AllLabels() const {
   while (statement->Step()) {
     const int frame = static_cast<int>(statement->Int(0));
     if (frame < 0 || frame >= tracks.num_frames()) continue;  // beyond every video: kept, not shown
-    tracks.Set(frame, static_cast<int>(statement->Int(2)), static_cast<int>(statement->Int(1)),
-               {statement->Double(3), statement->Double(4)});
+    tracks.Set(camera::FrameIndex(frame), camera::MarkerIndex(static_cast<int>(statement->Int(2))),
+               camera::CameraIndex(static_cast<int>(statement->Int(1))), {statement->Double(3), statement->Double(4)});
   }
   if (!statement->status()) return statement->status().error();
   return tracks;
@@ -238,14 +230,14 @@ util::Expected<int> Project::ImportLabels(const camera::PointTracks2d& tracks, L
   for (int f = 0; f < tracks.num_frames(); ++f) {
     for (int m = 0; m < tracks.num_points(); ++m) {
       for (int k = 0; k < tracks.num_cameras; ++k) {
-        const Eigen::Vector2d px = tracks.Get(f, m, k);
+        const Eigen::Vector2d px = tracks.Get(camera::FrameIndex(f), camera::MarkerIndex(m), camera::CameraIndex(k));
         if (!px.allFinite()) continue;
         auto status = statement->Bind(1, static_cast<std::int64_t>(f))
                           .Bind(2, static_cast<std::int64_t>(k))
                           .Bind(3, static_cast<std::int64_t>(m))
                           .Bind(4, px.x())
                           .Bind(5, px.y())
-                          .Bind(6, std::string(ProvenanceName(provenance)))
+                          .Bind(6, std::string(camera::ProvenanceName(provenance)))
                           .Run();
         if (!status) return status.error();
         ++imported;

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "core/camera/calibration.h"
+#include "core/camera/label_key.h"
+#include "core/camera/label_provenance.h"
 #include "core/camera/point_tracks.h"
 #include "core/kinematics/skeleton.h"
 #include "core/kinematics/skeleton_file.h"
@@ -24,10 +26,6 @@
 namespace chiro::session {
 
 inline constexpr int kSchemaVersion = 1;
-
-enum class LabelProvenance { kManual, kAcceptedPrediction, kSnapped, kImported, kInterpolated, kUntrackable };
-const char* ProvenanceName(LabelProvenance provenance);  // "manual", "accepted", "snapped", ...
-std::optional<LabelProvenance> ParseProvenance(const std::string& text);
 
 enum class SourceKind { kVideo, kImages };
 
@@ -47,9 +45,9 @@ struct ProjectSetup {
 };
 
 struct Label {
-  int frame = 0, camera = 0, marker = 0;
+  camera::LabelKey key;
   Eigen::Vector2d px = Eigen::Vector2d::Zero();  // raw pixels, top-left; unused when untrackable
-  LabelProvenance provenance = LabelProvenance::kManual;
+  camera::LabelProvenance provenance = camera::LabelProvenance::kManual;
   std::string edited_at;  // UTC, ISO 8601, set by the store
 };
 
@@ -77,13 +75,13 @@ class Project {
   int num_frames() const;
 
   util::Status SetLabel(const Label& label);
-  util::Status RemoveLabel(int frame, int camera, int marker);
+  util::Status RemoveLabel(const camera::LabelKey& key);
   util::Expected<std::vector<Label>> LabelsInFrame(int frame) const;
   util::Expected<int> CountLabels() const;
   // Every label as point tracks over num_frames() (NaN where none or untrackable).
   util::Expected<camera::PointTracks2d> AllLabels() const;
   // Replaces the labels of the given tracks' finite entries, in one transaction.
-  util::Expected<int> ImportLabels(const camera::PointTracks2d& tracks, LabelProvenance provenance);
+  util::Expected<int> ImportLabels(const camera::PointTracks2d& tracks, camera::LabelProvenance provenance);
 
   util::Status SetSetting(const std::string& key, const std::string& json);
   util::Expected<std::optional<std::string>> Setting(const std::string& key) const;
@@ -94,7 +92,7 @@ class Project {
  private:
   Project(Database db, int schema_version) : db_(std::move(db)), schema_version_(schema_version) {}
   util::Status Load();
-  void CheckIndices(int camera, int marker) const;
+  void CheckIndices(const camera::LabelKey& key) const;
 
   mutable Database db_;
   int schema_version_;

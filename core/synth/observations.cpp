@@ -28,7 +28,7 @@ camera::PointTracks2d ObserveFlight(const kinematics::Skeleton& skeleton, const 
         const bool inside = px.x() >= -0.5 && px.y() >= -0.5 && px.x() <= c.image_size().width - 0.5 &&
                             px.y() <= c.image_size().height - 0.5;
         if (options.drop_outside_image && !inside) continue;
-        tracks.Set(f, m, k, px + options.noise_px * n);
+        tracks.Set(camera::FrameIndex(f), camera::MarkerIndex(m), camera::CameraIndex(k), px + options.noise_px * n);
       }
     }
   }

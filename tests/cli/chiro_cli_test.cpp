@@ -13,6 +13,7 @@
 #include "core/kinematics/skeleton_file.h"
 #include "tests/io/c3d_reader.h"
 #include "core/util/text.h"
+#include "tests/support/label_key.h"
 #include "tests/support/scene.h"
 
 namespace chiro {
@@ -40,7 +41,7 @@ std::vector<Eigen::Vector3d> WriteScene(const std::string& dir, const std::vecto
       for (int k = 0; k < static_cast<int>(cameras.size()); ++k) {
         const Eigen::Vector3d x = points[static_cast<size_t>(p)] + Eigen::Vector3d(0.1 * f, 0, 0);
         if (p == 4 && k > 0) continue;  // point 5 is seen by one camera only
-        tracks.Set(f, p, k, cameras[static_cast<size_t>(k)].Project(x));
+        tracks.Set(test::Key(f, p, k), cameras[static_cast<size_t>(k)].Project(x));
       }
   EXPECT_TRUE(io::WriteXypts(dir + "/xypts.csv", tracks).ok());
   return points;

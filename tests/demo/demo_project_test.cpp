@@ -37,7 +37,7 @@ TEST(DemoProject, BuildsOnceWithTheFirstFramesImported) {
   const auto first = project->LabelsInFrame(0);
   ASSERT_TRUE(first);
   EXPECT_FALSE(first->empty());
-  for (const auto& label : *first) EXPECT_EQ(label.provenance, session::LabelProvenance::kImported);
+  for (const auto& label : *first) EXPECT_EQ(label.provenance, camera::LabelProvenance::kImported);
 
   const auto written = std::filesystem::last_write_time(*path);
   auto again = EnsureDemoProject(folder, SmallDemo(), [&](double, const std::string&) { ADD_FAILURE() << "rebuilt"; });

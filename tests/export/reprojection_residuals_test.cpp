@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/export/reprojection_residuals.h"
+#include "tests/support/label_key.h"
 #include "tests/support/scene.h"
 
 namespace chiro::exporting {
@@ -28,15 +29,17 @@ LabelledRig ExactLabels() {
   s.labels = camera::PointTracks2d::Empty({"a", "b"}, 4, 3);
   for (int f = 0; f < 3; ++f)
     for (int m = 0; m < 2; ++m)
-      for (int c = 0; c < 4; ++c)
-        s.labels.Set(f, m, c, s.cameras[static_cast<size_t>(c)].Project(s.markers.xyz.block<1, 3>(f, 3 * m).transpose()));
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector3d x = s.markers.xyz.block<1, 3>(f, 3 * m).transpose();
+        s.labels.Set(test::Key(f, m, c), s.cameras[static_cast<size_t>(c)].Project(x));
+      }
   return s;
 }
 
 TEST(ReprojectionResiduals, ExactLabelsHaveZeroResidualsAndAnOffsetLabelShowsItsOffset) {
   LabelledRig s = ExactLabels();
-  s.labels.Set(1, 0, 2, s.labels.Get(1, 0, 2) + Eigen::Vector2d(3, -4));
-  s.labels.Set(2, 1, 3, Eigen::Vector2d::Constant(NAN));  // not labelled: no residual
+  s.labels.Set(test::Key(1, 0, 2), s.labels.Get(test::Key(1, 0, 2)) + Eigen::Vector2d(3, -4));
+  s.labels.Set(test::Key(2, 1, 3), Eigen::Vector2d::Constant(NAN));  // not labelled: no residual
   s.markers.xyz.block<1, 3>(0, 3).setConstant(NAN);         // no run marker: no residual
   const std::vector<Residual> residuals = ReprojectionResiduals(s.cameras, s.labels, s.markers);
   EXPECT_EQ(residuals.size(), 3U * 2 * 4 - 1 - 4);

@@ -12,6 +12,7 @@
 #include "core/synth/camera_rig.h"
 #include "core/synth/flight.h"
 #include "core/synth/observations.h"
+#include "tests/support/label_key.h"
 
 namespace chiro::filter {
 namespace {
@@ -106,10 +107,10 @@ TEST(Estimator, MissingCamerasMarkersAndFrames) {
   Scene scene = MakeScene(240, 0.1);
   const double nan = std::nan("");
   for (int f = 5; f < 12; ++f)  // camera 4 absent for a while
-    for (int m = 0; m < scene.tracks.num_points(); ++m) scene.tracks.Set(f, m, 3, {nan, nan});
+    for (int m = 0; m < scene.tracks.num_points(); ++m) scene.tracks.Set(test::Key(f, m, 3), {nan, nan});
   const int never_seen = *scene.bat.FindMarker("D4_tip_L");
   for (int f = 0; f < scene.tracks.num_frames(); ++f)
-    for (int k = 0; k < scene.tracks.num_cameras; ++k) scene.tracks.Set(f, never_seen, k, {nan, nan});
+    for (int k = 0; k < scene.tracks.num_cameras; ++k) scene.tracks.Set(test::Key(f, never_seen, k), {nan, nan});
   scene.tracks.values.row(15).setConstant(nan);  // a frame with no labels at all
   for (Method method : {Method::kStandard, Method::kCi, Method::kIsc}) {
     const TrackResult run =
@@ -134,7 +135,7 @@ TEST(Estimator, ADivergenceIsReportedWithItsFrameAndGroup) {
   for (int d = 3; d <= 5; ++d) {
     const int m = *scene.bat.FindMarker("D" + std::to_string(d) + "_tip_R");
     for (int k = 0; k < scene.tracks.num_cameras; ++k) {
-      scene.tracks.Set(6, m, k, scene.tracks.Get(6, m, k) + Eigen::Vector2d(300, -300));
+      scene.tracks.Set(test::Key(6, m, k), scene.tracks.Get(test::Key(6, m, k)) + Eigen::Vector2d(300, -300));
     }
   }
   const TrackResult run =

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/demo/demo_project.h"
+#include "tests/support/label_key.h"
 
 namespace chiro::test {
 
@@ -72,9 +73,9 @@ void LabelUntilKilled(const std::string& project) {
     for (int m = 0; m < doc->num_markers(); ++m) {
       doc->SetCurrentMarker(m);
       for (int k = 0; k < doc->num_cameras(); ++k) {
-        const auto& p = doc->PredictionAt(k, m);
+        const auto& p = doc->PredictionAt(camera::MarkerIndex(m), camera::CameraIndex(k));
         ClickImage(window.grid()->tile(k), p.shown ? p.mean_px : Eigen::Vector2d(640, 360));
-        if (const auto label = doc->LabelAt(f, k, m)) {
+        if (const auto label = doc->LabelAt(Key(f, m, k))) {
           std::printf("committed %d %d %d %.17g %.17g\n", f, k, m, label->px.x(), label->px.y());
           std::fflush(stdout);
         }

@@ -9,6 +9,7 @@
 
 #include "core/session/project.h"
 #include "tests/gui/gui_test_support.h"
+#include "tests/support/label_key.h"
 #include "tests/support/scene.h"
 
 namespace chiro::gui {
@@ -70,7 +71,7 @@ TEST(ChirotrackProcess, SigkillWhileLabellingLosesNoCommittedLabel) {
     const int f = m.captured(1).toInt(), k = m.captured(2).toInt(), marker = m.captured(3).toInt();
     const auto labels = reopened->LabelsInFrame(f);
     ASSERT_TRUE(labels);
-    const auto found = std::find_if(labels->begin(), labels->end(), [&](const auto& l) { return l.camera == k && l.marker == marker; });
+    const auto found = std::find_if(labels->begin(), labels->end(), [&](const auto& l) { return l.key == test::Key(f, marker, k); });
     ASSERT_NE(found, labels->end()) << "lost: frame " << f << " camera " << k << " marker " << marker;
     EXPECT_EQ(found->px.x(), m.captured(4).toDouble());
     EXPECT_EQ(found->px.y(), m.captured(5).toDouble());

@@ -12,6 +12,7 @@
 #include "app/gui/plots_dock.h"
 #include "app/gui/tuning_dock.h"
 #include "tests/gui/gui_test_support.h"
+#include "tests/support/label_key.h"
 #include "tests/support/scene.h"
 
 namespace chiro::gui {
@@ -30,9 +31,9 @@ TEST(ResidualPlots, ALabelDraggedOffIsTheReddestCellAndAClickOnItGoesToItsFrameC
     ASSERT_TRUE(test::WaitUntil([&] { return !dock.running() && dock.runs_list()->count() == before + 1; }, 60000));
   }
   constexpr int kCamera = 1, kMarker = 5;
-  const auto label = doc.LabelAt(7, kCamera, kMarker);
+  const auto label = doc.LabelAt(test::Key(7, kMarker, kCamera));
   ASSERT_TRUE(label);
-  doc.MoveLabel(kCamera, kMarker, label->px + Eigen::Vector2d(40, 0));
+  doc.MoveLabel(MarkerIndex(kMarker), CameraIndex(kCamera), label->px + Eigen::Vector2d(40, 0));
   doc.SetFrame(0);
 
   PlotsDock& plots = *window.plots_dock();

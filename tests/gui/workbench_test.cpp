@@ -14,12 +14,14 @@
 #include "core/session/project.h"
 #include "tests/io/c3d_reader.h"
 #include "tests/gui/gui_test_support.h"
+#include "tests/support/label_key.h"
 #include "tests/support/scene.h"
 
 namespace chiro::gui {
 namespace {
 
 using test::ClickImage;
+using test::Key;
 using test::WaitUntil;
 
 QAction* FindAction(QWidget& window, const QString& text) {
@@ -29,12 +31,12 @@ QAction* FindAction(QWidget& window, const QString& text) {
   return nullptr;
 }
 
-std::optional<session::Label> LabelInFile(const std::string& project, int frame, int camera, int marker) {
+std::optional<session::Label> LabelInFile(const std::string& project, const LabelKey& key) {
   auto opened = session::Project::Open(project);  // a second connection, as after a restart
   EXPECT_TRUE(opened) << opened.error().message;
-  const auto labels = opened->LabelsInFrame(frame);
+  const auto labels = opened->LabelsInFrame(key.frame.value);
   for (const session::Label& label : *labels)
-    if (label.camera == camera && label.marker == marker) return label;
+    if (label.key == key) return label;
   return std::nullopt;
 }
 
@@ -56,19 +58,20 @@ class Workbench : public testing::Test {
 
 TEST_F(Workbench, AClickLabelsTheMarkerAndSharpensItsPredictionInEveryOtherTile) {
   const int m = doc_->current_marker();
-  const labelling::Prediction first = doc_->PredictionAt(0, m);
+  const labelling::Prediction first = doc_->PredictionAt(MarkerIndex(m), CameraIndex(0));
   ASSERT_TRUE(first.shown) << "the filter predicts frame 2 from the imported frames 0 and 1";
   ASSERT_GT(first.cov_px2.trace(), 0);
   std::vector<double> before;
-  for (int k = 0; k < doc_->num_cameras(); ++k) before.push_back(doc_->PredictionAt(k, m).cov_px2.trace());
+  for (int k = 0; k < doc_->num_cameras(); ++k)
+    before.push_back(doc_->PredictionAt(MarkerIndex(m), CameraIndex(k)).cov_px2.trace());
 
   const Eigen::Vector2d target = first.mean_px + Eigen::Vector2d(1, 1);
   ClickImage(tile(0), target);
-  const auto label = doc_->LabelAt(2, 0, m);
+  const auto label = doc_->LabelAt(Key(2, m, 0));
   ASSERT_TRUE(label);
-  EXPECT_EQ(label->provenance, session::LabelProvenance::kManual);
+  EXPECT_EQ(label->provenance, camera::LabelProvenance::kManual);
   EXPECT_LT((label->px - target).norm(), PixelsPerWidgetPixel(0));
-  ASSERT_TRUE(LabelInFile(project_, 2, 0, m)) << "the click is in the project file at once";
+  ASSERT_TRUE(LabelInFile(project_, Key(2, m, 0))) << "the click is in the project file at once";
 
   for (int k = 1; k < doc_->num_cameras(); ++k) {
     const auto& predictions = tile(k)->overlay().predictions;
@@ -88,68 +91,68 @@ TEST_F(Workbench, AClickLabelsTheMarkerAndSharpensItsPredictionInEveryOtherTile)
 
 TEST_F(Workbench, UndoRedoAndDraggingWriteThroughToTheFile) {
   const int m = doc_->current_marker();
-  const Eigen::Vector2d target = doc_->PredictionAt(1, m).mean_px;
+  const Eigen::Vector2d target = doc_->PredictionAt(MarkerIndex(m), CameraIndex(1)).mean_px;
   ClickImage(tile(1), target);
-  ASSERT_TRUE(doc_->LabelAt(2, 1, m));
+  ASSERT_TRUE(doc_->LabelAt(Key(2, m, 1)));
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
-  EXPECT_FALSE(doc_->LabelAt(2, 1, m));
-  EXPECT_FALSE(LabelInFile(project_, 2, 1, m));
+  EXPECT_FALSE(doc_->LabelAt(Key(2, m, 1)));
+  EXPECT_FALSE(LabelInFile(project_, Key(2, m, 1)));
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
-  ASSERT_TRUE(doc_->LabelAt(2, 1, m));
-  ASSERT_TRUE(LabelInFile(project_, 2, 1, m));
+  ASSERT_TRUE(doc_->LabelAt(Key(2, m, 1)));
+  ASSERT_TRUE(LabelInFile(project_, Key(2, m, 1)));
 
   // Drag the label 12 widget pixels right.
-  const Eigen::Vector2d start = doc_->LabelAt(2, 1, m)->px;
+  const Eigen::Vector2d start = doc_->LabelAt(Key(2, m, 1))->px;
   const QPoint from = tile(1)->WidgetFromImage(start).toPoint(), to = from + QPoint(12, 0);
   QTest::mousePress(tile(1), Qt::LeftButton, Qt::NoModifier, from);
   test::MoveMouse(tile(1), from + QPoint(6, 0), Qt::LeftButton);
   test::MoveMouse(tile(1), to, Qt::LeftButton);
   QTest::mouseRelease(tile(1), Qt::LeftButton, Qt::NoModifier, to);
-  const Eigen::Vector2d moved = doc_->LabelAt(2, 1, m)->px;
+  const Eigen::Vector2d moved = doc_->LabelAt(Key(2, m, 1))->px;
   EXPECT_NEAR(moved.x() - start.x(), 12 * PixelsPerWidgetPixel(1), 1.5 * PixelsPerWidgetPixel(1));
-  EXPECT_NEAR(LabelInFile(project_, 2, 1, m)->px.x(), moved.x(), 1e-9);
+  EXPECT_NEAR(LabelInFile(project_, Key(2, m, 1))->px.x(), moved.x(), 1e-9);
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
-  EXPECT_NEAR(doc_->LabelAt(2, 1, m)->px.x(), start.x(), 1e-9) << "undo puts it back";
+  EXPECT_NEAR(doc_->LabelAt(Key(2, m, 1))->px.x(), start.x(), 1e-9) << "undo puts it back";
 }
 
 TEST_F(Workbench, AClickFarOutsideTheEllipseIsFlaggedAndRedoBringsTheFlagBack) {
   const int m = doc_->current_marker();
-  const labelling::Prediction p = doc_->PredictionAt(0, m);
+  const labelling::Prediction p = doc_->PredictionAt(MarkerIndex(m), CameraIndex(0));
   ASSERT_TRUE(p.shown);
   // 10 standard deviations along the ellipse's major axis: far past the 99% gate.
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(p.cov_px2);
   const Eigen::Vector2d far = p.mean_px + 10 * std::sqrt(axes.eigenvalues()(1)) * axes.eigenvectors().col(1);
   ClickImage(tile(0), far);
-  ASSERT_TRUE(doc_->LabelAt(2, 0, m));
-  EXPECT_TRUE(doc_->Flagged(2, 0, m));
+  ASSERT_TRUE(doc_->LabelAt(Key(2, m, 0)));
+  EXPECT_TRUE(doc_->Flagged(Key(2, m, 0)));
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
-  EXPECT_FALSE(doc_->Flagged(2, 0, m));
+  EXPECT_FALSE(doc_->Flagged(Key(2, m, 0)));
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
-  EXPECT_TRUE(doc_->Flagged(2, 0, m)) << "redo restores the flag with the label";
+  EXPECT_TRUE(doc_->Flagged(Key(2, m, 0))) << "redo restores the flag with the label";
 
   doc_->SetCurrentMarker((m + 1) % doc_->num_markers());
-  const labelling::Prediction q = doc_->PredictionAt(1, doc_->current_marker());
+  const labelling::Prediction q = doc_->PredictionAt(MarkerIndex(doc_->current_marker()), CameraIndex(1));
   ClickImage(tile(1), q.mean_px);
-  EXPECT_FALSE(doc_->Flagged(2, 1, doc_->current_marker())) << "a click on the prediction passes the gate";
+  EXPECT_FALSE(doc_->Flagged(Key(2, doc_->current_marker(), 1))) << "a click on the prediction passes the gate";
 }
 
 TEST_F(Workbench, AcceptInAllCamerasThenTheNextFrameIsPredicted) {
   const int m = doc_->current_marker();
   std::vector<std::optional<Eigen::Vector2d>> shown;
   for (int k = 0; k < doc_->num_cameras(); ++k) {
-    const auto& p = doc_->PredictionAt(k, m);
+    const auto& p = doc_->PredictionAt(MarkerIndex(m), CameraIndex(k));
     shown.push_back(p.shown ? std::optional(p.mean_px) : std::nullopt);
   }
   QTest::keyClick(&window_, Qt::Key_A, Qt::ShiftModifier);
   for (int k = 0; k < doc_->num_cameras(); ++k) {
-    const auto label = doc_->LabelAt(2, k, m);
+    const auto label = doc_->LabelAt(Key(2, m, k));
     ASSERT_EQ(label.has_value(), shown[static_cast<size_t>(k)].has_value()) << "camera " << k;
     if (!label) continue;
-    EXPECT_EQ(label->provenance, session::LabelProvenance::kAcceptedPrediction);
+    EXPECT_EQ(label->provenance, camera::LabelProvenance::kAcceptedPrediction);
     EXPECT_LT((label->px - *shown[static_cast<size_t>(k)]).norm(), 1e-9);
   }
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
-  for (int k = 0; k < doc_->num_cameras(); ++k) EXPECT_FALSE(doc_->LabelAt(2, k, m)) << "one undo step for all cameras";
+  for (int k = 0; k < doc_->num_cameras(); ++k) EXPECT_FALSE(doc_->LabelAt(Key(2, m, k))) << "one undo step for all cameras";
 
   QTest::keyClick(&window_, Qt::Key_Right);
   EXPECT_EQ(doc_->frame(), 3);
@@ -164,11 +167,11 @@ TEST_F(Workbench, UntrackableAndDeleteActOnTheCameraUnderTheMouse) {
   const int m = doc_->current_marker();
   test::MoveMouse(tile(2), QPoint(50, 50));
   QTest::keyClick(&window_, Qt::Key_U);
-  ASSERT_TRUE(doc_->LabelAt(2, 2, m));
-  EXPECT_EQ(doc_->LabelAt(2, 2, m)->provenance, session::LabelProvenance::kUntrackable);
-  EXPECT_EQ(LabelInFile(project_, 2, 2, m)->provenance, session::LabelProvenance::kUntrackable);
+  ASSERT_TRUE(doc_->LabelAt(Key(2, m, 2)));
+  EXPECT_EQ(doc_->LabelAt(Key(2, m, 2))->provenance, camera::LabelProvenance::kUntrackable);
+  EXPECT_EQ(LabelInFile(project_, Key(2, m, 2))->provenance, camera::LabelProvenance::kUntrackable);
   QTest::keyClick(&window_, Qt::Key_Delete);
-  EXPECT_FALSE(doc_->LabelAt(2, 2, m));
+  EXPECT_FALSE(doc_->LabelAt(Key(2, m, 2)));
 }
 
 TEST_F(Workbench, FileExportWritesTheLabelsTriangulatedAsTrcAndC3dAndTheXyptsAndTheGridAsPng) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/label_key.h"
 #include "tests/support/scene.h"
 
 namespace chiro::io {
@@ -11,9 +12,9 @@ using test::WriteFile;
 
 TEST(Xypts, WriteThenReadRoundTrips) {
   PointTracks2d tracks = PointTracks2d::Empty({"pt1", "pt2", "pt3"}, 12, 4);
-  tracks.Set(0, 0, 0, {1.5, 2.25});
-  tracks.Set(3, 2, 11, {1279.123456789, 0.000001});
-  tracks.Set(2, 1, 9, {-3, 719.5});
+  tracks.Set(test::Key(0, 0, 0), {1.5, 2.25});
+  tracks.Set(test::Key(3, 2, 11), {1279.123456789, 0.000001});
+  tracks.Set(test::Key(2, 1, 9), {-3, 719.5});
   const std::string path = test::MakeTempDir() + "/xypts.csv";
   ASSERT_TRUE(WriteXypts(path, tracks).ok());
   const std::string text = test::ReadFile(path);
@@ -58,8 +59,8 @@ TEST(Xypts, EmptyFieldsAreMissing) {
   WriteFile(path, "pt1_cam1_X,pt1_cam1_Y,pt1_cam2_X,pt1_cam2_Y\r\n1,2,,\r\n");
   const auto read = ReadXypts(path);
   ASSERT_TRUE(read.ok()) << read.error().message;
-  EXPECT_TRUE(std::isnan(read->Get(0, 0, 1).x()));
-  EXPECT_EQ(read->Get(0, 0, 0), Eigen::Vector2d(1, 2));
+  EXPECT_TRUE(std::isnan(read->Get(test::Key(0, 0, 1)).x()));
+  EXPECT_EQ(read->Get(test::Key(0, 0, 0)), Eigen::Vector2d(1, 2));
 }
 
 TEST(Offsets, ReadsWholeFrameCounts) {
@@ -80,11 +81,11 @@ TEST(ConvertOrigin, FlipsKnownCamerasOnly) {
   std::vector<camera::Camera> cameras = {rig[0], camera::Camera::Dlt("dlt", *rig[1].ToDlt11(), std::nullopt, {},
                                                                      camera::PixelFrame::kAsDigitised)};
   PointTracks2d tracks = PointTracks2d::Empty({"pt1"}, 2, 1);
-  tracks.Set(0, 0, 0, {10, 20});
-  tracks.Set(0, 0, 1, {30, 40});
+  tracks.Set(test::Key(0, 0, 0), {10, 20});
+  tracks.Set(test::Key(0, 0, 1), {30, 40});
   ASSERT_TRUE(ConvertOrigin(tracks, cameras, camera::PixelOrigin::kBottomLeft, camera::PixelOrigin::kTopLeft).ok());
-  EXPECT_EQ(tracks.Get(0, 0, 0), Eigen::Vector2d(10, 720 - 20));
-  EXPECT_EQ(tracks.Get(0, 0, 1), Eigen::Vector2d(30, 40));  // the DLT acts on the digitised convention
+  EXPECT_EQ(tracks.Get(test::Key(0, 0, 0)), Eigen::Vector2d(10, 720 - 20));
+  EXPECT_EQ(tracks.Get(test::Key(0, 0, 1)), Eigen::Vector2d(30, 40));  // the DLT acts on the digitised convention
 }
 
 }  // namespace

@@ -8,9 +8,12 @@
 #include "core/synth/camera_rig.h"
 #include "core/synth/flight.h"
 #include "core/synth/observations.h"
+#include "tests/support/label_key.h"
 
 namespace chiro::labelling {
 namespace {
+
+using test::Key;
 
 struct Scene {
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
@@ -44,7 +47,8 @@ void LabelFrameFromTruth(LabellingSession& session, const Scene& scene, int fram
   session.BeginFrame(frame);
   for (int m = 0; m < scene.truth.num_points(); ++m)
     for (int k = 0; k < scene.truth.num_cameras; ++k)
-      if (scene.truth.Get(frame, m, k).allFinite()) session.Click(m, k, scene.truth.Get(frame, m, k));
+      if (const Eigen::Vector2d px = scene.truth.Get(Key(frame, m, k)); px.allFinite())
+        session.Click(MarkerIndex(m), CameraIndex(k), px);
   session.EndFrame();
 }
 
@@ -52,26 +56,27 @@ TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
   const Scene scene = MakeScene(4, 0.05, 6);
   LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kReproject));
   session.BeginFrame(0);
-  for (int k = 0; k < 4; ++k) EXPECT_FALSE(session.prediction(0, k).shown);
-  session.Click(0, 0, scene.truth.Get(0, 0, 0));
-  EXPECT_FALSE(session.prediction(0, 2).shown) << "one view cannot be reprojected";
-  session.Click(0, 1, scene.truth.Get(0, 0, 1));
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(session.prediction(MarkerIndex(0), CameraIndex(k)).shown);
+  session.Click(MarkerIndex(0), CameraIndex(0), scene.truth.Get(Key(0, 0, 0)));
+  EXPECT_FALSE(session.prediction(MarkerIndex(0), CameraIndex(2)).shown) << "one view cannot be reprojected";
+  session.Click(MarkerIndex(0), CameraIndex(1), scene.truth.Get(Key(0, 0, 1)));
   for (int k = 2; k < 4; ++k) {
-    ASSERT_TRUE(session.prediction(0, k).shown);
-    EXPECT_LT((session.prediction(0, k).mean_px - scene.truth.Get(0, 0, k)).norm(), 1e-6);
+    ASSERT_TRUE(session.prediction(MarkerIndex(0), CameraIndex(k)).shown);
+    const Prediction& p = session.prediction(MarkerIndex(0), CameraIndex(k));
+    EXPECT_LT((p.mean_px - scene.truth.Get(Key(0, 0, k))).norm(), 1e-6);
   }
-  EXPECT_FALSE(session.prediction(1, 2).shown) << "other markers have no labels yet";
+  EXPECT_FALSE(session.prediction(MarkerIndex(1), CameraIndex(2)).shown) << "other markers have no labels yet";
   EXPECT_EQ(session.ReviewOrder().size(), 2u);
 
-  session.Accept(0, 2);
-  EXPECT_EQ(session.provenance(0, 2), Provenance::kAcceptedPrediction);
-  EXPECT_EQ(session.provenance(0, 0), Provenance::kManual);
-  EXPECT_LT((session.labels().Get(0, 0, 2) - scene.truth.Get(0, 0, 2)).norm(), 1e-6);
+  session.Accept(MarkerIndex(0), CameraIndex(2));
+  EXPECT_EQ(session.provenance(MarkerIndex(0), CameraIndex(2)), LabelProvenance::kAcceptedPrediction);
+  EXPECT_EQ(session.provenance(MarkerIndex(0), CameraIndex(0)), LabelProvenance::kManual);
+  EXPECT_LT((session.labels().Get(Key(0, 0, 2)) - scene.truth.Get(Key(0, 0, 2))).norm(), 1e-6);
   EXPECT_EQ(session.AcceptAllPredictions(), 1) << "only camera 3 is left";
-  EXPECT_EQ(session.provenance(0, 3), Provenance::kAcceptedPrediction);
-  session.MarkAbsent(1, 0);
-  EXPECT_EQ(session.provenance(1, 0), Provenance::kAbsent);
-  EXPECT_FALSE(session.labels().Get(0, 1, 0).allFinite());
+  EXPECT_EQ(session.provenance(MarkerIndex(0), CameraIndex(3)), LabelProvenance::kAcceptedPrediction);
+  session.MarkAbsent(MarkerIndex(1), CameraIndex(0));
+  EXPECT_EQ(session.provenance(MarkerIndex(1), CameraIndex(0)), LabelProvenance::kUntrackable);
+  EXPECT_FALSE(session.labels().Get(Key(0, 1, 0)).allFinite());
 }
 
 TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
@@ -81,7 +86,7 @@ TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
   LabelFrameFromTruth(session, scene, 0);
   ASSERT_TRUE(session.filter_running());
   session.BeginFrame(1);
-  const std::vector<std::pair<int, int>> order = session.ReviewOrder();
+  const std::vector<std::pair<MarkerIndex, CameraIndex>> order = session.ReviewOrder();
   ASSERT_GT(order.size(), 100u);
   for (size_t i = 1; i < order.size(); ++i) {
     EXPECT_GE(session.prediction(order[i - 1].first, order[i - 1].second).cov_px2.trace(),
@@ -89,13 +94,13 @@ TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
   }
   // A click corrects the frame: the filter's marker moves towards the click.
   const auto [m, k] = order.front();
-  const Eigen::Vector2d click = scene.truth.Get(1, m, k);
+  const Eigen::Vector2d click = scene.truth.Get(camera::FrameIndex(1), m, k);
   const Prediction before = session.prediction(m, k);
   session.Click(m, k, click);
   const Prediction after = session.prediction(m, k);
   EXPECT_LT((after.mean_px - click).norm(), (before.mean_px - click).norm());
   EXPECT_LT(after.cov_px2.trace(), before.cov_px2.trace());
-  const std::vector<std::pair<int, int>> rest = session.ReviewOrder();
+  const std::vector<std::pair<MarkerIndex, CameraIndex>> rest = session.ReviewOrder();
   EXPECT_EQ(rest.size() + 1, order.size());
   for (const auto& entry : rest) EXPECT_FALSE(entry == std::make_pair(m, k)) << "labelled cameras leave the review";
 }
@@ -131,10 +136,10 @@ TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
   LabelFrameFromTruth(session, scene, 0);
   LabelFrameFromTruth(session, scene, 1);
   session.BeginFrame(2);
-  const Prediction first = session.prediction(33, 4);
+  const Prediction first = session.prediction(MarkerIndex(33), CameraIndex(4));
   session.BeginFrame(0);
   session.BeginFrame(2);
-  const Prediction again = session.prediction(33, 4);
+  const Prediction again = session.prediction(MarkerIndex(33), CameraIndex(4));
   ASSERT_TRUE(first.shown && again.shown);
   EXPECT_LT((first.mean_px - again.mean_px).norm(), 1e-9);
   EXPECT_LT((first.cov_px2 - again.cov_px2).norm(), 1e-9);
@@ -143,7 +148,8 @@ TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
 void PutFrameFromTruth(LabellingSession& session, const Scene& scene, int frame) {
   for (int m = 0; m < scene.truth.num_points(); ++m)
     for (int k = 0; k < scene.truth.num_cameras; ++k)
-      if (scene.truth.Get(frame, m, k).allFinite()) session.Put(frame, m, k, scene.truth.Get(frame, m, k), Provenance::kManual);
+      if (const Eigen::Vector2d px = scene.truth.Get(Key(frame, m, k)); px.allFinite())
+        session.Put(Key(frame, m, k), px, LabelProvenance::kManual);
 }
 
 TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
@@ -157,8 +163,10 @@ TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
   PutFrameFromTruth(loaded, scene, 1);
   EXPECT_EQ(loaded.StartFilterFromLabels(), 0);
   loaded.BeginFrame(2);
-  ASSERT_TRUE(clicked.prediction(20, 3).shown && loaded.prediction(20, 3).shown);
-  EXPECT_LT((clicked.prediction(20, 3).mean_px - loaded.prediction(20, 3).mean_px).norm(), 1e-9);
+  const MarkerIndex m(20);
+  const CameraIndex k(3);
+  ASSERT_TRUE(clicked.prediction(m, k).shown && loaded.prediction(m, k).shown);
+  EXPECT_LT((clicked.prediction(m, k).mean_px - loaded.prediction(m, k).mean_px).norm(), 1e-9);
 }
 
 TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
@@ -167,18 +175,18 @@ TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
   for (int f = 0; f < 20; ++f) PutFrameFromTruth(session, scene, f);  // past a checkpoint (every 16)
   session.StartFilterFromLabels();
   session.BeginFrame(20);
-  const Prediction before = session.prediction(33, 2);
-  const Eigen::Vector2d original = scene.truth.Get(3, 33, 2);
-  session.Put(3, 33, 2, original + Eigen::Vector2d(40, -30), Provenance::kManual);  // a bad label long ago
-  const Prediction edited = session.prediction(33, 2);
+  const Prediction before = session.prediction(MarkerIndex(33), CameraIndex(2));
+  const Eigen::Vector2d original = scene.truth.Get(Key(3, 33, 2));
+  session.Put(Key(3, 33, 2), original + Eigen::Vector2d(40, -30), LabelProvenance::kManual);  // a bad label long ago
+  const Prediction edited = session.prediction(MarkerIndex(33), CameraIndex(2));
   EXPECT_GT((edited.mean_px - before.mean_px).norm(), 1e-6) << "the edit must reach the current prediction";
-  session.Put(3, 33, 2, original, Provenance::kManual);  // undo
-  EXPECT_LT((session.prediction(33, 2).mean_px - before.mean_px).norm(), 1e-9);
-  session.Put(20, 33, 2, before.mean_px, Provenance::kAcceptedPrediction);
-  EXPECT_EQ(session.provenance(33, 2), Provenance::kAcceptedPrediction);
-  session.Put(20, 33, 2, Eigen::Vector2d::Zero(), Provenance::kNone);
-  EXPECT_EQ(session.provenance(33, 2), Provenance::kNone);
-  EXPECT_FALSE(session.labels().Get(20, 33, 2).allFinite());
+  session.Put(Key(3, 33, 2), original, LabelProvenance::kManual);  // undo
+  EXPECT_LT((session.prediction(MarkerIndex(33), CameraIndex(2)).mean_px - before.mean_px).norm(), 1e-9);
+  session.Put(Key(20, 33, 2), before.mean_px, LabelProvenance::kAcceptedPrediction);
+  EXPECT_EQ(session.provenance(MarkerIndex(33), CameraIndex(2)), LabelProvenance::kAcceptedPrediction);
+  session.Remove(Key(20, 33, 2));
+  EXPECT_FALSE(session.provenance(MarkerIndex(33), CameraIndex(2)));
+  EXPECT_FALSE(session.labels().Get(Key(20, 33, 2)).allFinite());
 }
 
 TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePrediction) {
@@ -192,24 +200,26 @@ TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePredicti
     PutFrameFromTruth(reference, scene, f);
   }
   for (int k : {0, 2}) {  // frame 50: one marker labelled in two cameras
-    slow.Put(50, 33, k, scene.truth.Get(50, 33, k), Provenance::kManual);
-    reference.Put(50, 33, k, scene.truth.Get(50, 33, k), Provenance::kManual);
+    slow.Put(Key(50, 33, k), scene.truth.Get(Key(50, 33, k)), LabelProvenance::kManual);
+    reference.Put(Key(50, 33, k), scene.truth.Get(Key(50, 33, k)), LabelProvenance::kManual);
   }
   slow.StartFilterFromLabels();
   reference.StartFilterFromLabels();
   reference.BeginFrame(50);
   slow.BeginFrame(50);  // 49 frames to replay, 16 at a time
   ASSERT_TRUE(slow.replay_pending());
-  ASSERT_TRUE(slow.prediction(33, 1).shown);
-  EXPECT_EQ(slow.prediction(33, 1).cov_px2.trace(), 0) << "meanwhile: a reprojection, no ellipse";
-  EXPECT_LT((slow.prediction(33, 1).mean_px - scene.truth.Get(50, 33, 1)).norm(), 1e-6);
-  EXPECT_FALSE(slow.prediction(20, 1).shown) << "unlabelled markers wait for the filter";
+  const MarkerIndex m(33);
+  const CameraIndex k(1);
+  ASSERT_TRUE(slow.prediction(m, k).shown);
+  EXPECT_EQ(slow.prediction(m, k).cov_px2.trace(), 0) << "meanwhile: a reprojection, no ellipse";
+  EXPECT_LT((slow.prediction(m, k).mean_px - scene.truth.Get(Key(50, 33, 1))).norm(), 1e-6);
+  EXPECT_FALSE(slow.prediction(MarkerIndex(20), CameraIndex(1)).shown) << "unlabelled markers wait for the filter";
   int calls = 0;
   while (!slow.ContinueReplay(16)) ++calls;
   EXPECT_EQ(calls, 2);  // 16 in BeginFrame, then 16, 16 and the last 1
   EXPECT_FALSE(slow.replay_pending());
-  EXPECT_LT((slow.prediction(33, 1).mean_px - reference.prediction(33, 1).mean_px).norm(), 1e-9);
-  EXPECT_LT((slow.prediction(33, 1).cov_px2 - reference.prediction(33, 1).cov_px2).norm(), 1e-9);
+  EXPECT_LT((slow.prediction(m, k).mean_px - reference.prediction(m, k).mean_px).norm(), 1e-9);
+  EXPECT_LT((slow.prediction(m, k).cov_px2 - reference.prediction(m, k).cov_px2).norm(), 1e-9);
 }
 
 TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVisible) {

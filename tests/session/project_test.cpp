@@ -12,12 +12,15 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/synth/camera_rig.h"
+#include "tests/support/label_key.h"
 #include "tests/support/scene.h"
 
 namespace chiro::session {
 namespace {
 
 namespace fs = std::filesystem;
+using camera::LabelProvenance;
+using test::Key;
 
 // A folder of `frames` small grey PNGs.
 std::string WriteImageFolder(const std::string& dir, const std::string& name, int frames) {
@@ -76,23 +79,24 @@ TEST(Project, LabelsKeepProvenanceAndTimeAndCanBeReplacedOrRemoved) {
   const std::string dir = test::MakeTempDir();
   auto project = Project::Create(dir + "/p.chiro", MakeSetup(dir));
   ASSERT_TRUE(project) << project.error().message;
-  ASSERT_TRUE(project->SetLabel({2, 1, 5, {100.5, 200.25}, LabelProvenance::kManual, ""}));
-  ASSERT_TRUE(project->SetLabel({2, 0, 5, {0, 0}, LabelProvenance::kUntrackable, ""}));
-  ASSERT_TRUE(project->SetLabel({2, 1, 5, {101, 201}, LabelProvenance::kAcceptedPrediction, ""}));  // replaces
+  const camera::LabelKey in_camera_1 = Key(2, 5, 1), in_camera_0 = Key(2, 5, 0);
+  ASSERT_TRUE(project->SetLabel({in_camera_1, {100.5, 200.25}, LabelProvenance::kManual, ""}));
+  ASSERT_TRUE(project->SetLabel({in_camera_0, {0, 0}, LabelProvenance::kUntrackable, ""}));
+  ASSERT_TRUE(project->SetLabel({in_camera_1, {101, 201}, LabelProvenance::kAcceptedPrediction, ""}));  // replaces
   std::vector<Label> labels = *project->LabelsInFrame(2);
   ASSERT_EQ(labels.size(), 2u);
-  EXPECT_EQ(labels[0].camera, 0);
+  EXPECT_EQ(labels[0].key, in_camera_0);
   EXPECT_EQ(labels[0].provenance, LabelProvenance::kUntrackable);
   EXPECT_EQ(labels[1].provenance, LabelProvenance::kAcceptedPrediction);
   EXPECT_EQ(labels[1].px, Eigen::Vector2d(101, 201));
   EXPECT_EQ(labels[1].edited_at.size(), 24u) << labels[1].edited_at;  // 2026-12-14T18:00:00.000Z
   EXPECT_EQ(*project->CountLabels(), 1) << "untrackable marks are not labels";
   const camera::PointTracks2d tracks = *project->AllLabels();
-  EXPECT_EQ(tracks.Get(2, 5, 1), Eigen::Vector2d(101, 201));
-  EXPECT_FALSE(tracks.Get(2, 5, 0).allFinite());
-  ASSERT_TRUE(project->RemoveLabel(2, 1, 5));
+  EXPECT_EQ(tracks.Get(in_camera_1), Eigen::Vector2d(101, 201));
+  EXPECT_FALSE(tracks.Get(in_camera_0).allFinite());
+  ASSERT_TRUE(project->RemoveLabel(in_camera_1));
   EXPECT_EQ(*project->CountLabels(), 0);
-  EXPECT_FALSE(project->SetLabel({3, 0, 0, {NAN, 1}, LabelProvenance::kManual, ""}));
+  EXPECT_FALSE(project->SetLabel({Key(3, 0, 0), {NAN, 1}, LabelProvenance::kManual, ""}));
 }
 
 TEST(Project, ImportsPointTracksInOneTransactionAndStoresRuns) {
@@ -100,14 +104,14 @@ TEST(Project, ImportsPointTracksInOneTransactionAndStoresRuns) {
   auto project = Project::Create(dir + "/p.chiro", MakeSetup(dir));
   ASSERT_TRUE(project);
   camera::PointTracks2d tracks = *project->AllLabels();
-  tracks.Set(0, 0, 0, {1, 2});
-  tracks.Set(4, 33, 2, {3, 4});
+  tracks.Set(Key(0, 0, 0), {1, 2});
+  tracks.Set(Key(4, 33, 2), {3, 4});
   EXPECT_EQ(*project->ImportLabels(tracks, LabelProvenance::kImported), 2);
   EXPECT_EQ(project->LabelsInFrame(4)->front().provenance, LabelProvenance::kImported);
   const camera::PointTracks2d back = *project->AllLabels();
   EXPECT_TRUE((back.values.array().isNaN() == tracks.values.array().isNaN()).all());
-  EXPECT_EQ(back.Get(0, 0, 0), Eigen::Vector2d(1, 2));
-  EXPECT_EQ(back.Get(4, 33, 2), Eigen::Vector2d(3, 4));
+  EXPECT_EQ(back.Get(Key(0, 0, 0)), Eigen::Vector2d(1, 2));
+  EXPECT_EQ(back.Get(Key(4, 33, 2)), Eigen::Vector2d(3, 4));
 
   EXPECT_FALSE(project->ImportLabels(camera::PointTracks2d::Empty({"a"}, 3, 2), LabelProvenance::kImported));
   const auto id = project->SaveRun({0, "first", "isc", "{}", "{\"frames\": 5}", "frame\n0\n", ""});
@@ -164,7 +168,7 @@ TEST(Project, SurvivesSigkillWithEveryCommittedLabel) {
     close(pipe_fds[0]);
     auto project = Project::Open(path);
     for (int i = 0; project; ++i) {  // label until killed; report each committed label
-      if (!project->SetLabel({i / 34, i % 3, i % 34, {1.0 * i, 2.0 * i}, LabelProvenance::kManual, ""})) _exit(2);
+      if (!project->SetLabel({Key(i / 34, i % 34, i % 3), {1.0 * i, 2.0 * i}, LabelProvenance::kManual, ""})) _exit(2);
       if (write(pipe_fds[1], &i, sizeof i) != sizeof i) _exit(3);
     }
     _exit(1);
@@ -184,7 +188,7 @@ TEST(Project, SurvivesSigkillWithEveryCommittedLabel) {
   for (int i = 0; i <= committed; ++i) {
     const std::vector<Label> labels = *project->LabelsInFrame(i / 34);
     const bool found = std::any_of(labels.begin(), labels.end(), [&](const Label& l) {
-      return l.camera == i % 3 && l.marker == i % 34 && l.px == Eigen::Vector2d(1.0 * i, 2.0 * i);
+      return l.key == Key(i / 34, i % 34, i % 3) && l.px == Eigen::Vector2d(1.0 * i, 2.0 * i);
     });
     ASSERT_TRUE(found) << "label " << i << " of " << committed << " committed labels is lost";
   }
