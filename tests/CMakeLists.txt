@@ -7,6 +7,7 @@ add_executable(chiro_tests
   support/scene.cpp
   support/test_main.cpp
   util/natural_sort_test.cpp
+  math/confidence_ellipse_test.cpp
   camera/lens_distortion_test.cpp
   camera/camera_test.cpp
   camera/triangulation_test.cpp
@@ -26,6 +27,7 @@ add_executable(chiro_tests
   gpdm/latent_phase_test.cpp
   gpdm/reference_fit_test.cpp
   labelling/labelling_session_test.cpp
+  labelling/label_policy_test.cpp
   session/project_test.cpp
   demo/demo_project_test.cpp
   video/frame_source_test.cpp
@@ -54,7 +56,7 @@ if(CHIRO_GUI)
     gui/residual_plots_test.cpp
     gui/gpdm_dock_test.cpp
     gui/process_test.cpp
-    widgets/overlay_geometry_test.cpp
+    widgets/camera_tile_test.cpp
     widgets/skeleton_view_test.cpp
     support/scene.cpp)
   target_include_directories(chiro_gui_tests PRIVATE ${CMAKE_SOURCE_DIR})

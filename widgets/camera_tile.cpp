@@ -8,8 +8,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/math/confidence_ellipse.h"
 #include "widgets/marker_style.h"
-#include "widgets/overlay_geometry.h"
 
 namespace chiro::widgets {
 namespace {
@@ -19,6 +19,7 @@ constexpr double kGrabRadiusPx = 8;   // a press this near a label drags it
 constexpr double kMaxZoom = 40;
 constexpr int kMagnifierPx = 160;
 constexpr double kMagnification = 6;  // image pixels to magnifier pixels
+const double kEllipseChi2 = math::ChiSquareTwoDof(0.95);  // the predictions' 95% ellipses
 
 QImage WrapBgr(const cv::Mat& bgr) {
   return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888);
@@ -216,11 +217,11 @@ void CameraTile::DrawOverlay(QPainter& painter) {
       painter.setPen(QPen(current ? QColor(Qt::white) : color, current ? 2 : 1, Qt::DashLine));
       painter.setBrush(Qt::NoBrush);
       if (p.cov_px2.trace() > 0) {
-        const EllipseShape e = ConfidenceEllipse(p.cov_px2);
+        const math::Ellipse2d e = math::ConfidenceEllipse(p.cov_px2, kEllipseChi2);
         painter.save();
         painter.translate(at);
-        painter.rotate(e.angle_deg);
-        painter.drawEllipse(QPointF(0, 0), std::max(1.5, e.semi_major_px * scale), std::max(1.5, e.semi_minor_px * scale));
+        painter.rotate(e.angle_rad * 180 / M_PI);  // y down: clockwise on screen, as the image's +x to +y
+        painter.drawEllipse(QPointF(0, 0), std::max(1.5, e.semi_major * scale), std::max(1.5, e.semi_minor * scale));
         painter.restore();
       }
       painter.setPen(QPen(color, current ? 2 : 1));

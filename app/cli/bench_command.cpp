@@ -46,7 +46,7 @@ struct AnnotateOptions {
 
 nlohmann::json Effort(const std::vector<labelling::FrameEffort>& frames) {
   std::vector<double> all, first, rest, ms_per_action;
-  int clicks = 0, absent = 0, accepts = 0;
+  int clicks = 0, absent = 0, accepts = 0, flagged = 0;
   for (size_t f = 0; f < frames.size(); ++f) {
     const double actions = frames[f].actions();
     all.push_back(actions);
@@ -55,6 +55,7 @@ nlohmann::json Effort(const std::vector<labelling::FrameEffort>& frames) {
     clicks += frames[f].clicks;
     absent += frames[f].absent_marks;
     accepts += frames[f].accept_all;
+    flagged += frames[f].flagged;
   }
   double rest_mean = 0;
   for (double a : rest) rest_mean += a / static_cast<double>(rest.size());
@@ -66,6 +67,7 @@ nlohmann::json Effort(const std::vector<labelling::FrameEffort>& frames) {
           {"clicks", clicks},
           {"absent_marks", absent},
           {"accept_all_actions", accepts},
+          {"flagged_clicks", flagged},
           {"actions_per_frame", all},
           {"guidance_ms_per_action_median", ms_per_action.empty() ? 0.0 : Median(ms_per_action)}};
 }

@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include "app/gui/label_command.h"
+#include "core/labelling/label_policy.h"
 #include "core/session/project_setup.h"
 #include "core/video/blob_centroid.h"
 #include "core/video/frame_source.h"
-#include "widgets/overlay_geometry.h"
 
 namespace chiro::gui {
 namespace {
@@ -39,7 +39,6 @@ util::Expected<std::unique_ptr<video::FrameSource>> OpenSource(const session::Pr
   return std::unique_ptr<video::FrameSource>(std::move(*opened));
 }
 
-constexpr double kUnguidedSnapRadiusPx = 4;
 constexpr int kReplayFramesPerEvent = 16;  // ~50 ms of ISC steps
 
 }  // namespace
@@ -225,22 +224,14 @@ std::optional<Eigen::Vector2d> WorkbenchDocument::Snap(CameraIndex camera, const
                                                       const labelling::Prediction& prediction) {
   const auto image = loader_->Get(camera.value, frame_);
   if (!image) return std::nullopt;
-  const bool guided = prediction.shown && prediction.cov_px2.trace() > 0;
-  const Eigen::Matrix2d search = guided ? prediction.cov_px2 : Eigen::Matrix2d::Identity() * kUnguidedSnapRadiusPx *
-                                                                   kUnguidedSnapRadiusPx / widgets::kChi2TwoDof95;
-  return video::BlobCentroid(*image, px, search, widgets::kChi2TwoDof95);
+  const labelling::SnapRegion search = labelling::SnapSearchRegion(prediction);
+  return video::BlobCentroid(*image, px, search.cov_px2, search.chi2);
 }
 
 session::Label WorkbenchDocument::NewLabel(const LabelKey& key, const Eigen::Vector2d& px,
                                           camera::LabelProvenance provenance, const labelling::Prediction& prediction) {
-  session::Label label{key, px, provenance, {}};
-  if (snap_) {
-    if (const auto snapped = Snap(key.camera, px, prediction)) {
-      label.px = *snapped;
-      label.provenance = camera::LabelProvenance::kSnapped;
-    }
-  }
-  return label;
+  const std::optional<Eigen::Vector2d> snapped = snap_ ? Snap(key.camera, px, prediction) : std::nullopt;
+  return {key, snapped.value_or(px), labelling::ProvenanceAfterSnap(provenance, snapped.has_value()), {}};
 }
 
 QString WorkbenchDocument::MarkerName(int marker) const {
@@ -251,8 +242,7 @@ void WorkbenchDocument::ClickLabel(int camera, const Eigen::Vector2d& px) {
   const LabelKey key = Here(MarkerIndex(current_marker_), CameraIndex(camera));
   const labelling::Prediction prediction = PredictionAt(key.marker, key.camera);  // before this click corrects it
   const session::Label label = NewLabel(key, px, camera::LabelProvenance::kManual, prediction);
-  const bool gated = prediction.shown && prediction.cov_px2.trace() > 0 &&
-                     widgets::MahalanobisSquared(label.px - prediction.mean_px, prediction.cov_px2) > widgets::kChi2TwoDof99;
+  const bool gated = labelling::OutsideGate(prediction, label.px);
   const QString camera_name = QString::fromStdString(cameras()[static_cast<size_t>(camera)].name());
   PushEdit(key, label, tr("Label %1 in %2").arg(MarkerName(current_marker_), camera_name), gated);
   if (auto_advance_) Advance();
@@ -284,7 +274,7 @@ void WorkbenchDocument::MarkUntrackable(MarkerIndex marker, CameraIndex camera) 
 bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera) {
   const LabelKey key = Here(marker, camera);
   const labelling::Prediction prediction = PredictionAt(marker, camera);
-  if (!prediction.shown || LabelAt(key)) return false;
+  if (!labelling::Acceptable(prediction, guidance_->provenance(marker, camera))) return false;
   PushEdit(key, NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction),
            tr("Accept %1").arg(MarkerName(marker.value)));
   return true;
@@ -296,7 +286,7 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   for (int k = 0; k < num_cameras(); ++k) {
     const LabelKey key = Here(MarkerIndex(marker), CameraIndex(k));
     const labelling::Prediction& prediction = PredictionAt(key.marker, key.camera);
-    if (prediction.shown && !LabelAt(key)) shown.emplace_back(key, prediction);
+    if (labelling::Acceptable(prediction, guidance_->provenance(key.marker, key.camera))) shown.emplace_back(key, prediction);
   }
   if (shown.empty()) return 0;
   auto* all = new QUndoCommand(tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(shown.size()));

@@ -1,16 +1,11 @@
 #include "core/export/reprojection_residuals.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
+#include "core/math/confidence_ellipse.h"
+
 namespace chiro::exporting {
-namespace {
-
-double ChiSquare2Radius(double probability) { return std::sqrt(-2 * std::log1p(-probability)); }
-
-}  // namespace
-
 std::vector<Residual> ReprojectionResiduals(const std::vector<camera::Camera>& cameras,
                                             const camera::PointTracks2d& labels,
                                             const camera::PointTracks3d& markers) {
@@ -27,7 +22,7 @@ std::vector<Residual> ReprojectionResiduals(const std::vector<camera::Camera>& c
         if (!label.allFinite()) continue;
         const camera::Camera& cam = cameras[static_cast<size_t>(c)];
         if (cam.Depth(x) <= 0) continue;  // behind the camera: no reprojection to compare with
-        residuals.push_back({f, c, m, label - cam.Project(x)});
+        residuals.push_back({f, m, c, label - cam.Project(x)});
       }
     }
   }
@@ -35,20 +30,11 @@ std::vector<Residual> ReprojectionResiduals(const std::vector<camera::Camera>& c
 }
 
 bool ErrorEllipse::Contains(const Eigen::Vector2d& px, double probability) const {
-  const Eigen::Vector2d d = px - mean;
-  const double r = ChiSquare2Radius(probability);
-  return d.dot(covariance.ldlt().solve(d)) <= r * r;
+  return math::MahalanobisSquared(px - mean, covariance) <= math::ChiSquareTwoDof(probability);
 }
 
 std::vector<Eigen::Vector2d> ErrorEllipse::Outline(double probability, int points) const {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance);
-  const Eigen::Vector2d axes = ChiSquare2Radius(probability) * eigen.eigenvalues().cwiseMax(0).cwiseSqrt();
-  std::vector<Eigen::Vector2d> outline;
-  for (int i = 0; i <= points; ++i) {
-    const double t = 2 * M_PI * i / points;
-    outline.push_back(mean + eigen.eigenvectors() * Eigen::Vector2d(axes.x() * std::cos(t), axes.y() * std::sin(t)));
-  }
-  return outline;
+  return math::EllipseOutline(math::ConfidenceEllipse(covariance, math::ChiSquareTwoDof(probability)), mean, points);
 }
 
 ErrorEllipse FitErrorEllipse(const std::vector<Residual>& residuals, int camera) {

@@ -13,7 +13,7 @@
 namespace chiro::exporting {
 
 struct Residual {
-  int frame = 0, camera = 0, marker = 0;
+  int frame = 0, marker = 0, camera = 0;         // the order of camera::LabelKey
   Eigen::Vector2d px = Eigen::Vector2d::Zero();  // label - reprojection
 };
 
@@ -24,7 +24,7 @@ std::vector<Residual> ReprojectionResiduals(const std::vector<camera::Camera>& c
                                             const camera::PointTracks3d& markers);
 
 // A Gaussian fitted to one camera's residuals, and the ellipse holding the
-// given share of such a Gaussian's mass (chi-square with 2 DOF: r^2 = -2 ln(1-p)).
+// given share of such a Gaussian's mass (core/math/confidence_ellipse.h).
 struct ErrorEllipse {
   int count = 0;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();

@@ -6,6 +6,7 @@
 
 #include "core/camera/triangulation.h"
 #include "core/filter/track.h"
+#include "core/labelling/label_policy.h"
 #include "core/util/check.h"
 
 namespace chiro::labelling {
@@ -271,7 +272,7 @@ int LabellingSession::AcceptAllPredictions() {
   for (int m = 0; m < labels_.num_points(); ++m) {
     for (int k = 0; k < labels_.num_cameras; ++k) {
       const Prediction& p = predictions_[Index(m, k)];
-      if (!p.shown || Slot(frame_, m, k)) continue;
+      if (!Acceptable(p, Slot(frame_, m, k))) continue;
       Store(m, k, p.mean_px, LabelProvenance::kAcceptedPrediction);
       ++accepted;
     }
@@ -290,7 +291,7 @@ std::vector<std::pair<MarkerIndex, CameraIndex>> LabellingSession::ReviewOrder()
   std::vector<std::pair<MarkerIndex, CameraIndex>> order;
   for (int m = 0; m < labels_.num_points(); ++m)
     for (int k = 0; k < labels_.num_cameras; ++k)
-      if (predictions_[Index(m, k)].shown && !Slot(frame_, m, k)) order.emplace_back(MarkerIndex(m), CameraIndex(k));
+      if (Acceptable(predictions_[Index(m, k)], Slot(frame_, m, k))) order.emplace_back(MarkerIndex(m), CameraIndex(k));
   std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
     return prediction(a.first, a.second).cov_px2.trace() > prediction(b.first, b.second).cov_px2.trace();
   });

@@ -57,11 +57,15 @@ class Annotator {
   }
   bool Visible(int m, int k) const { return Truth(m, k).allFinite(); }
   const Prediction& PredictionOf(int m, int k) const { return session_.prediction(MarkerIndex(m), CameraIndex(k)); }
-  bool Labelled(int m, int k) const { return session_.provenance(MarkerIndex(m), CameraIndex(k)).has_value(); }
+  std::optional<LabelProvenance> Provenance(int m, int k) const {
+    return session_.provenance(MarkerIndex(m), CameraIndex(k));
+  }
+  bool Labelled(int m, int k) const { return Provenance(m, k).has_value(); }
 
   void ClickTruth(int m, int k) {
-    const Eigen::Vector2d noise(noise_(rng_), noise_(rng_));
-    session_.Click(MarkerIndex(m), CameraIndex(k), Truth(m, k) + noise);
+    const Eigen::Vector2d px = Truth(m, k) + Eigen::Vector2d(noise_(rng_), noise_(rng_));
+    effort_.flagged += OutsideGate(PredictionOf(m, k), px, options_.policy);
+    session_.Click(MarkerIndex(m), CameraIndex(k), px);
     ++effort_.clicks;
     ++result_.clicks_per_group[static_cast<size_t>(marker_group_[static_cast<size_t>(m)] - 1)];
   }
@@ -129,7 +133,7 @@ class Annotator {
       while (CorrectWorst(m, m + 1)) {
       }
       for (int k = 0; k < truth_.num_cameras; ++k)
-        if (PredictionOf(m, k).shown && !Labelled(m, k)) session_.Accept(MarkerIndex(m), CameraIndex(k));
+        if (Acceptable(PredictionOf(m, k), Provenance(m, k))) session_.Accept(MarkerIndex(m), CameraIndex(k));
     }
   }
 

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/camera/point_tracks.h"
+#include "core/labelling/label_policy.h"
 #include "core/labelling/labelling_session.h"
 #include "core/util/progress.h"
 
@@ -32,12 +33,14 @@ struct AnnotatorOptions {
   double tolerance_px = 2;
   double click_noise_px = 0.5;  // standard deviation per coordinate
   unsigned seed = 1;
+  LabelPolicy policy;  // the workbench's: which clicks it would flag
 };
 
 struct FrameEffort {
   int clicks = 0;
   int absent_marks = 0;
   int accept_all = 0;
+  int flagged = 0;  // clicks outside their prediction's gate, as the workbench would flag them
   double guidance_ms = 0;
   int actions() const { return clicks + absent_marks + accept_all; }
 };

@@ -1,9 +1,10 @@
 #include "core/video/blob_centroid.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include "core/math/confidence_ellipse.h"
 
 namespace chiro::video {
 
@@ -11,9 +12,8 @@ std::optional<Eigen::Vector2d> BlobCentroid(const cv::Mat& bgr, const Eigen::Vec
                                             const Eigen::Matrix2d& search_cov_px2, double chi2,
                                             const SnapOptions& options) {
   if (bgr.empty() || bgr.type() != CV_8UC3 || !guess_px.allFinite()) return std::nullopt;
-  const Eigen::Matrix2d info = search_cov_px2.inverse();
-  if (!info.allFinite()) return std::nullopt;
-  const double reach = std::sqrt(chi2 * Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(search_cov_px2).eigenvalues().maxCoeff());
+  if (std::isinf(math::MahalanobisSquared(Eigen::Vector2d::Zero(), search_cov_px2))) return std::nullopt;
+  const double reach = math::ConfidenceEllipse(search_cov_px2, chi2).semi_major;
   const int x0 = std::max(0, static_cast<int>(std::floor(guess_px.x() - reach)));
   const int y0 = std::max(0, static_cast<int>(std::floor(guess_px.y() - reach)));
   const int x1 = std::min(bgr.cols - 1, static_cast<int>(std::ceil(guess_px.x() + reach)));
@@ -27,7 +27,7 @@ std::optional<Eigen::Vector2d> BlobCentroid(const cv::Mat& bgr, const Eigen::Vec
     const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(y);
     for (int x = x0; x <= x1; ++x) {
       const Eigen::Vector2d d(x - guess_px.x(), y - guess_px.y());
-      if (d.dot(info * d) > chi2) continue;
+      if (math::MahalanobisSquared(d, search_cov_px2) > chi2) continue;
       const cv::Vec3b& p = row[x];
       region.push_back({x, y, 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]});
     }

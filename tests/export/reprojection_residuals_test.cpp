@@ -61,7 +61,7 @@ TEST(ErrorEllipse, RecoversAKnownGaussianAndHoldsNinetyFivePercentOfIt) {
   std::mt19937 random(7);
   std::normal_distribution<double> normal;
   std::vector<Residual> residuals;
-  for (int i = 0; i < 20000; ++i) residuals.push_back({i, 1, 0, Eigen::Vector2d(1, -2) + root * Eigen::Vector2d(normal(random), normal(random))});
+  for (int i = 0; i < 20000; ++i) residuals.push_back({i, 0, 1, Eigen::Vector2d(1, -2) + root * Eigen::Vector2d(normal(random), normal(random))});
   residuals.push_back({0, 0, 0, {100, 100}});  // another camera's: not counted
   const ErrorEllipse ellipse = FitErrorEllipse(residuals, 1);
   EXPECT_EQ(ellipse.count, 20000);

@@ -233,7 +233,10 @@ TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVi
     const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.truth, exact);
     ASSERT_EQ(static_cast<int>(result.frames.size()), scene.truth.num_frames());
     const int expected = guidance == Guidance::kNone ? markers * 5 : 2 * markers;
-    for (const FrameEffort& frame : result.frames) EXPECT_EQ(frame.actions(), expected) << GuidanceName(guidance);
+    for (const FrameEffort& frame : result.frames) {
+      EXPECT_EQ(frame.actions(), expected) << GuidanceName(guidance);
+      EXPECT_EQ(frame.flagged, 0) << "reprojections have no ellipse: the workbench flags nothing";
+    }
     EXPECT_EQ(result.missed, 0);
     EXPECT_EQ(result.spurious, 0);
     EXPECT_EQ(result.labels, markers * 5 * scene.truth.num_frames());

@@ -1,30 +1,13 @@
-#include "widgets/overlay_geometry.h"
+#include "widgets/camera_tile.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "widgets/camera_tile.h"
 #include "widgets/image_adjust.h"
 
 namespace chiro::widgets {
 namespace {
-
-TEST(ConfidenceEllipse, AxesAndAngleOfARotatedCovariance) {
-  const double angle = 30 * M_PI / 180;
-  Eigen::Matrix2d rotation;
-  rotation << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-  const Eigen::Matrix2d cov = rotation * Eigen::Vector2d(9, 4).asDiagonal() * rotation.transpose();
-  const EllipseShape e = ConfidenceEllipse(cov);
-  EXPECT_NEAR(e.semi_major_px, std::sqrt(kChi2TwoDof95 * 9), 1e-9);
-  EXPECT_NEAR(e.semi_minor_px, std::sqrt(kChi2TwoDof95 * 4), 1e-9);
-  EXPECT_NEAR(std::fmod(e.angle_deg + 360, 180), 30, 1e-9);
-  // A point on the ellipse's major axis end is exactly at the 95% level.
-  const Eigen::Vector2d end = e.semi_major_px * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-  EXPECT_NEAR(MahalanobisSquared(end, cov), kChi2TwoDof95, 1e-9);
-  EXPECT_NEAR(kChi2TwoDof95, -2 * std::log(0.05), 1e-12);
-  EXPECT_TRUE(std::isinf(MahalanobisSquared(Eigen::Vector2d(1, 0), Eigen::Matrix2d::Zero())));
-}
 
 TEST(ImageAdjust, IdentityLeavesPixelsAndGammaFollowsItsFormula) {
   const cv::Mat identity = AdjustmentLut({});
