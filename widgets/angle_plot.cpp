@@ -1,10 +1,8 @@
 #include "widgets/angle_plot.h"
 
 #include <QAreaSeries>
-#include <QLegendMarker>
 #include <QLineSeries>
 #include <QMouseEvent>
-#include <QValueAxis>
 #include <cmath>
 #include <limits>
 
@@ -12,8 +10,8 @@ namespace chiro::widgets {
 namespace {
 
 // Runs of finite values as separate line pieces, so a gap stays a gap.
-template <typename Add>
-void ForEachPiece(const AngleSeries& s, Add add) {
+template <typename OnPiece>
+void ForEachPiece(const AngleSeries& s, OnPiece add) {
   size_t f = 0;
   while (f < s.mean.size()) {
     while (f < s.mean.size() && !std::isfinite(s.mean[f])) ++f;
@@ -25,81 +23,62 @@ void ForEachPiece(const AngleSeries& s, Add add) {
 
 }  // namespace
 
-AnglePlot::AnglePlot(QWidget* parent) : QChartView(parent) {
-  setRenderHint(QPainter::Antialiasing);
-  chart()->legend()->setAlignment(Qt::AlignBottom);
-  setMinimumHeight(180);
-  // The axes live as long as the plot: axes made anew with each data set left
-  // their old labels drawn beneath the new ones.
-  x_ = new QValueAxis(chart());
-  y_ = new QValueAxis(chart());
-  chart()->addAxis(x_, Qt::AlignBottom);
-  chart()->addAxis(y_, Qt::AlignLeft);
-}
+AnglePlot::AnglePlot(QWidget* parent) : ChartPlot(parent) {}
 
 void AnglePlot::SetSeries(const QString& title, const QString& unit, const std::vector<AngleSeries>& series) {
   series_ = series;
-  QChart* c = chart();
-  c->removeAllSeries();  // deletes them, the current-frame line too
+  Clear(title, tr("frame"), unit);  // the current-frame line too
   current_line_ = nullptr;
-  c->setTitle(title);
-  QValueAxis* x = x_;
-  QValueAxis* y = y_;
-  x->setTitleText(tr("frame"));
-  y->setTitleText(unit);
   lo_ = std::numeric_limits<double>::infinity();
   hi_ = -lo_;
   size_t frames = 1;
   for (const AngleSeries& s : series) {
     frames = std::max(frames, s.mean.size());
-    bool named = false;
-    ForEachPiece(s, [&](size_t begin, size_t end) {
-      auto* upper = new QLineSeries(c);
-      auto* lower = new QLineSeries(c);
-      auto* line = new QLineSeries(c);
-      for (size_t f = begin; f < end; ++f) {
-        const double sigma = std::isfinite(s.sigma[f]) ? s.sigma[f] : 0;
-        upper->append(static_cast<double>(f), s.mean[f] + 2 * sigma);
-        lower->append(static_cast<double>(f), s.mean[f] - 2 * sigma);
-        line->append(static_cast<double>(f), s.mean[f]);
-        lo_ = std::min(lo_, s.mean[f] - 2 * sigma);
-        hi_ = std::max(hi_, s.mean[f] + 2 * sigma);
-      }
-      auto* band = new QAreaSeries(upper, lower);
-      QColor fill = s.colour;
-      fill.setAlpha(60);
-      band->setBrush(fill);
-      band->setPen(Qt::NoPen);
-      line->setPen(QPen(s.colour, 2));
-      line->setName(named ? QString() : s.name);
-      for (QAbstractSeries* added : {static_cast<QAbstractSeries*>(band), static_cast<QAbstractSeries*>(line)}) {
-        c->addSeries(added);
-        added->attachAxis(x);
-        added->attachAxis(y);
-      }
-      // Only the first piece of a run in the legend, and no band there.
-      for (QLegendMarker* marker : c->legend()->markers(band)) marker->setVisible(false);
-      if (named)
-        for (QLegendMarker* marker : c->legend()->markers(line)) marker->setVisible(false);
-      named = true;
-    });
+    AddRun(s);
   }
   if (!(lo_ < hi_)) lo_ = -1, hi_ = 1;
   const double pad = 0.05 * (hi_ - lo_);
-  lo_ -= pad;
-  hi_ += pad;
-  x->setRange(0, std::max(1.0, static_cast<double>(frames - 1)));  // an empty range has no nice numbers
-  y->setRange(lo_, hi_);
-  x->applyNiceNumbers();
-  y->applyNiceNumbers();
-  lo_ = y->min();  // the current-frame line spans the rounded range
-  hi_ = y->max();
-  current_line_ = new QLineSeries(c);
+  x_axis()->setRange(0, std::max(1.0, static_cast<double>(frames - 1)));  // an empty range has no nice numbers
+  y_axis()->setRange(lo_ - pad, hi_ + pad);
+  x_axis()->applyNiceNumbers();
+  y_axis()->applyNiceNumbers();
+  lo_ = y_axis()->min();  // the current-frame line spans the rounded range
+  hi_ = y_axis()->max();
+  AddCurrentFrameLine();
+}
+
+// A run's pieces, each a line over its band; only the first piece in the legend, and no band there.
+void AnglePlot::AddRun(const AngleSeries& s) {
+  bool named = false;
+  ForEachPiece(s, [&](size_t begin, size_t end) {
+    auto* upper = new QLineSeries(chart());
+    auto* lower = new QLineSeries(chart());
+    auto* line = new QLineSeries(chart());
+    for (size_t f = begin; f < end; ++f) {
+      const double sigma = std::isfinite(s.sigma[f]) ? s.sigma[f] : 0;
+      upper->append(static_cast<double>(f), s.mean[f] + 2 * sigma);
+      lower->append(static_cast<double>(f), s.mean[f] - 2 * sigma);
+      line->append(static_cast<double>(f), s.mean[f]);
+      lo_ = std::min(lo_, s.mean[f] - 2 * sigma);
+      hi_ = std::max(hi_, s.mean[f] + 2 * sigma);
+    }
+    auto* band = new QAreaSeries(upper, lower);
+    QColor fill = s.colour;
+    fill.setAlpha(60);
+    band->setBrush(fill);
+    band->setPen(Qt::NoPen);
+    line->setPen(QPen(s.colour, 2));
+    line->setName(named ? QString() : s.name);
+    Add(band, Legend::kHidden);
+    Add(line, named ? Legend::kHidden : Legend::kShown);
+    named = true;
+  });
+}
+
+void AnglePlot::AddCurrentFrameLine() {
+  current_line_ = new QLineSeries(chart());
   current_line_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
-  c->addSeries(current_line_);
-  current_line_->attachAxis(x);
-  current_line_->attachAxis(y);
-  for (QLegendMarker* marker : c->legend()->markers(current_line_)) marker->setVisible(false);
+  Add(current_line_, Legend::kHidden);
   DrawCurrentFrame();
 }
 

@@ -3,11 +3,12 @@
 // line at the current frame; a click on the plot asks for that frame.
 #pragma once
 
-#include <QChartView>
-#include <QValueAxis>
+#include <QColor>
 #include <QLineSeries>
 #include <QString>
 #include <vector>
+
+#include "widgets/chart_plot.h"
 
 namespace chiro::widgets {
 
@@ -17,7 +18,7 @@ struct AngleSeries {
   std::vector<double> mean, sigma;  // per frame, in the plot's unit; NaN where the run has none
 };
 
-class AnglePlot : public QChartView {
+class AnglePlot : public ChartPlot {
   Q_OBJECT
 
  public:
@@ -33,8 +34,8 @@ class AnglePlot : public QChartView {
   void mousePressEvent(QMouseEvent* event) override;
 
  private:
-  QValueAxis* x_ = nullptr;  // owned by the chart
-  QValueAxis* y_ = nullptr;
+  void AddRun(const AngleSeries& s);
+  void AddCurrentFrameLine();
   void DrawCurrentFrame();
 
   std::vector<AngleSeries> series_;

@@ -1,35 +1,17 @@
 #include "widgets/residual_scatter.h"
 
-#include <QLegendMarker>
 #include <QLineSeries>
 #include <QScatterSeries>
-#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 
 namespace chiro::widgets {
 
-ResidualScatter::ResidualScatter(QWidget* parent) : QChartView(parent) {
-  setRenderHint(QPainter::Antialiasing);
-  chart()->legend()->setAlignment(Qt::AlignBottom);
-  setMinimumHeight(180);
-  // The axes live as long as the plot: axes made anew with each data set left
-  // their old labels drawn beneath the new ones.
-  x_ = new QValueAxis(chart());
-  y_ = new QValueAxis(chart());
-  chart()->addAxis(x_, Qt::AlignBottom);
-  chart()->addAxis(y_, Qt::AlignLeft);
-}
+ResidualScatter::ResidualScatter(QWidget* parent) : ChartPlot(parent) {}
 
 void ResidualScatter::SetClouds(const QString& title, const std::vector<ResidualCloud>& clouds) {
   clouds_ = clouds;
-  QChart* c = chart();
-  c->removeAllSeries();
-  c->setTitle(title);
-  QValueAxis* x = x_;
-  QValueAxis* y = y_;
-  x->setTitleText(tr("x residual (px)"));
-  y->setTitleText(tr("y residual (px)"));
+  Clear(title, tr("x residual (px)"), tr("y residual (px)"));
   // Equal, symmetric axes hold every ellipse and all but the farthest 1% of points,
   // so one wild label does not shrink the clouds to dots.
   std::vector<double> extents;
@@ -45,27 +27,26 @@ void ResidualScatter::SetClouds(const QString& title, const std::vector<Residual
     point_extent = *nth;
   }
   half_range_ = 1.1 * std::max(ellipse_extent, point_extent);
-  for (const ResidualCloud& cloud : clouds) {
-    auto* scatter = new QScatterSeries(c);
-    scatter->setName(tr("%1 (RMS %2 px)").arg(cloud.name).arg(cloud.rms, 0, 'f', 2));
-    scatter->setMarkerSize(4);
-    QColor fill = cloud.colour;
-    fill.setAlpha(110);
-    scatter->setColor(fill);
-    scatter->setBorderColor(Qt::transparent);
-    for (const QPointF& p : cloud.points) scatter->append(p);
-    auto* ellipse = new QLineSeries(c);
-    ellipse->setPen(QPen(cloud.colour.darker(130), 2));
-    for (const QPointF& p : cloud.ellipse) ellipse->append(p);
-    for (QAbstractSeries* added : {static_cast<QAbstractSeries*>(scatter), static_cast<QAbstractSeries*>(ellipse)}) {
-      c->addSeries(added);
-      added->attachAxis(x);
-      added->attachAxis(y);
-    }
-    for (QLegendMarker* marker : c->legend()->markers(ellipse)) marker->setVisible(false);
-  }
-  x->setRange(-half_range_, half_range_);
-  y->setRange(-half_range_, half_range_);
+  for (const ResidualCloud& cloud : clouds) AddCloud(cloud);
+  x_axis()->setRange(-half_range_, half_range_);
+  y_axis()->setRange(-half_range_, half_range_);
+}
+
+// The cloud's points in its colour (in the legend, with the RMS) and its ellipse (not in the legend).
+void ResidualScatter::AddCloud(const ResidualCloud& cloud) {
+  auto* scatter = new QScatterSeries(chart());
+  scatter->setName(tr("%1 (RMS %2 px)").arg(cloud.name).arg(cloud.rms, 0, 'f', 2));
+  scatter->setMarkerSize(4);
+  QColor fill = cloud.colour;
+  fill.setAlpha(110);
+  scatter->setColor(fill);
+  scatter->setBorderColor(Qt::transparent);
+  for (const QPointF& p : cloud.points) scatter->append(p);
+  auto* ellipse = new QLineSeries(chart());
+  ellipse->setPen(QPen(cloud.colour.darker(130), 2));
+  for (const QPointF& p : cloud.ellipse) ellipse->append(p);
+  Add(scatter, Legend::kShown);
+  Add(ellipse, Legend::kHidden);
 }
 
 }  // namespace chiro::widgets

@@ -3,12 +3,12 @@
 // (paper figure 11), on equal axes centred on zero.
 #pragma once
 
-#include <QChartView>
-#include <QValueAxis>
 #include <QColor>
 #include <QPointF>
 #include <QString>
 #include <vector>
+
+#include "widgets/chart_plot.h"
 
 namespace chiro::widgets {
 
@@ -20,7 +20,7 @@ struct ResidualCloud {
   double rms = 0;
 };
 
-class ResidualScatter : public QChartView {
+class ResidualScatter : public ChartPlot {
   Q_OBJECT
 
  public:
@@ -30,8 +30,8 @@ class ResidualScatter : public QChartView {
   double half_range() const { return half_range_; }  // of both axes, pixels
 
  private:
-  QValueAxis* x_ = nullptr;  // owned by the chart
-  QValueAxis* y_ = nullptr;
+  void AddCloud(const ResidualCloud& cloud);
+
   std::vector<ResidualCloud> clouds_;
   double half_range_ = 1;
 };
