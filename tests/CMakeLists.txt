@@ -53,6 +53,8 @@ if(CHIRO_GUI)
     gui/tuning_dock_test.cpp
     gui/residual_plots_test.cpp
     gui/gpdm_dock_test.cpp
+    gui/background_job_test.cpp
+    gui/document_saves_test.cpp
     gui/process_test.cpp
     widgets/overlay_geometry_test.cpp
     widgets/skeleton_view_test.cpp

@@ -4,7 +4,20 @@ namespace chiro::gui {
 
 bool BackgroundJob::Start(Work work, Progress on_progress) {
   if (running()) return false;
-  cancel_ = std::make_shared<util::CancelToken>();
+  Launch(std::move(work), std::move(on_progress), /*supersedable=*/false);
+  return true;
+}
+
+bool BackgroundJob::Supersede(Work work, Progress on_progress) {
+  if (running() && !supersedable_) return false;
+  Abandon();
+  Launch(std::move(work), std::move(on_progress), /*supersedable=*/true);
+  return true;
+}
+
+void BackgroundJob::Launch(Work work, Progress on_progress, bool supersedable) {
+  cancel_ = std::make_shared<util::CancelToken>();  // one per job: a token stays cancelled
+  supersedable_ = supersedable;
   const int sequence = ++sequence_;
   worker_ = std::thread([this, sequence, work = std::move(work), on_progress = std::move(on_progress), cancel = cancel_] {
     auto progress = [this, sequence, on_progress](double fraction, const std::string& message) {
@@ -19,7 +32,6 @@ bool BackgroundJob::Start(Work work, Progress on_progress) {
       if (finish) finish();
     }, Qt::QueuedConnection);
   });
-  return true;
 }
 
 void BackgroundJob::Cancel() {

@@ -7,14 +7,12 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include "core/gpdm/sampling.h"
-#include "core/gpdm/trainer.h"
+#include "app/gui/job_row.h"
 
 namespace chiro::gui {
 
@@ -26,7 +24,22 @@ GpdmDock::GpdmDock(QWidget* parent) : QDockWidget(tr("GPDM"), parent) {
   source_ = new QLabel(panel);
   source_->setWordWrap(true);
   layout->addWidget(source_);
+  AddTrainingForm(panel, layout);
+  row_ = new JobRow(tr("Train from the current run"), panel);
+  layout->addWidget(row_);
+  view_ = new widgets::LatentView(panel);
+  view_->setMinimumHeight(220);
+  view_->setToolTip(tr("Click or drag along a curve to see its pose in the 3D view; drag elsewhere to orbit"));
+  layout->addWidget(view_, 1);
+  AddDisplayRow(panel, layout);
+  AddSamplingRow(panel, layout);
+  AddScrubRow(panel, layout);
+  setWidget(panel);
+  ConnectControls();
+  SetModel(std::nullopt);
+}
 
+void GpdmDock::AddTrainingForm(QWidget* panel, QBoxLayout* layout) {
   auto* form = new QFormLayout;
   latent_dim_ = new QComboBox(panel);
   latent_dim_->addItems({"2", "3", "4"});
@@ -53,29 +66,9 @@ GpdmDock::GpdmDock(QWidget* parent) : QDockWidget(tr("GPDM"), parent) {
   max_iterations_->setToolTip(tr("L-BFGS iterations at most, over all rounds of the w refresh"));
   form->addRow(tr("Max iterations"), max_iterations_);
   layout->addLayout(form);
+}
 
-  auto* buttons = new QHBoxLayout;
-  train_ = new QPushButton(tr("Train from the current run"), panel);
-  cancel_ = new QPushButton(tr("Cancel"), panel);
-  cancel_->setEnabled(false);
-  buttons->addWidget(train_);
-  buttons->addWidget(cancel_);
-  layout->addLayout(buttons);
-  progress_ = new QProgressBar(panel);
-  progress_->setRange(0, 1000);
-  progress_->setValue(0);
-  progress_->setTextVisible(true);
-  progress_->setFormat(QString());
-  layout->addWidget(progress_);
-  status_ = new QLabel(panel);
-  status_->setWordWrap(true);
-  layout->addWidget(status_);
-
-  view_ = new widgets::LatentView(panel);
-  view_->setMinimumHeight(220);
-  view_->setToolTip(tr("Click or drag along a curve to see its pose in the 3D view; drag elsewhere to orbit"));
-  layout->addWidget(view_, 1);
-
+void GpdmDock::AddDisplayRow(QWidget* panel, QBoxLayout* layout) {
   auto* show = new QHBoxLayout;
   colouring_ = new QComboBox(panel);
   colouring_->addItems({tr("time"), tr("wingbeat phase")});
@@ -91,7 +84,9 @@ GpdmDock::GpdmDock(QWidget* parent) : QDockWidget(tr("GPDM"), parent) {
   }
   show->addStretch(1);
   layout->addLayout(show);
+}
 
+void GpdmDock::AddSamplingRow(QWidget* panel, QBoxLayout* layout) {
   auto* extras = new QHBoxLayout;
   simulate_steps_ = new QSpinBox(panel);
   simulate_steps_->setRange(0, 5000);
@@ -110,7 +105,9 @@ GpdmDock::GpdmDock(QWidget* parent) : QDockWidget(tr("GPDM"), parent) {
   extras->addWidget(sample_);
   extras->addStretch(1);
   layout->addLayout(extras);
+}
 
+void GpdmDock::AddScrubRow(QWidget* panel, QBoxLayout* layout) {
   auto* bottom = new QHBoxLayout;
   scrub_ = new QSlider(Qt::Horizontal, panel);
   scrub_->setToolTip(tr("Scrub along the learned trajectory: its pose is shown in the 3D view"));
@@ -121,17 +118,15 @@ GpdmDock::GpdmDock(QWidget* parent) : QDockWidget(tr("GPDM"), parent) {
   bottom->addWidget(reset);
   auto* save = new QPushButton(tr("Save image…"), panel);
   save->setToolTip(tr("Save the latent view as a PNG"));
-  connect(save, &QPushButton::clicked, this, [this] {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Save the latent view"), "latent.png", tr("PNG images (*.png)"));
-    if (!file.isEmpty() && !view_->Snapshot().save(file, "PNG")) QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
-  });
+  connect(save, &QPushButton::clicked, this, &GpdmDock::SaveImage);
   bottom->addWidget(save);
   layout->addLayout(bottom);
-  setWidget(panel);
+}
 
-  connect(train_, &QPushButton::clicked, this, &GpdmDock::Train);
+void GpdmDock::ConnectControls() {
+  connect(row_->start_button(), &QPushButton::clicked, this, &GpdmDock::Train);
+  connect(row_->cancel_button(), &QPushButton::clicked, this, &GpdmDock::Cancel);
   connect(sample_, &QPushButton::clicked, this, &GpdmDock::Sample);
-  connect(cancel_, &QPushButton::clicked, this, &GpdmDock::Cancel);
   connect(colouring_, &QComboBox::currentIndexChanged, this, &GpdmDock::Redraw);
   for (QComboBox* dim : dims_) connect(dim, &QComboBox::currentIndexChanged, this, [this] {
     Redraw();
@@ -145,8 +140,14 @@ GpdmDock::GpdmDock(QWidget* parent) : QDockWidget(tr("GPDM"), parent) {
     if (gpdm_ && row >= 0 && row < gpdm_->model.N()) PickLatent(gpdm_->model.X.row(row).transpose());
   });
   connect(view_, &widgets::LatentView::latentPicked, this, &GpdmDock::PickLatent);
-  SetModel(std::nullopt);
 }
+
+void GpdmDock::SaveImage() {
+  const QString file = QFileDialog::getSaveFileName(this, tr("Save the latent view"), "latent.png", tr("PNG images (*.png)"));
+  if (!file.isEmpty() && !view_->Snapshot().save(file, "PNG")) QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
+}
+
+QLabel* GpdmDock::status() const { return row_->status(); }
 
 void GpdmDock::SetDocument(WorkbenchDocument* document, const ComparedRuns* runs) {
   job_.Abandon();
@@ -172,7 +173,7 @@ void GpdmDock::SetDocument(WorkbenchDocument* document, const ComparedRuns* runs
     });
     auto loaded = exporting::LoadProjectGpdm(document->project());
     if (loaded) stored = std::move(*loaded);
-    else status_->setText(QString::fromStdString(loaded.error().message));
+    else row_->status()->setText(QString::fromStdString(loaded.error().message));
   }
   SetModel(std::move(stored));
   ReadSourceRun();
@@ -189,67 +190,64 @@ void GpdmDock::showEvent(QShowEvent* event) {
 }
 
 void GpdmDock::Busy(bool busy) {
-  train_->setEnabled(!busy);
+  row_->SetBusy(busy);
   sample_->setEnabled(!busy && gpdm_.has_value());
-  cancel_->setEnabled(busy);
+}
+
+gpdm::TrainOptions GpdmDock::TrainingOptions() const {
+  gpdm::TrainOptions options;
+  options.latent_dim = latent_dim_->currentText().toInt();
+  options.max_iterations = max_iterations_->value();
+  if (!balanced_->isChecked()) options.balance = 1.0;
+  return options;
 }
 
 void GpdmDock::Train() {
   if (!document_ || !runs_ || job_.running()) return;
   if (runs_->runs().empty()) {
-    status_->setText(tr("Check a run in the Estimator dock first: the model learns its poses."));
+    row_->status()->setText(tr("Check a run in the Estimator dock first: the model learns its poses."));
     return;
   }
   const ComparedRun& run = runs_->runs().front();
-  auto poses = std::make_shared<exporting::FlightPoses>(exporting::RotationalPoses(document_->skeleton(), *run.angles,
-                                                                                          first_frame_->value(), last_frame_->value()));
-  gpdm::TrainOptions options;
-  options.latent_dim = latent_dim_->currentText().toInt();
-  options.max_iterations = max_iterations_->value();
-  if (!balanced_->isChecked()) options.balance = 1.0;
-  const std::int64_t run_id = run.id;
-  const QString run_title = run.title();
+  const Training training{run.id, run.title(),
+                          std::make_shared<exporting::FlightPoses>(exporting::RotationalPoses(
+                              document_->skeleton(), *run.angles, first_frame_->value(), last_frame_->value()))};
   Busy(true);
-  progress_->setValue(0);
-  progress_->setFormat(tr("training…"));
-  status_->setText(tr("Training on %1 frames x %2 DOF of run %3…").arg(poses->poses.rows()).arg(poses->poses.cols()).arg(run_title));
+  row_->Began(tr("Training on %1 frames x %2 DOF of run %3…")
+                  .arg(training.poses->poses.rows()).arg(training.poses->poses.cols()).arg(training.run_title),
+              tr("training…"));
   job_.Start(
-      [this, poses, options, run_id, run_title](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
-        auto summary = std::make_shared<gpdm::TrainSummary>();
-        auto model = std::make_shared<util::Expected<gpdm::Model>>(
-            gpdm::Train(poses->poses, poses->segments, options, *summary, progress, &cancel));
-        const bool cancelled = cancel.cancelled();
-        return std::function<void()>([this, poses, model, summary, run_id, run_title, cancelled] {
-          Busy(false);
-          if (!*model) {
-            progress_->setFormat(QString());
-            status_->setText(QString::fromStdString(model->error().message));
-            return;
-          }
-          if (cancelled) {
-            progress_->setFormat(tr("cancelled"));
-            status_->setText(tr("Cancelled; the project's model is unchanged."));
-            return;
-          }
-          (*model)->columns = poses->names;
-          exporting::ProjectGpdm trained{std::move(**model), run_id, poses->frames, poses->dofs};
-          const util::Status saved = exporting::SaveProjectGpdm(document_->project(), trained);
-          progress_->setValue(1000);
-          progress_->setFormat(tr("objective %1").arg(summary->final.total(), 0, 'g', 7));
-          status_->setText(tr("q = %1 from run %2 (%3 x %4): objective %5 -> %6 in %7 iterations, %8 s (%9). %10")
-                               .arg(trained.model.q()).arg(run_title).arg(trained.model.N()).arg(trained.model.D())
-                               .arg(summary->initial.total(), 0, 'g', 7).arg(summary->final.total(), 0, 'g', 7)
-                               .arg(summary->iterations).arg(summary->seconds, 0, 'f', 2)
-                               .arg(QString::fromStdString(summary->stop_reason))
-                               .arg(saved ? tr("Saved in the project.") : QString::fromStdString(saved.error().message)));
-          SetModel(std::move(trained));
-          ReadSourceRun();
-        });
+      [this, training, options = TrainingOptions()](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
+        gpdm::TrainSummary summary;
+        auto model = gpdm::Train(training.poses->poses, training.poses->segments, options, summary, progress, &cancel);
+        auto trained = std::make_shared<Trained>(Trained{std::move(model), summary, cancel.cancelled()});
+        return std::function<void()>([this, training, trained] { FinishTraining(training, *trained); });
       },
-      [this](double fraction, const std::string& message) {
-        progress_->setValue(static_cast<int>(1000 * fraction));
-        progress_->setFormat(QString::fromStdString(message));
-      });
+      row_->Reporter());
+}
+
+void GpdmDock::FinishTraining(const Training& training, Trained& trained) {
+  Busy(false);
+  if (!trained.model) return row_->Ended(JobRow::End::kFailed, QString::fromStdString(trained.model.error().message));
+  if (trained.cancelled) return row_->Ended(JobRow::End::kCancelled, tr("Cancelled; the project's model is unchanged."));
+  trained.model->columns = training.poses->names;
+  exporting::ProjectGpdm gpdm{std::move(*trained.model), training.run_id, training.poses->frames, training.poses->dofs};
+  const util::Status saved = document_->SaveGpdm(gpdm);
+  row_->Ended(JobRow::End::kDone,
+              tr("%1 %2").arg(TrainingReport(gpdm, training, trained.summary),
+                              saved ? tr("Saved in the project.") : QString::fromStdString(saved.error().message)),
+              tr("objective %1").arg(trained.summary.final.total(), 0, 'g', 7));
+  SetModel(std::move(gpdm));
+  ReadSourceRun();
+}
+
+QString GpdmDock::TrainingReport(const exporting::ProjectGpdm& gpdm, const Training& training,
+                                 const gpdm::TrainSummary& summary) const {
+  const QString model = tr("q = %1 from run %2 (%3 x %4)").arg(gpdm.model.q()).arg(training.run_title)
+                            .arg(gpdm.model.N()).arg(gpdm.model.D());
+  const QString objective = tr("objective %1 -> %2").arg(summary.initial.total(), 0, 'g', 7).arg(summary.final.total(), 0, 'g', 7);
+  const QString effort = tr("%1 iterations, %2 s").arg(summary.iterations).arg(summary.seconds, 0, 'f', 2);
+  return tr("%1: %2 in %3 (%4).").arg(model, objective, effort, QString::fromStdString(summary.stop_reason));
 }
 
 void GpdmDock::Sample() {
@@ -257,33 +255,25 @@ void GpdmDock::Sample() {
   gpdm::HmcOptions options;
   options.samples = samples_->value();
   options.burn_in = samples_->value();
-  auto model = std::make_shared<gpdm::Model>(gpdm_->model);
   Busy(true);
-  progress_->setValue(0);
-  progress_->setFormat(tr("sampling…"));
+  row_->Began(tr("HMC: drawing %1 sample trajectories…").arg(options.samples), tr("sampling…"));
   job_.Start(
-      [this, model, options](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
-        auto result = std::make_shared<util::Expected<gpdm::HmcResult>>(gpdm::SampleTrajectories(*model, options, progress, &cancel));
-        return std::function<void()>([this, result] {
-          Busy(false);
-          if (!*result) {
-            progress_->setFormat(QString());
-            status_->setText(tr("HMC: %1").arg(QString::fromStdString(result->error().message)));
-            return;
-          }
-          samples_drawn_ = (*result)->samples;
-          progress_->setValue(1000);
-          progress_->setFormat(tr("%1 samples").arg(samples_drawn_.size()));
-          status_->setText(tr("HMC: %1 sample trajectories, acceptance %2, step size %3")
-                               .arg(samples_drawn_.size()).arg((*result)->acceptance_rate, 0, 'f', 2)
-                               .arg((*result)->step_size, 0, 'g', 3));
-          Redraw();
-        });
+      [this, model = gpdm_->model, options](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
+        auto result = std::make_shared<util::Expected<gpdm::HmcResult>>(gpdm::SampleTrajectories(model, options, progress, &cancel));
+        return std::function<void()>([this, result] { FinishSampling(*result); });
       },
-      [this](double fraction, const std::string& message) {
-        progress_->setValue(static_cast<int>(1000 * fraction));
-        progress_->setFormat(QString::fromStdString(message));
-      });
+      row_->Reporter());
+}
+
+void GpdmDock::FinishSampling(const util::Expected<gpdm::HmcResult>& result) {
+  Busy(false);
+  if (!result) return row_->Ended(JobRow::End::kFailed, tr("HMC: %1").arg(QString::fromStdString(result.error().message)));
+  samples_drawn_ = result->samples;
+  row_->Ended(JobRow::End::kDone,
+              tr("HMC: %1 sample trajectories, acceptance %2, step size %3")
+                  .arg(samples_drawn_.size()).arg(result->acceptance_rate, 0, 'f', 2).arg(result->step_size, 0, 'g', 3),
+              tr("%1 samples").arg(samples_drawn_.size()));
+  Redraw();
 }
 
 void GpdmDock::SetModel(std::optional<exporting::ProjectGpdm> gpdm) {
@@ -308,7 +298,7 @@ void GpdmDock::SetModel(std::optional<exporting::ProjectGpdm> gpdm) {
     scrub_->setValue(0);
     scrub_->setEnabled(gpdm_.has_value());
   }
-  if (!gpdm_ && status_->text().isEmpty()) status_->setText(tr("No model yet in this project."));
+  if (!gpdm_ && row_->status()->text().isEmpty()) row_->status()->setText(tr("No model yet in this project."));
   Busy(job_.running());
   Redraw();
   view_->ResetView();

@@ -65,8 +65,8 @@ MainWindow::MainWindow() {
   RefreshTitle();
 }
 
-// The docks are destroyed after the document (as children of the window): a
-// tracking run on the dock's thread must end before the document goes.
+// The docks are destroyed after the document (as children of the window): their
+// jobs are abandoned first, so no finishing step reaches a document that has gone.
 MainWindow::~MainWindow() {
   tuning_dock_->SetDocument(nullptr);
   gpdm_dock_->SetDocument(nullptr, nullptr);
@@ -86,7 +86,7 @@ bool MainWindow::OpenProject(const QString& path) {
     return false;
   }
   play_timer_.stop();
-  tuning_dock_->SetDocument(nullptr);  // its run reads the old document
+  tuning_dock_->SetDocument(nullptr);  // its run's finishing step writes to the old document
   gpdm_dock_->SetDocument(nullptr, nullptr);
   document_ = std::move(*opened);
   document_->SetAutoAdvance(QSettings().value("label/auto_advance", false).toBool());

@@ -8,12 +8,12 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
 
+#include "app/gui/job_row.h"
 #include "core/export/project_export.h"
 
 namespace chiro::gui {
@@ -58,6 +58,29 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   auto* panel = new QWidget(this);
   auto* layout = new QVBoxLayout(panel);
   auto* form = new QFormLayout;
+  AddSettings(panel, form);
+  name_ = new QLineEdit(panel);
+  name_->setPlaceholderText(tr("the method"));
+  form->addRow(tr("Run name"), name_);
+  layout->addLayout(form);
+  live_ = new QCheckBox(tr("Re-run on the labelled frames when a setting changes"), panel);
+  layout->addWidget(live_);
+  row_ = new JobRow(tr("Run over the sequence"), panel);
+  layout->addWidget(row_);
+  layout->addWidget(new QLabel(tr("Runs in the project"), panel));
+  runs_ = new QListWidget(panel);
+  runs_->setMinimumHeight(80);
+  layout->addWidget(runs_, 1);
+  // Scrolls rather than making the window taller than the screen allows.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(panel);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  setWidget(scroll);
+  ConnectControls();
+}
+
+void TuningDock::AddSettings(QWidget* panel, QFormLayout* form) {
   method_ = Choice(panel, {"isc", "ci", "std"}, tr("ISC: groups in turn, each re-correcting the ones inboard; CI: groups in turn; "
                                                    "std: all 51 states at once"));
   pixel_noise_ = Number(panel, 0.1, 50, 3, " px", tr("Standard deviation of a label (the paper: 3 px)"));
@@ -74,8 +97,13 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   translation_noise_ = Number(panel, 0, 200, 0, " mm", tr("Process noise of the body translation per frame (0: the preset's)"));
   translation_noise_->setSpecialValueText(tr("preset"));
   form->addRow(tr("  translation"), translation_noise_);
-  sigma_points_ = Choice(panel, {"authors", "merwe"}, tr("Sigma points: the authors' (lambda 2, alpha 0.25, beta 2) or van der Merwe's"));
+  AddSigmaPoints(panel, form);
   translation_model_ = Choice(panel, {"random-walk", "damped-velocity"}, tr("How the body moves between frames"));
+  form->addRow(tr("Body translation"), translation_model_);
+}
+
+void TuningDock::AddSigmaPoints(QWidget* panel, QFormLayout* form) {
+  sigma_points_ = Choice(panel, {"authors", "merwe"}, tr("Sigma points: the authors' (lambda 2, alpha 0.25, beta 2) or van der Merwe's"));
   form->addRow(tr("Sigma points"), sigma_points_);
   auto sigma_number = [&](double hi, const QString& tip) {
     auto* box = Number(panel, -0.01, hi, -0.01, QString(), tip);
@@ -93,45 +121,16 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
     sigma_row->addWidget(box, 1);
   }
   form->addRow(QString(), sigma_row);
-  form->addRow(tr("Body translation"), translation_model_);
-  name_ = new QLineEdit(panel);
-  name_->setPlaceholderText(tr("the method"));
-  form->addRow(tr("Run name"), name_);
-  layout->addLayout(form);
+}
 
-  live_ = new QCheckBox(tr("Re-run on the labelled frames when a setting changes"), panel);
-  layout->addWidget(live_);
-  auto* buttons = new QHBoxLayout;
-  run_ = new QPushButton(tr("Run over the sequence"), panel);
-  cancel_ = new QPushButton(tr("Cancel"), panel);
-  cancel_->setEnabled(false);
-  buttons->addWidget(run_);
-  buttons->addWidget(cancel_);
-  layout->addLayout(buttons);
-  progress_ = new QProgressBar(panel);
-  progress_->setRange(0, 1000);
-  layout->addWidget(progress_);
-  status_ = new QLabel(panel);
-  status_->setWordWrap(true);
-  layout->addWidget(status_);
-  layout->addWidget(new QLabel(tr("Runs in the project"), panel));
-  runs_ = new QListWidget(panel);
-  runs_->setMinimumHeight(80);
-  layout->addWidget(runs_, 1);
-  // Scrolls rather than making the window taller than the screen allows.
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(panel);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  setWidget(scroll);
-
-  connect(run_, &QPushButton::clicked, this, &TuningDock::RunOverSequence);
+void TuningDock::ConnectControls() {
+  connect(row_->start_button(), &QPushButton::clicked, this, &TuningDock::RunOverSequence);
+  connect(row_->cancel_button(), &QPushButton::clicked, this, &TuningDock::CancelRun);
   connect(runs_, &QListWidget::itemChanged, this, [this] {
     const std::vector<std::int64_t> ids = CheckedRuns();
     checked_ = std::set<std::int64_t>(ids.begin(), ids.end());
     emit runsChecked(ids);
   });
-  connect(cancel_, &QPushButton::clicked, this, &TuningDock::CancelRun);
   live_timer_.setSingleShot(true);
   live_timer_.setInterval(300);  // a burst of spin-box steps starts one run
   connect(&live_timer_, &QTimer::timeout, this, [this] { Start(/*live=*/true); });
@@ -140,24 +139,15 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   for (QDoubleSpinBox* box : group_noise_) connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
   for (QDoubleSpinBox* box : {pixel_noise_, translation_noise_, sigma_alpha_, sigma_beta_, sigma_spread_})
     connect(box, &QDoubleSpinBox::valueChanged, this, &TuningDock::SettingChanged);
-  connect(live_, &QCheckBox::toggled, this, [this](bool on) {
-    if (on) return SettingChanged();  // the current settings, at once
-    if (running_live_) CancelRun();
-    emit liveAngles(nullptr);
-  });
+  connect(live_, &QCheckBox::toggled, this, &TuningDock::LiveToggled);
 }
 
-TuningDock::~TuningDock() {
-  CancelRun();
-  Join();
-}
+QLabel* TuningDock::status() const { return row_->status(); }
 
 void TuningDock::SetDocument(WorkbenchDocument* document) {
-  CancelRun();
-  Join();       // its worker reads the old document's skeleton
-  ++sequence_;  // and its report, still queued, must not land in the new one
-  run_->setEnabled(true);
-  cancel_->setEnabled(false);
+  live_timer_.stop();
+  job_.Abandon();  // its report, still queued, must not land in the new document
+  row_->SetBusy(false);
   document_ = document;
   checked_.clear();
   RefreshRuns();
@@ -189,102 +179,77 @@ void TuningDock::RunOverSequence() { Start(/*live=*/false); }
 
 void TuningDock::CancelRun() {
   live_timer_.stop();
-  if (cancel_token_) cancel_token_->Cancel();
+  job_.Cancel();
 }
 
 void TuningDock::SettingChanged() {
   if (!live_->isChecked() || !document_) return;
-  if (running() && !running_live_) return;  // a stored run is never cut short by a live one
+  if (job_.running() && !job_.running_supersedable()) return;  // a stored run is never cut short by a live one
   CancelRun();
   live_timer_.start();
 }
 
+void TuningDock::LiveToggled(bool on) {
+  if (on) return SettingChanged();  // the current settings, at once
+  live_timer_.stop();
+  if (job_.running_supersedable()) job_.Cancel();
+  emit liveAngles(nullptr);
+}
+
 void TuningDock::Start(bool live) {
   if (!document_) return;
-  if (running()) {
-    if (!live || !running_live_) return;  // one run at a time; only a live run gives way, to a newer live one
-    CancelRun();
-    Join();
-  }
-  running_live_ = live;
-  running_settings_ = Settings();
-  const auto options = tracking::ToEstimatorOptions(running_settings_);
-  if (!options) {
-    status_->setText(QString::fromStdString(options.error().message));
-    return;
-  }
+  if (job_.running() && !(live && job_.running_supersedable())) return;  // only a live run gives way, to a newer live one
+  Request request{live, name_->text().toStdString(), Settings(), 0};
+  const auto options = tracking::ToEstimatorOptions(request.settings);
+  if (!options) return row_->status()->setText(QString::fromStdString(options.error().message));
   auto tracks = document_->project().AllLabels();
-  if (!tracks) {
-    status_->setText(QString::fromStdString(tracks.error().message));
-    return;
-  }
-  live_first_frame_ = 0;
-  const camera::PointTracks2d input = live ? LabelledRange(*tracks, live_first_frame_) : *tracks;
-  cancel_token_ = std::make_shared<util::CancelToken>();
-  run_->setEnabled(false);
-  cancel_->setEnabled(true);
-  progress_->setValue(0);
-  status_->setText(live ? tr("Re-running on the labelled frames…") : tr("Running over the sequence…"));
-  const kinematics::Skeleton& skeleton = document_->skeleton();  // SetDocument joins before the document goes
-  const int sequence = ++sequence_;
-  worker_ = std::thread([this, sequence, live, &skeleton, cameras = document_->cameras(), input, options = *options,
-                         token = cancel_token_] {
-    auto progress = [this, sequence](double fraction, const std::string&) {
-      QMetaObject::invokeMethod(this, [this, sequence, fraction] {
-        if (sequence == sequence_) progress_->setValue(static_cast<int>(1000 * fraction));
-      }, Qt::QueuedConnection);
-    };
+  if (!tracks) return row_->status()->setText(QString::fromStdString(tracks.error().message));
+  camera::PointTracks2d input = live ? LabelledRange(*tracks, request.first_frame) : std::move(*tracks);
+  row_->Began(live ? tr("Re-running on the labelled frames…") : tr("Running over the sequence…"));
+  // The worker has copies of what it reads; only the finishing step, on the GUI thread, touches the dock.
+  BackgroundJob::Work work = [this, request, skeleton = document_->skeleton(), cameras = document_->cameras(),
+                              input = std::move(input), options = *options](const util::ProgressCallback& progress,
+                                                                            const util::CancelToken& cancel) {
     auto outcome = std::make_shared<util::Expected<tracking::TrackOutcome>>(
-        tracking::TrackLabels(skeleton, cameras, input, options, progress, token.get()));
-    QMetaObject::invokeMethod(this, [this, sequence, live, outcome] { Finished(sequence, live, outcome); }, Qt::QueuedConnection);
-  });
+        tracking::TrackLabels(skeleton, cameras, input, options, progress, &cancel));
+    return std::function<void()>([this, request, outcome] { Finished(request, *outcome); });
+  };
+  if (live) job_.Supersede(std::move(work), row_->Reporter());
+  else job_.Start(std::move(work), row_->Reporter());
 }
 
-void TuningDock::Join() {
-  if (worker_.joinable()) worker_.join();
+void TuningDock::Finished(const Request& request, const util::Expected<tracking::TrackOutcome>& outcome) {
+  if (!outcome) return row_->Ended(JobRow::End::kFailed, QString::fromStdString(outcome.error().message));
+  const tracking::TrackOutcome& result = *outcome;
+  if (result.run.cancelled) return row_->Ended(JobRow::End::kCancelled, tr("Cancelled; nothing stored."));
+  const QString figures = Figures(result);
+  if (!request.live) return Store(request, result, figures);
+  row_->Ended(JobRow::End::kDone, tr("Live, on the labelled frames: %1").arg(figures));
+  EmitLiveAngles(request, result);
 }
 
-void TuningDock::Finished(int sequence, bool live, std::shared_ptr<util::Expected<tracking::TrackOutcome>> outcome) {
-  if (sequence != sequence_ || !document_) return;  // replaced (and joined) by a newer run or document
-  Join();
-  run_->setEnabled(true);
-  cancel_->setEnabled(false);
-  if (!*outcome) {
-    status_->setText(QString::fromStdString(outcome->error().message));
-    return;
-  }
-  const tracking::TrackOutcome& result = **outcome;
-  if (result.run.cancelled) {
-    status_->setText(tr("Cancelled; nothing stored."));
-    return;
-  }
-  progress_->setValue(1000);
-  const QString figures = tr("%1 frames, reprojection RMSE %2 px, %3 divergence events, %4 ms per frame")
-                              .arg(result.run.frames.size())
-                              .arg(result.summary["reprojection_rmse_px"].get<double>(), 0, 'f', 3)
-                              .arg(result.run.events.size())
-                              .arg(result.summary["median_ms_per_frame"].get<double>(), 0, 'f', 2);
-  if (live) {
-    status_->setText(tr("Live, on the labelled frames: %1").arg(figures));
-    EmitLiveAngles(result);
-    return;
-  }
-  const session::SavedRun run = tracking::MakeSavedRun(name_->text().toStdString(), running_settings_, result,
-                                                       document_->skeleton(), exporting::FrameRate(document_->project()));
-  const auto id = document_->project().SaveRun(run);
-  if (!id) {
-    status_->setText(QString::fromStdString(id.error().message));
-    return;
-  }
-  status_->setText(tr("Stored run %1 '%2': %3").arg(*id).arg(QString::fromStdString(run.name), figures));
+QString TuningDock::Figures(const tracking::TrackOutcome& result) const {
+  return tr("%1 frames, reprojection RMSE %2 px, %3 divergence events, %4 ms per frame")
+      .arg(result.run.frames.size())
+      .arg(result.summary["reprojection_rmse_px"].get<double>(), 0, 'f', 3)
+      .arg(result.run.events.size())
+      .arg(result.summary["median_ms_per_frame"].get<double>(), 0, 'f', 2);
+}
+
+void TuningDock::Store(const Request& request, const tracking::TrackOutcome& result, const QString& figures) {
+  const session::SavedRun run = tracking::MakeSavedRun(request.name, request.settings, result, document_->skeleton(),
+                                                       exporting::FrameRate(document_->project()));
+  const auto id = document_->SaveRun(run);
+  if (!id) return row_->Ended(JobRow::End::kFailed, QString::fromStdString(id.error().message));
+  row_->Ended(JobRow::End::kDone, tr("Stored run %1 '%2': %3").arg(*id).arg(QString::fromStdString(run.name), figures));
   checked_.insert(*id);  // a new run is plotted beside the ones checked
   RefreshRuns();
   emit runStored(*id);
 }
 
 // The live run's angles over the project's frames (NaN outside the labelled range), for the plots and the 3D view.
-void TuningDock::EmitLiveAngles(const tracking::TrackOutcome& result) {
-  const session::SavedRun run = tracking::MakeSavedRun("live", running_settings_, result, document_->skeleton(),
+void TuningDock::EmitLiveAngles(const Request& request, const tracking::TrackOutcome& result) {
+  const session::SavedRun run = tracking::MakeSavedRun("live", request.settings, result, document_->skeleton(),
                                                        exporting::FrameRate(document_->project()));
   auto angles = exporting::ReadRunAngles(document_->project(), run);
   if (!angles) return;
@@ -293,10 +258,10 @@ void TuningDock::EmitLiveAngles(const tracking::TrackOutcome& result) {
   const Eigen::Index frames = document_->num_frames(), dofs = angles->mean.cols();
   aligned->mean = Eigen::MatrixXd::Constant(frames, dofs, std::nan(""));
   aligned->sigma = aligned->mean;
-  const Eigen::Index rows = std::min<Eigen::Index>(angles->mean.rows(), frames - live_first_frame_);
+  const Eigen::Index rows = std::min<Eigen::Index>(angles->mean.rows(), frames - request.first_frame);
   if (rows > 0) {
-    aligned->mean.middleRows(live_first_frame_, rows) = angles->mean.topRows(rows);
-    aligned->sigma.middleRows(live_first_frame_, rows) = angles->sigma.topRows(rows);
+    aligned->mean.middleRows(request.first_frame, rows) = angles->mean.topRows(rows);
+    aligned->sigma.middleRows(request.first_frame, rows) = angles->sigma.topRows(rows);
   }
   emit liveAngles(aligned);
 }

@@ -1,50 +1,52 @@
 // The "Estimator" dock: the filter's settings (method, pixel noise, process
 // noise per group and for the body translation, sigma points, translation
-// model), "Run over the sequence" on a worker thread with progress and
-// Cancel, the runs stored in the project, and an optional live re-run over
-// the labelled frames whenever a setting changes (its figures shown, not stored).
+// model), "Run over the sequence" in the background with progress and Cancel,
+// the runs stored in the project, and an optional live re-run over the
+// labelled frames whenever a setting changes (its figures shown, not stored).
+// Runs go through a BackgroundJob: a live run gives way to the next setting's
+// live run, while a stored run is never cut short by one.
 #pragma once
 
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
 #include <set>
+#include <string>
 #include <vector>
-#include <thread>
 
+#include "app/gui/background_job.h"
 #include "app/gui/workbench_document.h"
 #include "core/export/project_export.h"
 #include "core/tracking/track_labels.h"
-#include "core/util/progress.h"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QListWidget;
-class QProgressBar;
-class QPushButton;
 
 namespace chiro::gui {
+
+class JobRow;
 
 class TuningDock : public QDockWidget {
   Q_OBJECT
 
  public:
   explicit TuningDock(QWidget* parent = nullptr);
-  ~TuningDock() override;
-  void SetDocument(WorkbenchDocument* document);  // cancels and waits for a run of the previous one
+  void SetDocument(WorkbenchDocument* document);  // abandons a run of the previous one
 
   tracking::EstimatorSettings Settings() const;
   // Runs over every frame (stored as `name`, empty: the method) or, live, over the labelled frames only.
   void RunOverSequence();
   void CancelRun();
-  bool running() const { return worker_.joinable(); }
+  bool running() const { return job_.running(); }
 
   QComboBox* method_box() const { return method_; }
   QListWidget* runs_list() const { return runs_; }
-  QLabel* status() const { return status_; }
+  QLabel* status() const;
 
  signals:
   void runStored(std::int64_t id);
@@ -53,12 +55,25 @@ class TuningDock : public QDockWidget {
   void liveAngles(std::shared_ptr<const exporting::RunAngles> angles);
 
  private:
+  // What a run was started with, for its finishing step.
+  struct Request {
+    bool live = false;
+    std::string name;
+    tracking::EstimatorSettings settings;
+    int first_frame = 0;  // the project frame of the run's first row
+  };
+
+  void AddSettings(QWidget* panel, QFormLayout* form);
+  void AddSigmaPoints(QWidget* panel, QFormLayout* form);
+  void ConnectControls();
   void Start(bool live);
-  void Finished(int sequence, bool live, std::shared_ptr<util::Expected<tracking::TrackOutcome>> outcome);
-  void Join();
+  void Finished(const Request& request, const util::Expected<tracking::TrackOutcome>& outcome);
+  void Store(const Request& request, const tracking::TrackOutcome& result, const QString& figures);
+  QString Figures(const tracking::TrackOutcome& result) const;
   void RefreshRuns();
-  void EmitLiveAngles(const tracking::TrackOutcome& result);
+  void EmitLiveAngles(const Request& request, const tracking::TrackOutcome& result);
   void SettingChanged();
+  void LiveToggled(bool on);
   std::vector<std::int64_t> CheckedRuns() const;
 
   WorkbenchDocument* document_ = nullptr;
@@ -69,18 +84,11 @@ class TuningDock : public QDockWidget {
   QDoubleSpinBox *sigma_alpha_, *sigma_beta_, *sigma_spread_;  // lowest value: the sigma-point set's own
   QLineEdit* name_;
   QCheckBox* live_;
-  QPushButton *run_, *cancel_;
-  QProgressBar* progress_;
-  QLabel* status_;
+  JobRow* row_;
   QListWidget* runs_;
   QTimer live_timer_;
-  std::thread worker_;
-  std::shared_ptr<util::CancelToken> cancel_token_;  // one per run: a token stays cancelled
-  tracking::EstimatorSettings running_settings_;
   std::set<std::int64_t> checked_;  // kept across list refreshes
-  bool running_live_ = false;
-  int live_first_frame_ = 0;  // the project frame of the live run's first row
-  int sequence_ = 0;  // of the latest run: reports of a cancelled, replaced one are dropped
+  BackgroundJob job_;               // last: it stops before the rest goes
 };
 
 }  // namespace chiro::gui

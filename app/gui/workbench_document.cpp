@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "app/gui/label_command.h"
+#include "core/export/flight_gpdm.h"
 #include "core/session/project_setup.h"
 #include "core/video/blob_centroid.h"
 #include "core/video/frame_source.h"
@@ -312,6 +313,12 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   }
   undo_.push(all);
   return static_cast<int>(shown.size());
+}
+
+util::Expected<std::int64_t> WorkbenchDocument::SaveRun(const session::SavedRun& run) { return project_.SaveRun(run); }
+
+util::Status WorkbenchDocument::SaveGpdm(const exporting::ProjectGpdm& gpdm) {
+  return exporting::SaveProjectGpdm(project_, gpdm);
 }
 
 }  // namespace chiro::gui

@@ -9,7 +9,8 @@
 // filter replays at most 16 frames per event (after a jump, or an edit of an
 // earlier frame), and only once the shown frame is decoded, so the window stays
 // responsive; until it has caught up the frame is guided by reprojection, then
-// labelsChanged brings its predictions.
+// labelsChanged brings its predictions. Runs and the GPDM model are saved
+// through the document too; it gives the project out only to read.
 #pragma once
 
 #include <QObject>
@@ -29,6 +30,10 @@
 #include "core/util/expected.h"
 #include "core/video/frame_loader.h"
 
+namespace chiro::exporting {
+struct ProjectGpdm;
+}  // namespace chiro::exporting
+
 namespace chiro::gui {
 
 struct LabelKey {
@@ -46,7 +51,8 @@ class WorkbenchDocument : public QObject {
                                                                  video::LoaderOptions loader_options = {});
   ~WorkbenchDocument() override;
 
-  session::Project& project() { return project_; }
+  // To read; what the workbench writes goes through the document (labels, runs, the GPDM).
+  const session::Project& project() const { return project_; }
   const kinematics::Skeleton& skeleton() const { return project_.skeleton(); }
   const std::vector<camera::Camera>& cameras() const { return project_.calibration().cameras; }
   QUndoStack* undo_stack() { return &undo_; }
@@ -90,6 +96,10 @@ class WorkbenchDocument : public QObject {
 
   // The one write path, for LabelCommand. Returns false (and reports) when the file refused it.
   bool ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label, bool flagged = false);
+
+  // A run into the project file (its id), and the project's GPDM (replacing the one before).
+  util::Expected<std::int64_t> SaveRun(const session::SavedRun& run);
+  util::Status SaveGpdm(const exporting::ProjectGpdm& gpdm);
 
  signals:
   void frameChanged(int frame);

@@ -1,6 +1,7 @@
 // The estimator dock in the real window: a run over the sequence in the
 // background lands in the project; Cancel stores nothing; a live re-run
-// follows a changed setting in the plot; two runs are compared in the plots and the 3D view.
+// follows a changed setting in the plot, and a changed setting does not cut
+// short a stored run; two runs are compared in the plots and the 3D view.
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
@@ -102,6 +103,23 @@ TEST(TuningDock, ALiveReRunFollowsAChangedSettingInThePlotWithoutStoringIt) {
 
   dock.findChild<QCheckBox*>()->setChecked(false);
   EXPECT_TRUE(plots.plot()->series().empty()) << "the live curve goes with live";
+}
+
+TEST(TuningDock, AChangedSettingNeverCutsShortAStoredRun) {
+  const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo", 4, 0.3, 30);  // 36 frames
+  MainWindow window;
+  test::OpenAndShow(window, project, 2);
+  TuningDock& dock = *window.tuning_dock();
+  dock.findChild<QCheckBox*>()->setChecked(true);
+  ASSERT_TRUE(test::WaitUntil([&] { return dock.status()->text().startsWith("Live"); }, 30000))
+      << dock.status()->text().toStdString();
+  dock.RunOverSequence();
+  ASSERT_TRUE(dock.running());
+  dock.findChildren<QDoubleSpinBox*>().front()->setValue(10);  // with live on, a change re-runs; not over a stored run
+  ASSERT_TRUE(test::WaitUntil([&] { return !dock.running() && dock.runs_list()->count() == 1; }, 60000))
+      << dock.status()->text().toStdString();
+  EXPECT_TRUE(dock.status()->text().startsWith("Stored run")) << dock.status()->text().toStdString();
+  EXPECT_EQ(RunsInFile(project).size(), 1U);
 }
 
 TEST(TuningDock, TwoRunsOfDifferentSettingsArePlottedAndOverlaidIn3DAndAClickOnThePlotJumps) {
