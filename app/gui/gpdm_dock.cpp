@@ -143,8 +143,10 @@ void GpdmDock::ConnectControls() {
 }
 
 void GpdmDock::SaveImage() {
-  const QString file = QFileDialog::getSaveFileName(this, tr("Save the latent view"), "latent.png", tr("PNG images (*.png)"));
-  if (!file.isEmpty() && !view_->Snapshot().save(file, "PNG")) QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Save the latent view"), "latent.png", tr("PNG images (*.png)"));
+  if (!file.isEmpty() && !view_->Snapshot().save(file, "PNG"))
+    QMessageBox::warning(this, tr("Save image"), tr("Cannot write %1").arg(file));
 }
 
 QLabel* GpdmDock::status() const { return row_->status(); }
@@ -217,7 +219,8 @@ void GpdmDock::Train() {
                   .arg(training.poses->poses.rows()).arg(training.poses->poses.cols()).arg(training.run_title),
               tr("training…"));
   job_.Start(
-      [this, training, options = TrainingOptions()](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
+      [this, training, options = TrainingOptions()](const util::ProgressCallback& progress,
+                                                    const util::CancelToken& cancel) {
         gpdm::TrainSummary summary;
         auto model = gpdm::Train(training.poses->poses, training.poses->segments, options, summary, progress, &cancel);
         auto trained = std::make_shared<Trained>(Trained{std::move(model), summary, cancel.cancelled()});
@@ -229,7 +232,8 @@ void GpdmDock::Train() {
 void GpdmDock::FinishTraining(const Training& training, Trained& trained) {
   Busy(false);
   if (!trained.model) return row_->Ended(JobRow::End::kFailed, QString::fromStdString(trained.model.error().message));
-  if (trained.cancelled) return row_->Ended(JobRow::End::kCancelled, tr("Cancelled; the project's model is unchanged."));
+  if (trained.cancelled)
+    return row_->Ended(JobRow::End::kCancelled, tr("Cancelled; the project's model is unchanged."));
   trained.model->columns = training.poses->names;
   exporting::ProjectGpdm gpdm{std::move(*trained.model), training.run_id, training.poses->frames, training.poses->dofs};
   const util::Status saved = document_->SaveGpdm(gpdm);
@@ -245,7 +249,8 @@ QString GpdmDock::TrainingReport(const exporting::ProjectGpdm& gpdm, const Train
                                  const gpdm::TrainSummary& summary) const {
   const QString model = tr("q = %1 from run %2 (%3 x %4)").arg(gpdm.model.q()).arg(training.run_title)
                             .arg(gpdm.model.N()).arg(gpdm.model.D());
-  const QString objective = tr("objective %1 -> %2").arg(summary.initial.total(), 0, 'g', 7).arg(summary.final.total(), 0, 'g', 7);
+  const QString objective =
+      tr("objective %1 -> %2").arg(summary.initial.total(), 0, 'g', 7).arg(summary.final.total(), 0, 'g', 7);
   const QString effort = tr("%1 iterations, %2 s").arg(summary.iterations).arg(summary.seconds, 0, 'f', 2);
   return tr("%1: %2 in %3 (%4).").arg(model, objective, effort, QString::fromStdString(summary.stop_reason));
 }
@@ -259,7 +264,8 @@ void GpdmDock::Sample() {
   row_->Began(tr("HMC: drawing %1 sample trajectories…").arg(options.samples), tr("sampling…"));
   job_.Start(
       [this, model = gpdm_->model, options](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
-        auto result = std::make_shared<util::Expected<gpdm::HmcResult>>(gpdm::SampleTrajectories(model, options, progress, &cancel));
+        auto result =
+            std::make_shared<util::Expected<gpdm::HmcResult>>(gpdm::SampleTrajectories(model, options, progress, &cancel));
         return std::function<void()>([this, result] { FinishSampling(*result); });
       },
       row_->Reporter());
@@ -267,7 +273,8 @@ void GpdmDock::Sample() {
 
 void GpdmDock::FinishSampling(const util::Expected<gpdm::HmcResult>& result) {
   Busy(false);
-  if (!result) return row_->Ended(JobRow::End::kFailed, tr("HMC: %1").arg(QString::fromStdString(result.error().message)));
+  if (!result)
+    return row_->Ended(JobRow::End::kFailed, tr("HMC: %1").arg(QString::fromStdString(result.error().message)));
   samples_drawn_ = result->samples;
   row_->Ended(JobRow::End::kDone,
               tr("HMC: %1 sample trajectories, acceptance %2, step size %3")

@@ -80,7 +80,8 @@ class GpdmDock : public QDockWidget {
   void ConnectControls();
   gpdm::TrainOptions TrainingOptions() const;
   void FinishTraining(const Training& training, Trained& trained);
-  QString TrainingReport(const exporting::ProjectGpdm& model, const Training& training, const gpdm::TrainSummary& summary) const;
+  QString TrainingReport(const exporting::ProjectGpdm& model, const Training& training,
+                         const gpdm::TrainSummary& summary) const;
   void FinishSampling(const util::Expected<gpdm::HmcResult>& result);
   void SaveImage();
   void SetModel(std::optional<exporting::ProjectGpdm> gpdm);

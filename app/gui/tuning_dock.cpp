@@ -103,7 +103,8 @@ void TuningDock::AddSettings(QWidget* panel, QFormLayout* form) {
 }
 
 void TuningDock::AddSigmaPoints(QWidget* panel, QFormLayout* form) {
-  sigma_points_ = Choice(panel, {"authors", "merwe"}, tr("Sigma points: the authors' (lambda 2, alpha 0.25, beta 2) or van der Merwe's"));
+  sigma_points_ = Choice(panel, {"authors", "merwe"},
+                         tr("Sigma points: the authors' (lambda 2, alpha 0.25, beta 2) or van der Merwe's"));
   form->addRow(tr("Sigma points"), sigma_points_);
   auto sigma_number = [&](double hi, const QString& tip) {
     auto* box = Number(panel, -0.01, hi, -0.01, QString(), tip);
@@ -198,7 +199,8 @@ void TuningDock::LiveToggled(bool on) {
 
 void TuningDock::Start(bool live) {
   if (!document_) return;
-  if (job_.running() && !(live && job_.running_supersedable())) return;  // only a live run gives way, to a newer live one
+  // One run at a time; only a live run gives way, to a newer live one.
+  if (job_.running() && !(live && job_.running_supersedable())) return;
   Request request{live, name_->text().toStdString(), Settings(), 0};
   const auto options = tracking::ToEstimatorOptions(request.settings);
   if (!options) return row_->status()->setText(QString::fromStdString(options.error().message));
