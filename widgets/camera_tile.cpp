@@ -326,7 +326,8 @@ void CameraTile::mouseReleaseEvent(QMouseEvent* event) {
   const bool on_header = press_->y() <= 2 * fontMetrics().height() + 4 && press_->x() <= width() / 2.0;
   if (press_button_ == Qt::LeftButton && !image_.empty() && !on_header) {
     if (dragged_marker_ >= 0 && moved) {
-      emit labelMoved(camera::MarkerIndex(dragged_marker_), camera::CameraIndex(camera_), ImageFromWidget(event->position()));
+      emit labelMoved(camera::MarkerIndex(dragged_marker_), camera::CameraIndex(camera_),
+                      ImageFromWidget(event->position()));
     } else if (!moved) {
       emit clicked(camera_, ImageFromWidget(event->position()));
     }

@@ -286,7 +286,8 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   for (int k = 0; k < num_cameras(); ++k) {
     const LabelKey key = Here(MarkerIndex(marker), CameraIndex(k));
     const labelling::Prediction& prediction = PredictionAt(key.marker, key.camera);
-    if (labelling::Acceptable(prediction, guidance_->provenance(key.marker, key.camera))) shown.emplace_back(key, prediction);
+    if (labelling::Acceptable(prediction, guidance_->provenance(key.marker, key.camera)))
+      shown.emplace_back(key, prediction);
   }
   if (shown.empty()) return 0;
   auto* all = new QUndoCommand(tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(shown.size()));

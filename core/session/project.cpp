@@ -139,7 +139,8 @@ int Project::num_frames() const {
 }
 
 void Project::CheckIndices(const LabelKey& key) const {
-  CHIRO_CHECK(key.camera.value >= 0 && static_cast<size_t>(key.camera.value) < sources_.size(), "camera index out of range");
+  CHIRO_CHECK(key.camera.value >= 0 && static_cast<size_t>(key.camera.value) < sources_.size(),
+              "camera index out of range");
   CHIRO_CHECK(key.marker.value >= 0 && static_cast<size_t>(key.marker.value) < skeleton_.markers().size(),
               "marker index out of range");
 }
