@@ -19,6 +19,7 @@ add_executable(chiro_tests
   export/reprojection_residuals_test.cpp
   export/flight_gpdm_test.cpp
   tracking/estimator_settings_test.cpp
+  tracking/start_fit_test.cpp
   filter/unscented_update_test.cpp
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
@@ -32,7 +33,9 @@ add_executable(chiro_tests
   video/blob_centroid_test.cpp
   synth/flight_video_test.cpp
   synth/h264_writer_test.cpp
-  cli/chiro_cli_test.cpp)
+  cli/cli_run.cpp
+  cli/chiro_cli_test.cpp
+  cli/input_traps_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::tracking chiro::export chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
   GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)

@@ -31,6 +31,7 @@ struct ProjectOptions {
   std::string points;
   // track
   EstimatorFlags estimator;
+  bool force = false;
   std::string run_name;
 };
 
@@ -120,7 +121,10 @@ void ExportPoints(const ProjectOptions& o) {
 void Track(const ProjectOptions& o) {
   session::Project project = OpenProject(o.project);
   const camera::PointTracks2d tracks = OrThrow(project.AllLabels());
-  const TrackOutcome outcome = TrackLabels(project.skeleton(), project.calibration().cameras, tracks, o.estimator);
+  tracking::StartFitPolicy policy;  // labels are stored top-left; a wrong origin is fixed by importing again
+  policy.force = o.force;
+  policy.how_to_force = "--force tracks anyway";
+  const TrackOutcome outcome = TrackLabels(project.skeleton(), project.calibration().cameras, tracks, o.estimator, policy);
   const session::SavedRun run =
       tracking::MakeSavedRun(o.run_name, o.estimator, outcome, project.skeleton(), exporting::FrameRate(project));
   const std::int64_t id = OrThrow(project.SaveRun(run));
@@ -166,6 +170,7 @@ void AddProjectCommand(CLI::App& app) {
   CLI::App* track = project->add_subcommand("track", "Run an estimator over the labels and store the run in the project");
   track->add_option("project", o->project, "P.chiro")->required();
   AddEstimatorOptions(*track, o->estimator);
+  AddForceOption(*track, o->force);
   track->add_option("--name", o->run_name, "The run's name (default: the method)");
   track->callback([o] { Track(*o); });
 

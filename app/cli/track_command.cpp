@@ -17,6 +17,7 @@ struct TrackOptions {
   double fps = 120;
   std::string origin;
   EstimatorFlags estimator;
+  bool force = false;
   std::string out;
   std::string summary;
 };
@@ -25,7 +26,11 @@ void Run(const TrackOptions& o) {
   const kinematics::Skeleton s = LoadSkeleton(o.skeleton);
   auto [calibration, labels] = LoadCalibrationAndPoints(o.input, o.points, o.origin);
   const camera::PointTracks2d tracks = AlignToSkeleton(labels, s, o.points);
-  const TrackOutcome outcome = TrackLabels(s, calibration.cameras, tracks, o.estimator);
+  tracking::StartFitPolicy policy;
+  if (!o.origin.empty()) policy.points_origin = *camera::ParsePixelOrigin(o.origin);
+  policy.force = o.force;
+  policy.how_to_force = "--force tracks anyway";
+  const TrackOutcome outcome = TrackLabels(s, calibration.cameras, tracks, o.estimator, policy);
   OrThrow(util::WriteTextFile(o.out, tracking::StatesCsv(s, outcome.run, o.fps)));
   if (!o.summary.empty()) OrThrow(util::WriteTextFile(o.summary, outcome.summary.dump(2) + "\n"));
   fmt::print(stderr, "wrote {}\n", o.out);
@@ -43,6 +48,7 @@ void AddTrackCommand(CLI::App& app) {
   track->add_option("--origin", o->origin, "Image origin of the points: top-left or bottom-left")
       ->check(CLI::IsMember({"top-left", "bottom-left"}));
   AddEstimatorOptions(*track, o->estimator);
+  AddForceOption(*track, o->force);
   track->add_option("--out", o->out, "STATES.csv: per frame, every DOF and its sigma")->required();
   track->add_option("--summary", o->summary, "SUMMARY.json");
   track->callback([o] { Run(*o); });

@@ -61,11 +61,22 @@ void AddEstimatorOptions(CLI::App& command, EstimatorFlags& f) {
       ->check(CLI::IsMember({"random-walk", "constant-velocity"}))->capture_default_str();
 }
 
+void AddForceOption(CLI::App& command, bool& force) {
+  command.add_flag("--force", force,
+                   "Track even when the start pose explains its labels far worse than the pixel noise "
+                   "(a calibration in mm, points with the other origin)");
+}
+
 TrackOutcome TrackLabels(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
-                         const camera::PointTracks2d& tracks, const EstimatorFlags& flags) {
+                         const camera::PointTracks2d& tracks, const EstimatorFlags& flags,
+                         const tracking::StartFitPolicy& policy) {
   const filter::EstimatorOptions options = OrThrow(tracking::ToEstimatorOptions(flags));
-  TrackOutcome outcome = OrThrow(tracking::TrackLabels(s, cameras, tracks, options, StderrProgress("tracking")));
-  fmt::print(stderr, "\nstart pose fitted to the markers of frame {}\n", outcome.start_frame);
+  auto tracked = tracking::TrackLabels(s, cameras, tracks, options, StderrProgress("tracking"), nullptr, policy);
+  if (!tracked) throw CommandError(tracked.error().message);
+  TrackOutcome outcome = std::move(*tracked);
+  fmt::print(stderr, "\nstart pose fitted to the markers of frame {} (reprojection RMSE {:.3g} px)\n", outcome.start_frame,
+             outcome.start_fit.rmse_px);
+  if (!outcome.start_fit.message.empty()) fmt::print(stderr, "warning (--force): {}\n", outcome.start_fit.message);
   const filter::TrackResult& run = outcome.run;
   fmt::print(stderr, "{}: {} frames, median {:.2f} ms per frame, reprojection RMSE {:.3g} px, {} divergence events\n",
              filter::MethodName(options.method), run.frames.size(), outcome.summary["median_ms_per_frame"].get<double>(),

@@ -23,9 +23,14 @@ using EstimatorFlags = tracking::EstimatorSettings;
 void AddEstimatorOptions(CLI::App& command, EstimatorFlags& flags);
 
 using tracking::TrackOutcome;
+// --force: track even when the start pose fits far worse than the pixel noise.
+void AddForceOption(CLI::App& command, bool& force);
+
 // tracking::TrackLabels with progress and a summary on stderr; a CommandError
-// when the settings are wrong or no frame has enough markers to start.
+// when the settings are wrong, no frame has enough markers to start, or the
+// start fit is poor and not forced (a warning on stderr when forced).
 TrackOutcome TrackLabels(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
-                         const camera::PointTracks2d& tracks, const EstimatorFlags& flags);
+                         const camera::PointTracks2d& tracks, const EstimatorFlags& flags,
+                         const tracking::StartFitPolicy& policy);
 
 }  // namespace chiro::cli

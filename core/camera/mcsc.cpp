@@ -13,6 +13,12 @@ namespace fs = std::filesystem;
 using util::Error;
 using util::Expected;
 
+// GNU Octave heads its matrices with "# Created by Octave ...", "# name: Pmat", "# rows: 3" and so on.
+bool IsComment(const std::string& line) {
+  const std::string trimmed = util::Trim(line);
+  return !trimmed.empty() && trimmed.front() == '#';
+}
+
 Expected<Matrix34d> ReadPmat(const std::string& path) {
   auto text = util::ReadTextFile(path);
   if (!text) return text.error();
@@ -21,7 +27,7 @@ Expected<Matrix34d> ReadPmat(const std::string& path) {
   const auto lines = util::SplitLines(*text);
   for (size_t l = 0; l < lines.size(); ++l) {
     const auto fields = util::SplitBlanks(lines[l]);
-    if (fields.empty()) continue;
+    if (fields.empty() || IsComment(lines[l])) continue;
     const int line_number = static_cast<int>(l + 1);
     if (row == 3) return Error::At(path, line_number, "expected 3 rows of a 3x4 projection matrix, found more");
     if (fields.size() != 4) return Error::At(path, line_number, "expected 4 numbers, found " + std::to_string(fields.size()));
@@ -36,7 +42,8 @@ Expected<Matrix34d> ReadPmat(const std::string& path) {
   return P;
 }
 
-// Lines "K11 = 1000.0" .. "K33 = 1", then "kc1 = ..." .. "kc4 = ..." (k1 k2 p1 p2).
+// Lines "K11 = 1000.0" .. "K33 = 1", then "kc1 = ..." .. "kc4 = ..." (k1 k2 p1 p2), each
+// with an optional trailing ';' (written by MATLAB scripts).
 Expected<LensDistortion> ReadRad(const std::string& path) {
   auto text = util::ReadTextFile(path);
   if (!text) return text.error();
@@ -44,7 +51,7 @@ Expected<LensDistortion> ReadRad(const std::string& path) {
   const auto lines = util::SplitLines(*text);
   for (size_t l = 0; l < lines.size(); ++l) {
     const std::string line = util::Trim(lines[l]);
-    if (line.empty()) continue;
+    if (line.empty() || IsComment(line)) continue;
     const size_t equals = line.find('=');
     const int line_number = static_cast<int>(l + 1);
     if (equals == std::string::npos) return Error::At(path, line_number, "expected 'NAME = VALUE'");
@@ -78,7 +85,7 @@ std::vector<ImageSize> ReadResolutions(const fs::path& folder) {
   if (!text) return sizes;
   for (const std::string& line : util::SplitLines(*text)) {
     const auto fields = util::SplitBlanks(line);
-    if (fields.size() < 2) continue;
+    if (fields.size() < 2 || IsComment(line)) continue;
     const auto w = util::ParseDouble(fields[0]), h = util::ParseDouble(fields[1]);
     sizes.push_back(w && h ? ImageSize{static_cast<int>(*w), static_cast<int>(*h)} : ImageSize{});
   }

@@ -77,7 +77,7 @@ void RefineGaussNewton(const std::vector<LinearView>& views, int max_iterations,
 }
 
 // DLTdv's dlt_reconstruct: inhomogeneous least squares on the DLT equations.
-bool LinearDltdv(const std::vector<LinearView>& views, Eigen::Vector3d& x, double& algebraic_residual) {
+bool LinearDltdv(const std::vector<LinearView>& views, Eigen::Vector3d& x) {
   const Eigen::Index n = static_cast<Eigen::Index>(views.size());
   Eigen::MatrixXd m1(2 * n, 3);
   Eigen::VectorXd m2(2 * n);
@@ -92,7 +92,6 @@ bool LinearDltdv(const std::vector<LinearView>& views, Eigen::Vector3d& x, doubl
     m2(2 * i + 1) = c[7] - v;
   }
   x = m1.colPivHouseholderQr().solve(m2);
-  algebraic_residual = std::sqrt((m2 - m1 * x).squaredNorm() / static_cast<double>(2 * n - 3));
   return x.allFinite();
 }
 
@@ -117,7 +116,7 @@ TriangulatedPoint Triangulate(const std::vector<Camera>& cameras, const std::vec
   }
   Eigen::Vector3d x;
   if (options.method == TriangulationMethod::kDltdv) {
-    if (!LinearDltdv(views, x, result.dltdv_residual)) {
+    if (!LinearDltdv(views, x)) {
       result.failure = "DLT equations are singular";
       return result;
     }
@@ -132,9 +131,7 @@ TriangulatedPoint Triangulate(const std::vector<Camera>& cameras, const std::vec
   result.x_in_world = x;
   for (const LinearView& v : views) result.reprojection_errors_px.push_back(v.camera->Project(x) - v.raw_px);
   result.ssr_px2 = SumSquaredReprojection(views, x);
-  if (options.method == TriangulationMethod::kRefined) {
-    result.dltdv_residual = std::sqrt(result.ssr_px2 / static_cast<double>(2 * views.size() - 3));
-  }
+  result.dltdv_residual = std::sqrt(result.ssr_px2 / static_cast<double>(2 * views.size() - 3));
   return result;
 }
 

@@ -6,14 +6,14 @@
 // Gauss-Newton with step halving (Hartley & Zisserman, ch. 12).
 //
 // kDltdv: DLTdv's dlt_reconstruct exactly: the inhomogeneous least-squares
-// solution of the DLT equations (P scaled to P(2,3) = 1) on undistorted pixels,
-// and its residual  sqrt(sum (m2 - m1 X)^2 / (2n - 3))  in the DLT equations'
-// units. Use it to reproduce DLTdv's xyzpts.csv and xyzres.csv.
+// solution of the DLT equations (P scaled to P(2,3) = 1) on undistorted pixels.
+// Use it to reproduce DLTdv's xyzpts.csv and xyzres.csv.
 //
 // Residuals for both: ssr_px2 is the sum of squared raw-pixel reprojection
-// errors; dltdv_residual is sqrt(ssr_px2 / (2n - 3)) for kRefined, DLTdv's
-// algebraic residual for kDltdv. A point seen by fewer than two cameras is
-// reported missing, never guessed.
+// errors of the solution (the camera's own projection, lens included), and
+// dltdv_residual is DLTdv's  sqrt(ssr_px2 / (2n - 3))  over the n cameras that
+// see the point (the dltres DLTdv 7 and 8 write). A point seen by fewer than
+// two cameras is reported missing, never guessed.
 #pragma once
 
 #include <Eigen/Core>

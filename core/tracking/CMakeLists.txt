@@ -1,3 +1,3 @@
 chiro_add_module(tracking
-  SOURCES track_labels.cpp
+  SOURCES start_fit.cpp track_labels.cpp
   DEPS chiro::session chiro::filter chiro::kinematics chiro::camera chiro::util nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -52,12 +52,17 @@ nlohmann::json ToJson(const EstimatorSettings& s) {
 
 util::Expected<TrackOutcome> TrackLabels(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
                                          const camera::PointTracks2d& tracks, const filter::EstimatorOptions& options,
-                                         const util::ProgressCallback& progress, const util::CancelToken* cancel) {
+                                         const util::ProgressCallback& progress, const util::CancelToken* cancel,
+                                         const StartFitPolicy& policy) {
   TrackOutcome outcome;
-  Eigen::VectorXd q0;
-  outcome.start_frame = filter::InitialPoseFromLabels(s, cameras, tracks, q0);
+  const StartFit start = FitStartPose(s, cameras, tracks);
+  outcome.start_frame = start.frame;
   if (outcome.start_frame < 0) return util::Error{"no frame has 6 or more markers seen by 2 cameras: cannot find a start pose"};
-  outcome.run = filter::RunTracker(s, cameras, tracks, options, q0, progress, cancel);
+  outcome.start_fit = DiagnoseStartFit(start, s, cameras, tracks, options.pixel_noise_px, policy.points_origin);
+  if (outcome.start_fit.problem != StartFitProblem::kNone && !policy.force) {
+    return util::Error{outcome.start_fit.message + " (" + policy.how_to_force + ")"};
+  }
+  outcome.run = filter::RunTracker(s, cameras, tracks, options, start.q0, progress, cancel);
   const filter::TrackResult& run = outcome.run;
   const filter::ReprojectionStats reprojection = filter::Reprojection(s, cameras, tracks, run.frames);
   nlohmann::json per_camera = nlohmann::json::array();  // in calibration order (natural), not sorted as text
@@ -71,6 +76,8 @@ util::Expected<TrackOutcome> TrackLabels(const kinematics::Skeleton& s, const st
   outcome.summary = {{"method", filter::MethodName(options.method)},
                      {"frames", run.frames.size()},
                      {"start_pose_frame", outcome.start_frame},
+                     {"start_pose_rmse_px", outcome.start_fit.rmse_px},
+                     {"start_pose_warning", outcome.start_fit.message},
                      {"median_ms_per_frame", run.frame_ms.empty() ? 0.0 : util::Median(run.frame_ms)},
                      {"reprojection_rmse_px", reprojection.rmse_px},
                      {"reprojection_rmse_px_per_camera", per_camera},

@@ -11,6 +11,7 @@
 #include "core/filter/track.h"
 #include "core/kinematics/skeleton.h"
 #include "core/session/project.h"
+#include "core/tracking/start_fit.h"
 #include "core/util/expected.h"
 #include "core/util/progress.h"
 
@@ -38,19 +39,29 @@ filter::TranslationModel ParseTranslationModel(const std::string& name);
 filter::RotationModel ParseRotationModel(const std::string& name);
 nlohmann::json ToJson(const EstimatorSettings& settings);
 
-struct TrackOutcome {
-  filter::TrackResult run;
-  int start_frame = -1;    // the frame the start pose was fitted to
-  nlohmann::json summary;  // method, frames, start frame, timing, reprojection, divergence events
+// What a run does with a start pose that fits far worse than the pixel noise
+// (start_fit.h): refuse with the diagnosis, unless forced.
+struct StartFitPolicy {
+  camera::PixelOrigin points_origin = camera::PixelOrigin::kTopLeft;  // the origin the points were given in
+  bool force = false;
+  std::string how_to_force = "force the run to track anyway";  // the refusal's last words (chiro: --force)
 };
 
-// Fits the start pose to the labels, runs the estimator (progress and cancel
-// passed on) and measures the reprojection. An error when no frame has enough
-// markers to start; a cancelled run comes back with run.cancelled set.
+struct TrackOutcome {
+  filter::TrackResult run;
+  int start_frame = -1;         // the frame the start pose was fitted to
+  StartFitDiagnosis start_fit;  // a problem only when forced past it
+  nlohmann::json summary;       // method, frames, start frame and fit, timing, reprojection, divergence events
+};
+
+// Fits the start pose to the labels, checks it, runs the estimator (progress and
+// cancel passed on) and measures the reprojection. An error when no frame has
+// enough markers to start, or when the start fit is poor and not forced (the
+// message names the likely cause); a cancelled run comes back with run.cancelled set.
 util::Expected<TrackOutcome> TrackLabels(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras,
                                          const camera::PointTracks2d& tracks, const filter::EstimatorOptions& options,
                                          const util::ProgressCallback& progress = {},
-                                         const util::CancelToken* cancel = nullptr);
+                                         const util::CancelToken* cancel = nullptr, const StartFitPolicy& policy = {});
 
 // One row per frame: frame, time, every DOF's value and sigma, NIS and rows.
 std::string StatesCsv(const kinematics::Skeleton& skeleton, const filter::TrackResult& run, double fps);

@@ -279,25 +279,40 @@ TEST(DltCsv, MalformedFilesNameTheLineAndColumn) {
   EXPECT_NE(read.error().message.find("profile.txt:1: expected 12 numbers"), std::string::npos) << read.error().message;
 }
 
-TEST(Mcsc, PmatAndRadFiles) {
-  const auto cameras = test::MakeTestRig(3);
-  const std::string dir = test::MakeTempDir();
-  std::string resolutions;
+// How the files come out of MultiCamSelfCal: as MATLAB writes them, or as GNU
+// Octave does (a "#" header before each matrix, rows led by a space, and
+// "K11 = 657.4;" in the .rad files).
+enum class McscWriter { kMatlab, kOctave };
+
+void WriteMcscFolder(const std::string& dir, const std::vector<Camera>& cameras, McscWriter writer) {
+  const bool octave = writer == McscWriter::kOctave;
+  const std::string header = "# Created by Octave 7.3.0, Mon Dec 14 10:22:31 2026 UTC <user@host>\n";
+  std::string resolutions = octave ? header + "# name: res\n# type: matrix\n# rows: 3\n# columns: 2\n" : "";
   for (size_t k = 0; k < cameras.size(); ++k) {
     const Camera& c = cameras[k];
-    WriteFile(dir + "/camera" + std::to_string(k + 1) + ".Pmat.cal", Numbers(c.P() / c.P().norm(), " "));
+    std::string pmat = octave ? header + "# name: Pmat\n# type: matrix\n# rows: 3\n# columns: 4\n" : "";
+    for (const std::string& row : util::SplitLines(Numbers(c.P() / c.P().norm(), " "))) pmat += (octave ? " " : "") + row + "\n";
+    if (octave) pmat += "\n\n";
+    WriteFile(dir + "/camera" + std::to_string(k + 1) + ".Pmat.cal", pmat);
     const auto& K = c.lens()->K();
     const auto& d = c.lens()->coefficients();
+    const std::string end = octave ? ";\n" : "\n";
     std::string rad;
     for (int r = 0; r < 3; ++r)
       for (int col = 0; col < 3; ++col)
-        rad += "K" + std::to_string(r + 1) + std::to_string(col + 1) + " = " + util::FormatDouble(K(r, col)) + "\n";
-    rad += "\nkc1 = " + util::FormatDouble(d.k1) + "\nkc2 = " + util::FormatDouble(d.k2) + "\nkc3 = " +
-           util::FormatDouble(d.p1) + "\nkc4 = " + util::FormatDouble(d.p2) + "\n";
+        rad += "K" + std::to_string(r + 1) + std::to_string(col + 1) + " = " + util::FormatDouble(K(r, col)) + end;
+    rad += "\nkc1 = " + util::FormatDouble(d.k1) + end + "kc2 = " + util::FormatDouble(d.k2) + end + "kc3 = " +
+           util::FormatDouble(d.p1) + end + "kc4 = " + util::FormatDouble(d.p2) + end;
     WriteFile(dir + "/" + std::to_string(k + 1) + ".rad", rad);
-    resolutions += "1280 720\n";
+    resolutions += octave ? " 1280 720\n" : "1280 720\n";
   }
   WriteFile(dir + "/Res.dat", resolutions);
+}
+
+void ExpectMcscFolderRead(McscWriter writer) {
+  const auto cameras = test::MakeTestRig(3);
+  const std::string dir = test::MakeTempDir();
+  WriteMcscFolder(dir, cameras, writer);
   const auto read = ReadCalibration({dir});
   ASSERT_TRUE(read.ok()) << read.error().message;
   ASSERT_EQ(read->cameras.size(), 3u);
@@ -306,6 +321,7 @@ TEST(Mcsc, PmatAndRadFiles) {
   // The Bouguet model in .rad has no k3: compare with the rig's lens minus k3.
   for (size_t k = 0; k < cameras.size(); ++k) {
     DistortionCoefficients d = cameras[k].lens()->coefficients();
+    ASSERT_NE(d.k1, 0) << "the lens must be read, not left out";
     d.k3 = 0;
     const LensDistortion lens(cameras[k].lens()->K(), d);
     for (const Eigen::Vector3d& x : test::RandomPointsInVolume(5, 6)) {
@@ -313,6 +329,10 @@ TEST(Mcsc, PmatAndRadFiles) {
     }
   }
 }
+
+TEST(Mcsc, PmatAndRadFiles) { ExpectMcscFolderRead(McscWriter::kMatlab); }
+
+TEST(Mcsc, OctaveHeadersAndSemicolonsAreRead) { ExpectMcscFolderRead(McscWriter::kOctave); }
 
 TEST(Mcsc, MalformedPmat) {
   const std::string dir = test::MakeTempDir();

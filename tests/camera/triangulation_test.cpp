@@ -94,33 +94,52 @@ TEST(Triangulation, RefinementMinimisesPixelError) {
   EXPECT_NEAR(p.dltdv_residual, std::sqrt(ssr / (2 * 5 - 3)), 1e-12);
 }
 
-TEST(Triangulation, DltdvMethodSolvesDltdvsNormalEquations) {
-  // DLTdv: [u L9 - L1, u L10 - L2, u L11 - L3] X = L4 - u (and v), least squares.
+// The pixel a DLT camera's 11 coefficients give a point (DLTdv's dlt_inverse).
+Eigen::Vector2d DltPixel(const Dlt11& c, const Eigen::Vector3d& x) {
+  const double w = c[8] * x.x() + c[9] * x.y() + c[10] * x.z() + 1;
+  return {(c[0] * x.x() + c[1] * x.y() + c[2] * x.z() + c[3]) / w, (c[4] * x.x() + c[5] * x.y() + c[6] * x.z() + c[7]) / w};
+}
+
+TEST(Triangulation, DltdvMethodSolvesDltdvsNormalEquationsAndReportsItsPixelResidual) {
+  // DLTdv: [u L9 - L1, u L10 - L2, u L11 - L3] X = L4 - u (and v), least squares;
+  // its residual is sqrt(SSR / (2n - 3)), SSR over the pixel reprojection errors.
   const auto cameras = AsDlt(test::MakeTestRig(4), /*keep_lens=*/false);
-  const Eigen::Vector3d x = test::RandomPointsInVolume(1, 8).front();
-  auto observations = Observe(cameras, x);
   std::mt19937 random(9);
   std::normal_distribution<double> noise(0, 1.5);
-  for (auto& o : observations) o.raw_px += Eigen::Vector2d(noise(random), noise(random));
   TriangulationOptions options;
   options.method = TriangulationMethod::kDltdv;
-  const TriangulatedPoint p = Triangulate(cameras, observations, options);
-  ASSERT_TRUE(p.valid);
-  Eigen::MatrixXd m1(8, 3);
-  Eigen::VectorXd m2(8);
-  for (int k = 0; k < 4; ++k) {
-    const Dlt11 c = *cameras[static_cast<size_t>(k)].ToDlt11();
-    const double u = observations[static_cast<size_t>(k)].raw_px.x(), v = observations[static_cast<size_t>(k)].raw_px.y();
-    m1.row(2 * k) << u * c[8] - c[0], u * c[9] - c[1], u * c[10] - c[2];
-    m1.row(2 * k + 1) << v * c[8] - c[4], v * c[9] - c[5], v * c[10] - c[6];
-    m2(2 * k) = c[3] - u;
-    m2(2 * k + 1) = c[7] - v;
+  for (const Eigen::Vector3d& x : test::RandomPointsInVolume(5, 8)) {
+    auto observations = Observe(cameras, x);
+    observations.resize(3 + static_cast<size_t>(random() % 2));  // seen by 3 or 4 cameras
+    for (auto& o : observations) o.raw_px += Eigen::Vector2d(noise(random), noise(random));
+    const TriangulatedPoint p = Triangulate(cameras, observations, options);
+    ASSERT_TRUE(p.valid);
+    const int n = static_cast<int>(observations.size());
+    Eigen::MatrixXd m1(2 * n, 3);
+    Eigen::VectorXd m2(2 * n);
+    for (int k = 0; k < n; ++k) {
+      const Dlt11 c = *cameras[static_cast<size_t>(k)].ToDlt11();
+      const double u = observations[static_cast<size_t>(k)].raw_px.x(), v = observations[static_cast<size_t>(k)].raw_px.y();
+      m1.row(2 * k) << u * c[8] - c[0], u * c[9] - c[1], u * c[10] - c[2];
+      m1.row(2 * k + 1) << v * c[8] - c[4], v * c[9] - c[5], v * c[10] - c[6];
+      m2(2 * k) = c[3] - u;
+      m2(2 * k + 1) = c[7] - v;
+    }
+    const Eigen::Vector3d normal = (m1.transpose() * m1).inverse() * m1.transpose() * m2;
+    EXPECT_LT((p.x_in_world - normal).norm(), 1e-9);
+    double ssr = 0;
+    for (int k = 0; k < n; ++k) {
+      const Dlt11 c = *cameras[static_cast<size_t>(k)].ToDlt11();
+      ssr += (DltPixel(c, normal) - observations[static_cast<size_t>(k)].raw_px).squaredNorm();
+    }
+    const double dltres = std::sqrt(ssr / (2 * n - 3));
+    EXPECT_NEAR(p.dltdv_residual, dltres, 1e-9 * dltres);
+    // Noise of 1.5 px gives a residual of that order, so the check is not vacuous, and it is
+    // not the algebraic residual of the equations (in other units: scaled by the depth term).
+    EXPECT_GT(dltres, 0.1);
+    const double algebraic = std::sqrt((m2 - m1 * normal).squaredNorm() / (2 * n - 3));
+    EXPECT_GT(std::abs(algebraic - dltres), 1e-3 * dltres);
   }
-  const Eigen::Vector3d normal = (m1.transpose() * m1).inverse() * m1.transpose() * m2;
-  EXPECT_LT((p.x_in_world - normal).norm(), 1e-9);
-  EXPECT_NEAR(p.dltdv_residual, std::sqrt((m2 - m1 * normal).squaredNorm() / 5), 1e-9);
-  // Noise of 1.5 px gives a residual of that order, so the check is not vacuous.
-  EXPECT_GT(p.dltdv_residual, 0.1);
 }
 
 }  // namespace

@@ -1,35 +1,25 @@
 // Runs the chiro executable the way a user does, end to end.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <nlohmann/json.hpp>
-#include <opencv2/videoio.hpp>
-#include <sys/wait.h>
 
 #include "core/camera/calibration.h"
 #include "core/io/csv_matrix.h"
 #include "core/io/dltdv_points.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
-#include "tests/io/c3d_reader.h"
 #include "core/util/text.h"
+#include "tests/cli/cli_run.h"
+#include "tests/io/c3d_reader.h"
 #include "tests/support/scene.h"
 
 namespace chiro {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string out, err;
-};
-
-CliRun Chiro(const std::string& arguments, const std::string& dir) {
-  const std::string command =
-      std::string(CHIRO_CLI_PATH) + " " + arguments + " > " + dir + "/stdout.txt 2> " + dir + "/stderr.txt";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::ReadFile(dir + "/stdout.txt"),
-          test::ReadFile(dir + "/stderr.txt")};
-}
+using test::Chiro;
+using test::CliRun;
+using test::ReadCsvRows;
+using test::WriteVideos;
 
 // Writes a rig and the pixels of some points (some unseen) to dir.
 std::vector<Eigen::Vector3d> WriteScene(const std::string& dir, const std::vector<camera::Camera>& cameras) {
@@ -44,17 +34,6 @@ std::vector<Eigen::Vector3d> WriteScene(const std::string& dir, const std::vecto
       }
   EXPECT_TRUE(io::WriteXypts(dir + "/xypts.csv", tracks).ok());
   return points;
-}
-
-std::vector<std::vector<double>> ReadCsvRows(const std::string& path) {
-  std::vector<std::vector<double>> rows;
-  const auto lines = util::SplitLines(test::ReadFile(path));
-  for (size_t l = 1; l < lines.size(); ++l) {
-    std::vector<double> row;
-    for (const std::string& field : util::SplitFields(lines[l], ',')) row.push_back(*util::ParseDouble(field, true));
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 TEST(ChiroCli, TriangulateEndToEnd) {
@@ -160,18 +139,6 @@ TEST(ChiroCli, SkeletonInfoAndCalibConvert) {
       EXPECT_LT((read->cameras[k].ProjectLinear(x) - cameras[k].ProjectLinear(x)).norm(), 1e-6);
     }
   }
-}
-
-// Small videos, one per camera, of `frames` frames (MPEG-4 Part 2 in .mp4).
-std::vector<std::string> WriteVideos(const std::string& dir, int cameras, int frames) {
-  std::vector<std::string> paths;
-  for (int k = 0; k < cameras; ++k) {
-    paths.push_back(dir + "/cam" + std::to_string(k + 1) + ".mp4");
-    cv::VideoWriter writer(paths.back(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 120, cv::Size(64, 48));
-    EXPECT_TRUE(writer.isOpened());
-    for (int f = 0; f < frames; ++f) writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(20 * f, 0, 0)));
-  }
-  return paths;
 }
 
 // A synthetic flight (6 frames, 3 cameras) in dir/flight and a project over
