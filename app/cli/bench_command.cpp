@@ -75,9 +75,8 @@ void Run(const AnnotateOptions& o) {
   if (!guidance) throw CommandError("--guidance '" + o.guidance + "': expected none, reproject or filter");
   const auto method = filter::ParseMethod(o.method);
   if (!method) throw CommandError("--method '" + o.method + "': expected isc, ci or std");
-  if (o.cameras < 2) throw CommandError("--cameras must be at least 2");
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig({.num_cameras = o.cameras});
+  const std::vector<camera::Camera> cameras = MakeCheckedRig({.num_cameras = o.cameras});
   const synth::Flight flight = synth::SynthesiseFlight(bat, {.fps = o.fps, .seconds = o.seconds, .seed = o.seed});
   const camera::PointTracks2d truth = synth::ObserveFlight(bat, flight, cameras, {});
 
@@ -86,8 +85,8 @@ void Run(const AnnotateOptions& o) {
   options.estimator.method = *method;
   options.estimator.pixel_noise_px = o.filter_pixel_noise_px;
   options.accepted_noise_scale = o.accepted_noise_scale;
-  options.estimator.process.translation_model = tracking::ParseTranslationModel(o.translation);
-  options.estimator.process.rotation_model = tracking::ParseRotationModel(o.rotation);
+  options.estimator.process.translation_model = OrThrow(tracking::ParseTranslationModel(o.translation));
+  options.estimator.process.rotation_model = OrThrow(tracking::ParseRotationModel(o.rotation));
   if (!o.process_noise.empty()) OrThrow(filter::ParseProcessNoiseOverrides(o.process_noise, options.estimator.process));
   labelling::LabellingSession session(bat, cameras, truth.num_frames(), options);
   labelling::AnnotatorOptions annotator;

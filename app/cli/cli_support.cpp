@@ -64,6 +64,11 @@ LabelledCameras LoadCalibrationAndPoints(const CalibrationInput& input, const st
   return result;
 }
 
+std::vector<camera::Camera> MakeCheckedRig(synth::RigOptions rig) {
+  if (auto status = rig.Check(); !status) throw CommandError("--cameras: " + status.error().message);
+  return synth::MakeCameraRig(rig);
+}
+
 util::ProgressCallback StderrProgress(std::string what) {
   return [what = std::move(what)](double fraction, const std::string& message) {
     fmt::print(stderr, "\r{}: {} ({:.0f}%)   ", what, message, 100 * fraction);

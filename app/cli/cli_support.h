@@ -8,6 +8,7 @@
 #include "core/camera/calibration.h"
 #include "core/camera/point_tracks.h"
 #include "core/kinematics/skeleton.h"
+#include "core/synth/camera_rig.h"
 #include "core/util/expected.h"
 #include "core/util/progress.h"
 #include "core/util/statistics.h"
@@ -50,6 +51,9 @@ LabelledCameras LoadCalibrationAndPoints(const CalibrationInput& input, const st
                                          const std::string& origin);
 
 using util::Median;
+
+// The synthetic rig of --cameras cameras, refused (RigOptions::Check) with the flag named.
+std::vector<camera::Camera> MakeCheckedRig(synth::RigOptions rig);
 
 // Prints "\r<what>: <message> (NN%)" on stderr; end the line with fmt::print(stderr, "\n").
 util::ProgressCallback StderrProgress(std::string what);

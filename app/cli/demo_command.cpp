@@ -53,7 +53,6 @@ Eigen::VectorXd DemoPose(const kinematics::Skeleton& s, double t) {
 }
 
 void Run(const DemoOptions& options) {
-  if (options.cameras < 2) throw CommandError("--cameras must be at least 2");
   if (options.frames < 1) throw CommandError("--frames must be at least 1");
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
   fmt::print("skeleton: {} ({} links, {} DOF in groups", bat.name(), bat.links().size(), bat.num_dof());
@@ -62,7 +61,7 @@ void Run(const DemoOptions& options) {
 
   synth::RigOptions rig;
   rig.num_cameras = options.cameras;
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig(rig);
+  const std::vector<camera::Camera> cameras = MakeCheckedRig(rig);
   std::mt19937 random(options.seed);
   std::normal_distribution<double> noise(0, options.noise_px);
 

@@ -65,9 +65,8 @@ void Run(const ExperimentOptions& options) {
     if (!rate || *rate <= 0) throw CommandError("--fps '" + item + "': expected positive frame rates, e.g. 120,240,480");
     rates.push_back(*rate);
   }
-  if (options.cameras < 2) throw CommandError("--cameras must be at least 2");
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig({.num_cameras = options.cameras});
+  const std::vector<camera::Camera> cameras = MakeCheckedRig({.num_cameras = options.cameras});
   nlohmann::json out = {{"cameras", options.cameras}, {"noise_preset", options.noise_preset}, {"seconds", options.seconds}, {"noise_px", options.noise_px},
                         {"seed", options.seed}, {"runs", nlohmann::json::array()}};
   fmt::print("{:>5} {:>4}  {:>10} {:>7} {:>7} {:>7} {:>7} {:>7}  {:>8} {:>8} {:>6}\n", "fps", "", "trans mm", "g1 deg",

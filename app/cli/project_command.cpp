@@ -124,9 +124,10 @@ void Track(const ProjectOptions& o) {
   tracking::StartFitPolicy policy;  // labels are stored top-left; a wrong origin is fixed by importing again
   policy.force = o.force;
   policy.how_to_force = "--force tracks anyway";
-  const TrackOutcome outcome = TrackLabels(project.skeleton(), project.calibration().cameras, tracks, o.estimator, policy);
+  const tracking::EstimatorSettings settings = ToSettings(o.estimator);
+  const TrackOutcome outcome = TrackLabels(project.skeleton(), project.calibration().cameras, tracks, settings, policy);
   const session::SavedRun run =
-      tracking::MakeSavedRun(o.run_name, o.estimator, outcome, project.skeleton(), exporting::FrameRate(project));
+      tracking::MakeSavedRun(o.run_name, settings, outcome, project.skeleton(), exporting::FrameRate(project));
   const std::int64_t id = OrThrow(project.SaveRun(run));
   fmt::print("stored run {} '{}' in {}\n", id, run.name, o.project);
 }

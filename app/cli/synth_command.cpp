@@ -47,11 +47,10 @@ std::string TruthCsv(const kinematics::Skeleton& s, const synth::Flight& flight)
 }
 
 void Run(const SynthOptions& o) {
-  if (o.cameras < 2) throw CommandError("--cameras must be at least 2");
   if (o.dropout < 0 || o.dropout >= 1) throw CommandError("--dropout must be in [0, 1)");
   if (o.noise_px < 0) throw CommandError("--noise-px must not be negative");
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  const std::vector<camera::Camera> cameras = synth::MakeCameraRig({.num_cameras = o.cameras});
+  const std::vector<camera::Camera> cameras = MakeCheckedRig({.num_cameras = o.cameras});
   const synth::Flight flight = synth::SynthesiseFlight(
       bat, {.fps = o.fps, .seconds = o.seconds, .speed_m_per_s = o.speed, .wingbeat_hz = o.wingbeat, .seed = o.seed});
   synth::ObservationOptions observe;

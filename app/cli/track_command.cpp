@@ -30,9 +30,9 @@ void Run(const TrackOptions& o) {
   if (!o.origin.empty()) policy.points_origin = *camera::ParsePixelOrigin(o.origin);
   policy.force = o.force;
   policy.how_to_force = "--force tracks anyway";
-  const TrackOutcome outcome = TrackLabels(s, calibration.cameras, tracks, o.estimator, policy);
+  const TrackOutcome outcome = TrackLabels(s, calibration.cameras, tracks, ToSettings(o.estimator), policy);
   OrThrow(util::WriteTextFile(o.out, tracking::StatesCsv(s, outcome.run, o.fps)));
-  if (!o.summary.empty()) OrThrow(util::WriteTextFile(o.summary, outcome.summary.dump(2) + "\n"));
+  if (!o.summary.empty()) OrThrow(util::WriteTextFile(o.summary, tracking::ToJson(outcome.summary).dump(2) + "\n"));
   fmt::print(stderr, "wrote {}\n", o.out);
 }
 

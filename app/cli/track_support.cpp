@@ -41,24 +41,50 @@ camera::PointTracks2d AlignToSkeleton(const camera::PointTracks2d& tracks, const
 }
 
 void AddEstimatorOptions(CLI::App& command, EstimatorFlags& f) {
-  command.add_option("--method", f.method, "std | ci | isc")->check(CLI::IsMember({"std", "ci", "isc"}))->capture_default_str();
-  command.add_option("--pixel-noise", f.pixel_noise, "Pixel noise standard deviation (paper: 3)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+  command.add_option("--method", f.method, "std | ci | isc")->capture_default_str();
+  command.add_option("--pixel-noise", f.pixel_noise, "Pixel noise standard deviation (paper: 3)")->capture_default_str();
   command.add_option("--noise-preset", f.noise_preset, "Process noise: code (the authors' script) or paper (15 mm, 12 deg)")
-      ->check(CLI::IsMember({"code", "paper"}))->capture_default_str();
+      ->capture_default_str();
   command.add_option("--process-noise", f.process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
-  command.add_option("--sigma-points", f.sigma_points, "authors (lambda 2, alpha 0.25, beta 2) or merwe")
-      ->check(CLI::IsMember({"authors", "merwe"}))->capture_default_str();
-  command.add_option("--sigma-alpha", f.sigma_alpha, "Sigma-point alpha, in (0, 1] (default: the set's)")->check(CLI::NonNegativeNumber);
-  command.add_option("--sigma-beta", f.sigma_beta, "Sigma-point beta, >= 0 (default: the set's, 2)")->check(CLI::NonNegativeNumber);
-  command.add_option("--sigma-lambda", f.sigma_lambda, "The authors' set's lambda, >= 0 (default 2)")->check(CLI::NonNegativeNumber);
-  command.add_option("--sigma-kappa", f.sigma_kappa, "van der Merwe's kappa, >= 0 (default 0)")->check(CLI::NonNegativeNumber);
+  command.add_option("--sigma-points", f.sigma_points, "authors (lambda 2, alpha 0.25, beta 2) or merwe")->capture_default_str();
+  command.add_option("--sigma-alpha", f.sigma_alpha, "Sigma-point alpha, in (0, 1] (default: the set's)");
+  command.add_option("--sigma-beta", f.sigma_beta, "Sigma-point beta, >= 0 (default: the set's, 2)");
+  command.add_option("--sigma-lambda", f.sigma_lambda, "The authors' set's lambda, >= 0 (default 2)");
+  command.add_option("--sigma-kappa", f.sigma_kappa, "van der Merwe's kappa, >= 0 (default 0)");
   command.add_option("--square-root", f.square_root, "Sigma-point square root: symmetric (the authors') or cholesky")
-      ->check(CLI::IsMember({"symmetric", "cholesky"}))->capture_default_str();
+      ->capture_default_str();
   command.add_option("--translation", f.translation, "Body translation model: random-walk or damped-velocity")
-      ->check(CLI::IsMember({"random-walk", "damped-velocity"}))->capture_default_str();
+      ->capture_default_str();
   command.add_option("--rotation", f.rotation, "Joint angle model: random-walk (the paper) or constant-velocity")
-      ->check(CLI::IsMember({"random-walk", "constant-velocity"}))->capture_default_str();
+      ->capture_default_str();
+}
+
+namespace {
+
+template <typename T>
+T Flag(const char* flag, util::Expected<T> parsed) {
+  if (!parsed) throw CommandError(std::string(flag) + ": " + parsed.error().message);
+  return *parsed;
+}
+
+}  // namespace
+
+tracking::EstimatorSettings ToSettings(const EstimatorFlags& f) {
+  tracking::EstimatorSettings s;
+  s.method = Flag("--method", tracking::ParseMethodName(f.method));
+  s.pixel_noise_px = f.pixel_noise;
+  s.noise_preset = Flag("--noise-preset", tracking::ParseNoisePreset(f.noise_preset));
+  OrThrow(tracking::ParseProcessNoise(f.process_noise, s));
+  s.sigma_points = Flag("--sigma-points", tracking::ParseSigmaPoints(f.sigma_points));
+  s.sigma_alpha = f.sigma_alpha;
+  s.sigma_beta = f.sigma_beta;
+  s.sigma_lambda = f.sigma_lambda;
+  s.sigma_kappa = f.sigma_kappa;
+  s.square_root = Flag("--square-root", tracking::ParseSquareRoot(f.square_root));
+  s.translation = Flag("--translation", tracking::ParseTranslationModel(f.translation));
+  s.rotation = Flag("--rotation", tracking::ParseRotationModel(f.rotation));
+  OrThrow(s.Check());
+  return s;
 }
 
 void AddForceOption(CLI::App& command, bool& force) {
@@ -68,19 +94,19 @@ void AddForceOption(CLI::App& command, bool& force) {
 }
 
 TrackOutcome TrackLabels(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
-                         const camera::PointTracks2d& tracks, const EstimatorFlags& flags,
+                         const camera::PointTracks2d& tracks, const tracking::EstimatorSettings& settings,
                          const tracking::StartFitPolicy& policy) {
-  const filter::EstimatorOptions options = OrThrow(tracking::ToEstimatorOptions(flags));
+  const filter::EstimatorOptions options = OrThrow(tracking::ToEstimatorOptions(settings));
   auto tracked = tracking::TrackLabels(s, cameras, tracks, options, StderrProgress("tracking"), nullptr, policy);
   if (!tracked) throw CommandError(tracked.error().message);
   TrackOutcome outcome = std::move(*tracked);
-  fmt::print(stderr, "\nstart pose fitted to the markers of frame {} (reprojection RMSE {:.3g} px)\n", outcome.start_frame,
-             outcome.start_fit.rmse_px);
+  fmt::print(stderr, "\nstart pose fitted to the markers of frame {} (reprojection RMSE {:.3g} px)\n",
+             outcome.summary.start_pose_frame, outcome.start_fit.rmse_px);
   if (!outcome.start_fit.message.empty()) fmt::print(stderr, "warning (--force): {}\n", outcome.start_fit.message);
   const filter::TrackResult& run = outcome.run;
   fmt::print(stderr, "{}: {} frames, median {:.2f} ms per frame, reprojection RMSE {:.3g} px, {} divergence events\n",
-             filter::MethodName(options.method), run.frames.size(), outcome.summary["median_ms_per_frame"].get<double>(),
-             outcome.summary["reprojection_rmse_px"].get<double>(), run.events.size());
+             filter::MethodName(options.method), run.frames.size(), outcome.summary.median_ms_per_frame,
+             outcome.summary.reprojection_rmse_px.value_or(std::nan("")), run.events.size());
   for (size_t i = 0; i < std::min<size_t>(run.events.size(), 5); ++i) {
     fmt::print(stderr, "  frame {} group {}: {}\n", run.events[i].frame, run.events[i].group, run.events[i].reason);
   }

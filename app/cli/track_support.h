@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,22 @@ namespace chiro::cli {
 camera::PointTracks2d AlignToSkeleton(const camera::PointTracks2d& tracks, const kinematics::Skeleton& s,
                                       const std::string& path);
 
-// The estimator's command-line settings, shared by every command that tracks.
-using EstimatorFlags = tracking::EstimatorSettings;
+// The estimator's command-line settings, shared by every command that tracks:
+// names as given, turned into typed settings by ToSettings (which refuses unknown names).
+struct EstimatorFlags {
+  std::string method = "isc";
+  double pixel_noise = 3;
+  std::string process_noise;
+  std::string noise_preset = "code";
+  std::string sigma_points = "authors";
+  std::optional<double> sigma_alpha, sigma_beta, sigma_lambda, sigma_kappa;
+  std::string square_root = "symmetric";
+  std::string translation = "random-walk";
+  std::string rotation = "random-walk";
+};
 void AddEstimatorOptions(CLI::App& command, EstimatorFlags& flags);
+// The settings, checked; a CommandError naming the flag otherwise.
+tracking::EstimatorSettings ToSettings(const EstimatorFlags& flags);
 
 using tracking::TrackOutcome;
 // --force: track even when the start pose fits far worse than the pixel noise.
@@ -30,7 +44,7 @@ void AddForceOption(CLI::App& command, bool& force);
 // when the settings are wrong, no frame has enough markers to start, or the
 // start fit is poor and not forced (a warning on stderr when forced).
 TrackOutcome TrackLabels(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
-                         const camera::PointTracks2d& tracks, const EstimatorFlags& flags,
+                         const camera::PointTracks2d& tracks, const tracking::EstimatorSettings& settings,
                          const tracking::StartFitPolicy& policy);
 
 }  // namespace chiro::cli

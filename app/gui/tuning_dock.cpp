@@ -12,7 +12,6 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QVBoxLayout>
-#include <nlohmann/json.hpp>
 
 #include "core/export/project_export.h"
 
@@ -164,24 +163,23 @@ void TuningDock::SetDocument(WorkbenchDocument* document) {
 }
 
 tracking::EstimatorSettings TuningDock::Settings() const {
+  // The choices hold the parsers' own names, so a refusal is a programming error.
+  auto name = [](const QComboBox* box) { return box->currentText().toStdString(); };
   tracking::EstimatorSettings s;
-  s.method = method_->currentText().toStdString();
-  s.pixel_noise = pixel_noise_->value();
-  s.noise_preset = preset_->currentText().toStdString();
-  std::string overrides;
-  auto add = [&](const std::string& key, double value) {
-    overrides += (overrides.empty() ? "" : ",") + key + "=" + QString::number(value).toStdString();
-  };
+  s.method = tracking::ParseMethodName(name(method_)).value();
+  s.pixel_noise_px = pixel_noise_->value();
+  s.noise_preset = tracking::ParseNoisePreset(name(preset_)).value();
   for (size_t g = 0; g < group_noise_.size(); ++g)
-    if (group_noise_[g]->value() > 0) add(std::to_string(g + 1), group_noise_[g]->value());
-  if (translation_noise_->value() > 0) add("translation", translation_noise_->value());
-  s.process_noise = overrides;
-  s.sigma_points = sigma_points_->currentText().toStdString();
-  auto given = [](const QDoubleSpinBox* box) { return box->value() > box->minimum() ? box->value() : -1.0; };
+    if (group_noise_[g]->value() > 0) s.group_noise_deg[static_cast<int>(g + 1)] = group_noise_[g]->value();
+  if (translation_noise_->value() > 0) s.translation_noise_mm = translation_noise_->value();
+  s.sigma_points = tracking::ParseSigmaPoints(name(sigma_points_)).value();
+  auto given = [](const QDoubleSpinBox* box) {
+    return box->value() > box->minimum() ? std::optional<double>(box->value()) : std::nullopt;
+  };
   s.sigma_alpha = given(sigma_alpha_);
   s.sigma_beta = given(sigma_beta_);
-  (s.sigma_points == "merwe" ? s.sigma_kappa : s.sigma_lambda) = given(sigma_spread_);
-  s.translation = translation_model_->currentText().toStdString();
+  (s.sigma_points == filter::SigmaWeights::kMerwe ? s.sigma_kappa : s.sigma_lambda) = given(sigma_spread_);
+  s.translation = tracking::ParseTranslationModel(name(translation_model_)).value();
   return s;
 }
 
@@ -261,9 +259,9 @@ void TuningDock::Finished(int sequence, bool live, std::shared_ptr<util::Expecte
   progress_->setValue(1000);
   const QString figures = tr("%1 frames, reprojection RMSE %2 px, %3 divergence events, %4 ms per frame")
                               .arg(result.run.frames.size())
-                              .arg(result.summary["reprojection_rmse_px"].get<double>(), 0, 'f', 3)
+                              .arg(result.summary.reprojection_rmse_px.value_or(std::nan("")), 0, 'f', 3)
                               .arg(result.run.events.size())
-                              .arg(result.summary["median_ms_per_frame"].get<double>(), 0, 'f', 2);
+                              .arg(result.summary.median_ms_per_frame, 0, 'f', 2);
   if (live) {
     status_->setText(tr("Live, on the labelled frames: %1").arg(figures));
     EmitLiveAngles(result);
@@ -307,9 +305,8 @@ void TuningDock::RefreshRuns() {
   if (document_) {
     const auto runs = document_->project().Runs(/*with_states=*/false);
     for (const session::SavedRun& run : runs ? *runs : std::vector<session::SavedRun>{}) {
-      const nlohmann::json summary = nlohmann::json::parse(run.summary_json, nullptr, /*allow_exceptions=*/false);
-      const double rmse = summary.is_object() && summary.contains("reprojection_rmse_px") && summary["reprojection_rmse_px"].is_number()
-                              ? summary["reprojection_rmse_px"].get<double>() : std::nan("");
+      const auto summary = tracking::RunSummary(run);
+      const double rmse = summary && summary->reprojection_rmse_px ? *summary->reprojection_rmse_px : std::nan("");
       auto* item = new QListWidgetItem(tr("%1 · %2 · %3 · RMSE %4 px · %5").arg(run.id).arg(QString::fromStdString(run.name),
                                                                                  QString::fromStdString(run.method))
                                            .arg(rmse, 0, 'f', 3).arg(QString::fromStdString(run.created_at)), runs_);

@@ -8,6 +8,13 @@
 
 namespace chiro::synth {
 
+util::Status RigOptions::Check() const {
+  if (num_cameras < 2) return util::Error{"a rig needs at least 2 cameras, not " + std::to_string(num_cameras)};
+  if (!(distance_m > 0) || !(focal_px > 0)) return util::Error{"the rig's distance and focal length must be positive"};
+  if (!image_size.Known()) return util::Error{"the rig's image size must be positive"};
+  return util::Ok{};
+}
+
 std::vector<camera::Camera> MakeCameraRig(const RigOptions& options) {
   CHIRO_CHECK(options.num_cameras >= 1, "a rig needs at least one camera");
   const double golden_angle = std::numbers::pi * (3 - std::sqrt(5.0));

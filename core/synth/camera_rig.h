@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/camera/camera.h"
+#include "core/util/expected.h"
 
 namespace chiro::synth {
 
@@ -23,6 +24,9 @@ struct RigOptions {
   camera::ImageSize image_size{1280, 720};
   double focal_px = 700;
   camera::DistortionCoefficients distortion{-0.25, 0.08, 0.0005, -0.0003, -0.01};
+
+  // At least 2 cameras (a rig must triangulate), a positive distance, focal length and image size.
+  util::Status Check() const;
 };
 
 std::vector<camera::Camera> MakeCameraRig(const RigOptions& options = {});

@@ -1,3 +1,3 @@
 chiro_add_module(tracking
-  SOURCES start_fit.cpp track_labels.cpp
+  SOURCES estimator_settings.cpp start_fit.cpp track_labels.cpp track_summary.cpp
   DEPS chiro::session chiro::filter chiro::kinematics chiro::camera chiro::util nlohmann_json::nlohmann_json Eigen3::Eigen)

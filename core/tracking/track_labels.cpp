@@ -9,55 +9,13 @@
 
 namespace chiro::tracking {
 
-filter::TranslationModel ParseTranslationModel(const std::string& name) {
-  return name == "damped-velocity" ? filter::TranslationModel::kDampedVelocity : filter::TranslationModel::kRandomWalk;
-}
-
-filter::RotationModel ParseRotationModel(const std::string& name) {
-  return name == "constant-velocity" ? filter::RotationModel::kConstantVelocity : filter::RotationModel::kRandomWalk;
-}
-
-util::Expected<filter::EstimatorOptions> ToEstimatorOptions(const EstimatorSettings& s) {
-  filter::EstimatorOptions options;
-  const auto method = filter::ParseMethod(s.method);
-  if (!method) return util::Error{"unknown method '" + s.method + "': expected std, ci or isc"};
-  if (!(s.pixel_noise > 0)) return util::Error{"the pixel noise must be positive"};
-  options.method = *method;
-  options.pixel_noise_px = s.pixel_noise;
-  options.process.preset = s.noise_preset == "paper" ? filter::NoisePreset::kPaper : filter::NoisePreset::kAuthorsCode;
-  options.process.translation_model = ParseTranslationModel(s.translation);
-  options.process.rotation_model = ParseRotationModel(s.rotation);
-  if (auto parsed = filter::ParseProcessNoiseOverrides(s.process_noise, options.process); !parsed) return parsed.error();
-  options.sigma.weights = s.sigma_points == "merwe" ? filter::SigmaWeights::kMerwe : filter::SigmaWeights::kAuthors;
-  if (options.sigma.weights == filter::SigmaWeights::kMerwe) options.sigma.alpha = 1;
-  if (s.sigma_alpha >= 0) {
-    if (!(s.sigma_alpha > 0 && s.sigma_alpha <= 1)) return util::Error{"sigma-point alpha must be in (0, 1]"};
-    options.sigma.alpha = s.sigma_alpha;
-  }
-  if (s.sigma_beta >= 0) options.sigma.beta = s.sigma_beta;
-  if (s.sigma_lambda >= 0) options.sigma.lambda = s.sigma_lambda;
-  if (s.sigma_kappa >= 0) options.sigma.kappa = s.sigma_kappa;
-  options.sigma.square_root =
-      s.square_root == "cholesky" ? filter::MatrixSquareRoot::kCholesky : filter::MatrixSquareRoot::kSymmetric;
-  return options;
-}
-
-nlohmann::json ToJson(const EstimatorSettings& s) {
-  return {{"method", s.method},           {"pixel_noise_px", s.pixel_noise}, {"process_noise", s.process_noise},
-          {"noise_preset", s.noise_preset}, {"sigma_points", s.sigma_points}, {"square_root", s.square_root},
-          {"translation", s.translation},   {"rotation", s.rotation},
-          {"sigma_alpha", s.sigma_alpha},   {"sigma_beta", s.sigma_beta}, {"sigma_lambda", s.sigma_lambda},
-          {"sigma_kappa", s.sigma_kappa}};
-}
-
 util::Expected<TrackOutcome> TrackLabels(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
                                          const camera::PointTracks2d& tracks, const filter::EstimatorOptions& options,
                                          const util::ProgressCallback& progress, const util::CancelToken* cancel,
                                          const StartFitPolicy& policy) {
   TrackOutcome outcome;
   const StartFit start = FitStartPose(s, cameras, tracks);
-  outcome.start_frame = start.frame;
-  if (outcome.start_frame < 0) return util::Error{"no frame has 6 or more markers seen by 2 cameras: cannot find a start pose"};
+  if (start.frame < 0) return util::Error{"no frame has 6 or more markers seen by 2 cameras: cannot find a start pose"};
   outcome.start_fit = DiagnoseStartFit(start, s, cameras, tracks, options.pixel_noise_px, policy.points_origin);
   if (outcome.start_fit.problem != StartFitProblem::kNone && !policy.force) {
     return util::Error{outcome.start_fit.message + " (" + policy.how_to_force + ")"};
@@ -65,24 +23,20 @@ util::Expected<TrackOutcome> TrackLabels(const kinematics::Skeleton& s, const st
   outcome.run = filter::RunTracker(s, cameras, tracks, options, start.q0, progress, cancel);
   const filter::TrackResult& run = outcome.run;
   const filter::ReprojectionStats reprojection = filter::Reprojection(s, cameras, tracks, run.frames);
-  nlohmann::json per_camera = nlohmann::json::array();  // in calibration order (natural), not sorted as text
-  for (size_t k = 0; k < cameras.size(); ++k) {
-    const double rmse = reprojection.camera_rmse_px[k];
-    per_camera.push_back({{"camera", cameras[k].name()},
-                          {"rmse_px", std::isfinite(rmse) ? nlohmann::json(rmse) : nlohmann::json(nullptr)}});
+  TrackSummary& summary = outcome.summary;
+  auto finite = [](double value) { return std::isfinite(value) ? std::optional<double>(value) : std::nullopt; };
+  for (size_t k = 0; k < cameras.size(); ++k) {  // in calibration order (natural), not sorted as text
+    summary.per_camera.push_back({cameras[k].name(), finite(reprojection.camera_rmse_px[k])});
   }
-  nlohmann::json events = nlohmann::json::array();
-  for (const auto& e : run.events) events.push_back({{"frame", e.frame}, {"group", e.group}, {"reason", e.reason}});
-  outcome.summary = {{"method", filter::MethodName(options.method)},
-                     {"frames", run.frames.size()},
-                     {"start_pose_frame", outcome.start_frame},
-                     {"start_pose_rmse_px", outcome.start_fit.rmse_px},
-                     {"start_pose_warning", outcome.start_fit.message},
-                     {"median_ms_per_frame", run.frame_ms.empty() ? 0.0 : util::Median(run.frame_ms)},
-                     {"reprojection_rmse_px", reprojection.rmse_px},
-                     {"reprojection_rmse_px_per_camera", per_camera},
-                     {"labels", reprojection.labels},
-                     {"divergence_events", events}};
+  summary.method = options.method;
+  summary.frames = static_cast<int>(run.frames.size());
+  summary.start_pose_frame = start.frame;
+  summary.start_pose_rmse_px = start.rmse_px;
+  summary.start_pose_warning = outcome.start_fit.message;
+  summary.median_ms_per_frame = run.frame_ms.empty() ? 0.0 : util::Median(run.frame_ms);
+  summary.reprojection_rmse_px = finite(reprojection.rmse_px);
+  summary.labels = reprojection.labels;
+  summary.divergence_events = run.events;
   return outcome;
 }
 
@@ -108,12 +62,40 @@ std::string StatesCsv(const kinematics::Skeleton& s, const filter::TrackResult& 
 session::SavedRun MakeSavedRun(const std::string& name, const EstimatorSettings& settings, const TrackOutcome& outcome,
                                const kinematics::Skeleton& skeleton, double fps) {
   session::SavedRun run;
-  run.name = name.empty() ? settings.method : name;
-  run.method = settings.method;
+  run.method = filter::MethodName(settings.method);
+  run.name = name.empty() ? run.method : name;
   run.settings_json = ToJson(settings).dump();
-  run.summary_json = outcome.summary.dump();
+  run.summary_json = ToJson(outcome.summary).dump();
   run.states_csv = StatesCsv(skeleton, outcome.run, fps);
   return run;
+}
+
+namespace {
+
+util::Expected<nlohmann::json> ParseStored(const session::SavedRun& run, const std::string& text, const char* what) {
+  nlohmann::json json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded()) return util::Error{"run " + std::to_string(run.id) + " '" + run.name + "': its " + what + " are not JSON"};
+  return json;
+}
+
+template <typename T>
+util::Expected<T> WithRunName(const session::SavedRun& run, util::Expected<T> read) {
+  if (!read) return util::Error{"run " + std::to_string(run.id) + " '" + run.name + "': " + read.error().message};
+  return read;
+}
+
+}  // namespace
+
+util::Expected<EstimatorSettings> RunSettings(const session::SavedRun& run) {
+  auto json = ParseStored(run, run.settings_json, "settings");
+  if (!json) return json.error();
+  return WithRunName(run, SettingsFromJson(*json));
+}
+
+util::Expected<TrackSummary> RunSummary(const session::SavedRun& run) {
+  auto json = ParseStored(run, run.summary_json, "figures");
+  if (!json) return json.error();
+  return WithRunName(run, SummaryFromJson(*json));
 }
 
 }  // namespace chiro::tracking

@@ -344,6 +344,16 @@ TEST(ChiroCli, SynthThenTrack) {
               dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("--process-noise 'wing=3'"), std::string::npos) << run.err;
+  // A typo is refused, never read as the default.
+  run = Chiro("track --calibration " + dir + "/flight/calibration.toml --points " + dir +
+                  "/flight/xypts.csv --translation damped --out " + dir + "/x.csv",
+              dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("--translation: unknown translation model 'damped': expected random-walk or damped-velocity"),
+            std::string::npos) << run.err;
+  run = Chiro("synth --out " + dir + "/one --cameras 1", dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("--cameras: a rig needs at least 2 cameras, not 1"), std::string::npos) << run.err;
 }
 
 }  // namespace
