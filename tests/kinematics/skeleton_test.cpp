@@ -158,6 +158,51 @@ TEST(SkeletonFile, ErrorsNameTheField) {
   }
 }
 
+// Each section's checks, with the whole message: the field and what was expected.
+TEST(SkeletonFile, ErrorsOfEachSectionSayWhatWasExpected) {
+  struct Case {
+    std::string json, message;
+  };
+  const std::string head = R"({"format": "chirotrack-skeleton", "version": 1, )";
+  const std::string groups = head + R"("groups": ["g", "h"], )";
+  const std::string link_a = R"({"name": "a", "group": 1, "rows": []})";
+  const std::string one_link = groups + R"("links": [)" + link_a + "], ";
+  const std::vector<Case> cases = {
+      {head + R"("units": {"length": "ft"}})", "f: field 'units.length': expected 'm', 'cm' or 'mm', found 'ft'"},
+      {head + R"("links": []})", "f: field 'groups': expected a list of group names, root-most first"},
+      {head + R"("groups": [1], "links": []})", "f: field 'groups': expected names (strings)"},
+      {groups + R"("links": []})", "f: field 'links': expected a non-empty list of links"},
+      {groups + R"("links": [7]})", "f: field 'links[0]': expected an object"},
+      {groups + R"("links": [)" + link_a + ", " + link_a + "]}", "f: field 'links[1].name': link 'a' defined twice"},
+      {groups + R"("links": [)" + link_a + R"(, {"name": "b", "parent": 3, "group": 1, "rows": []}]})",
+       "f: field 'links[1].parent': expected a link name or null"},
+      {groups + R"("links": [)" + link_a + R"(, {"name": "b", "group": 1, "rows": []}]})",
+       "f: field 'links[1].parent': only the first link may be the root (parent null)"},
+      {groups + R"("links": [{"name": "a", "group": 2, "rows": []},
+         {"name": "b", "parent": "a", "group": 1, "rows": []}]})",
+       "f: field 'links[1].group': a link cannot be in a group inboard of its parent's"},
+      {groups + R"("links": [{"name": "a", "group": 1}]})", "f: field 'links[0].rows': expected a list of DH rows"},
+      {groups + R"("links": [{"name": "a", "group": 1, "rows": [
+         {"joint": "revolute", "dof": "q", "limits": [1, 1]}]}]})",
+       "f: field 'links[0].rows[0].limits': lower must be below upper"},
+      {groups + R"("links": [{"name": "a", "group": 1, "rows": [{"joint": "revolute", "dof": "q", "limits": [0, 1]},
+         {"joint": "prismatic", "dof": "q", "limits": [0, 1]}]}]})",
+       "f: field 'links[0].rows[1].dof': DOF 'q' named twice"},
+      {one_link + R"("markers": {}})", "f: field 'markers': expected a list"},
+      {one_link + R"("markers": [{"name": "m", "link": "a"}, {"name": "m", "link": "a"}]})",
+       "f: field 'markers[1].name': marker 'm' defined twice"},
+      {one_link + R"("markers": [{"name": "m", "link": "a", "position": [0, 0]}]})",
+       "f: field 'markers[0].position': expected [x, y, z] in the link frame"},
+      {one_link + R"("markers": [{"name": "m", "link": "a", "colour": 255}]})",
+       "f: field 'markers[0].colour': expected '#rrggbb'"},
+  };
+  for (const Case& c : cases) {
+    const auto parsed = ParseSkeletonJson(c.json, "f");
+    ASSERT_FALSE(parsed.ok()) << c.json;
+    EXPECT_EQ(parsed.error().message, c.message) << c.json;
+  }
+}
+
 TEST(SkeletonFile, UnitsAreConverted) {
   const std::string json = R"({"format": "chirotrack-skeleton", "version": 1, "units": {"length": "mm", "angle": "deg"},
     "groups": ["g"], "links": [{"name": "a", "group": 1, "rows": [
