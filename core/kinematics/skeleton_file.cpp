@@ -1,5 +1,6 @@
 #include "core/kinematics/skeleton_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@ namespace {
 using json = nlohmann::json;
 using util::Error;
 using util::Expected;
+using util::Status;
 
 constexpr int kFormatVersion = 1;
 
@@ -94,6 +96,163 @@ Expected<DhRow> ReadRow(const json& r, const std::string& where, const Units& un
   return row;
 }
 
+// The index of the link or marker named `name`, -1 when there is none (names are unique).
+template <typename Named>
+int IndexOf(const std::vector<Named>& items, const std::string& name) {
+  for (size_t i = 0; i < items.size(); ++i)
+    if (items[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+// The "name" of a link or marker object, which none of the ones before it (`earlier`) may have.
+template <typename Named>
+Expected<std::string> NewName(const json& object, const std::string& where, const std::vector<Named>& earlier,
+                              const std::string& kind, const std::string& source) {
+  if (!object.is_object()) return Error::InField(source, where, "expected an object");
+  auto name = Text(object, "name", where, source);
+  if (!name) return name.error();
+  if (IndexOf(earlier, *name) >= 0) {
+    return Error::InField(source, where + ".name", kind + " '" + *name + "' defined twice");
+  }
+  return name;
+}
+
+Expected<std::vector<std::string>> ReadGroups(const json& root, const std::string& source) {
+  if (!root.contains("groups") || !root["groups"].is_array() || root["groups"].empty()) {
+    return Error::InField(source, "groups", "expected a list of group names, root-most first");
+  }
+  std::vector<std::string> groups;
+  for (const json& g : root["groups"]) {
+    if (!g.is_string()) return Error::InField(source, "groups", "expected names (strings)");
+    groups.push_back(g.get<std::string>());
+  }
+  return groups;
+}
+
+// The index of the link's parent among the links before it; -1 for the root, which must come first.
+Expected<int> ReadParent(const json& l, const std::string& where, const std::vector<Link>& links,
+                         const std::string& source) {
+  if (!l.contains("parent") || l["parent"].is_null()) {
+    if (links.empty()) return -1;
+    return Error::InField(source, where + ".parent", "only the first link may be the root (parent null)");
+  }
+  if (!l["parent"].is_string()) return Error::InField(source, where + ".parent", "expected a link name or null");
+  const std::string parent = l["parent"].get<std::string>();
+  if (const int p = IndexOf(links, parent); p >= 0) return p;
+  return Error::InField(source, where + ".parent", "'" + parent + "' is not a link listed before this one");
+}
+
+// A group from 1 to the number of groups, not inboard of the parent's.
+Expected<int> ReadGroup(const json& l, const std::string& where, int parent_group, int num_groups,
+                        const std::string& source) {
+  const std::string expected = "expected a group number 1.." + std::to_string(num_groups);
+  const std::string field = where + ".group";
+  if (!l.contains("group") || !l["group"].is_number_integer()) return Error::InField(source, field, expected);
+  const int group = l["group"].get<int>();
+  if (group < 1 || group > num_groups) return Error::InField(source, field, expected);
+  if (group < parent_group) return Error::InField(source, field, "a link cannot be in a group inboard of its parent's");
+  return group;
+}
+
+// dof_names: the DOFs named so far, in this link and the ones before; a name may be used once.
+Expected<std::vector<DhRow>> ReadRows(const json& l, const std::string& where, const Units& units,
+                                      std::vector<std::string>& dof_names, const std::string& source) {
+  if (!l.contains("rows") || !l["rows"].is_array()) {
+    return Error::InField(source, where + ".rows", "expected a list of DH rows");
+  }
+  std::vector<DhRow> rows;
+  for (size_t r = 0; r < l["rows"].size(); ++r) {
+    const std::string row_where = where + ".rows[" + std::to_string(r) + "]";
+    auto row = ReadRow(l["rows"][r], row_where, units, source);
+    if (!row) return row.error();
+    if (!row->dof_name.empty()) {
+      if (std::find(dof_names.begin(), dof_names.end(), row->dof_name) != dof_names.end()) {
+        return Error::InField(source, row_where + ".dof", "DOF '" + row->dof_name + "' named twice");
+      }
+      dof_names.push_back(row->dof_name);
+    }
+    rows.push_back(*row);
+  }
+  return rows;
+}
+
+Expected<std::vector<Link>> ReadLinks(const json& root, int num_groups, const Units& units, const std::string& source) {
+  if (!root.contains("links") || !root["links"].is_array() || root["links"].empty()) {
+    return Error::InField(source, "links", "expected a non-empty list of links");
+  }
+  std::vector<Link> links;
+  std::vector<std::string> dof_names;
+  for (size_t i = 0; i < root["links"].size(); ++i) {
+    const json& l = root["links"][i];
+    const std::string where = "links[" + std::to_string(i) + "]";
+    Link link;
+    auto name = NewName(l, where, links, "link", source);
+    if (!name) return name.error();
+    link.name = *name;
+    auto parent = ReadParent(l, where, links, source);
+    if (!parent) return parent.error();
+    link.parent = *parent;
+    const int parent_group = link.parent < 0 ? 0 : links[static_cast<size_t>(link.parent)].group;
+    auto group = ReadGroup(l, where, parent_group, num_groups, source);
+    if (!group) return group.error();
+    link.group = *group;
+    auto rows = ReadRows(l, where, units, dof_names, source);
+    if (!rows) return rows.error();
+    link.rows = std::move(*rows);
+    links.push_back(std::move(link));
+  }
+  return links;
+}
+
+// position and colour are optional: the link's origin and the default colour.
+Status ReadPositionAndColour(const json& m, const std::string& where, const Units& units, Marker& marker,
+                             const std::string& source) {
+  if (m.contains("position")) {
+    const json& p = m["position"];
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
+      return Error::InField(source, where + ".position", "expected [x, y, z] in the link frame");
+    }
+    const Eigen::Vector3d x(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    marker.x_in_link = x * units.metres_per_unit;
+  }
+  if (m.contains("colour")) {
+    if (!m["colour"].is_string()) return Error::InField(source, where + ".colour", "expected '#rrggbb'");
+    auto colour = Colour(m["colour"].get<std::string>(), where + ".colour", source);
+    if (!colour) return colour.error();
+    marker.colour = *colour;
+  }
+  return util::Ok{};
+}
+
+// markers: the ones before this one, whose names it may not repeat.
+Expected<Marker> ReadMarker(const json& m, const std::string& where, const std::vector<Link>& links,
+                            const std::vector<Marker>& markers, const Units& units, const std::string& source) {
+  Marker marker;
+  auto name = NewName(m, where, markers, "marker", source);
+  if (!name) return name.error();
+  marker.name = *name;
+  auto link_name = Text(m, "link", where, source);
+  if (!link_name) return link_name.error();
+  marker.link = IndexOf(links, *link_name);
+  if (marker.link < 0) return Error::InField(source, where + ".link", "no link named '" + *link_name + "'");
+  const auto placed = ReadPositionAndColour(m, where, units, marker, source);
+  if (!placed) return placed.error();
+  return marker;
+}
+
+Expected<std::vector<Marker>> ReadMarkers(const json& root, const std::vector<Link>& links, const Units& units,
+                                          const std::string& source) {
+  std::vector<Marker> markers;
+  if (!root.contains("markers")) return markers;
+  if (!root["markers"].is_array()) return Error::InField(source, "markers", "expected a list");
+  for (size_t i = 0; i < root["markers"].size(); ++i) {
+    auto marker = ReadMarker(root["markers"][i], "markers[" + std::to_string(i) + "]", links, markers, units, source);
+    if (!marker) return marker.error();
+    markers.push_back(std::move(*marker));
+  }
+  return markers;
+}
+
 }  // namespace
 
 Expected<Skeleton> ParseSkeletonJson(const std::string& text, const std::string& source) {
@@ -112,99 +271,13 @@ Expected<Skeleton> ParseSkeletonJson(const std::string& text, const std::string&
   }
   auto units = ReadUnits(root, source);
   if (!units) return units.error();
-  if (!root.contains("groups") || !root["groups"].is_array() || root["groups"].empty()) {
-    return Error::InField(source, "groups", "expected a list of group names, root-most first");
-  }
-  std::vector<std::string> groups;
-  for (const json& g : root["groups"]) {
-    if (!g.is_string()) return Error::InField(source, "groups", "expected names (strings)");
-    groups.push_back(g.get<std::string>());
-  }
-  if (!root.contains("links") || !root["links"].is_array() || root["links"].empty()) {
-    return Error::InField(source, "links", "expected a non-empty list of links");
-  }
-  std::vector<Link> links;
-  std::vector<std::string> dof_names;
-  for (size_t i = 0; i < root["links"].size(); ++i) {
-    const json& l = root["links"][i];
-    const std::string where = "links[" + std::to_string(i) + "]";
-    if (!l.is_object()) return Error::InField(source, where, "expected an object");
-    Link link;
-    auto name = Text(l, "name", where, source);
-    if (!name) return name.error();
-    link.name = *name;
-    for (const Link& other : links)
-      if (other.name == link.name) return Error::InField(source, where + ".name", "link '" + link.name + "' defined twice");
-    if (l.contains("parent") && !l["parent"].is_null()) {
-      if (!l["parent"].is_string()) return Error::InField(source, where + ".parent", "expected a link name or null");
-      const std::string parent = l["parent"].get<std::string>();
-      for (size_t p = 0; p < links.size(); ++p)
-        if (links[p].name == parent) link.parent = static_cast<int>(p);
-      if (link.parent < 0) {
-        return Error::InField(source, where + ".parent", "'" + parent + "' is not a link listed before this one");
-      }
-    } else if (!links.empty()) {
-      return Error::InField(source, where + ".parent", "only the first link may be the root (parent null)");
-    }
-    if (!l.contains("group") || !l["group"].is_number_integer()) {
-      return Error::InField(source, where + ".group", "expected a group number 1.." + std::to_string(groups.size()));
-    }
-    link.group = l["group"].get<int>();
-    if (link.group < 1 || link.group > static_cast<int>(groups.size())) {
-      return Error::InField(source, where + ".group", "expected a group number 1.." + std::to_string(groups.size()));
-    }
-    if (link.parent >= 0 && link.group < links[static_cast<size_t>(link.parent)].group) {
-      return Error::InField(source, where + ".group", "a link cannot be in a group inboard of its parent's");
-    }
-    if (!l.contains("rows") || !l["rows"].is_array()) return Error::InField(source, where + ".rows", "expected a list of DH rows");
-    for (size_t r = 0; r < l["rows"].size(); ++r) {
-      auto row = ReadRow(l["rows"][r], where + ".rows[" + std::to_string(r) + "]", *units, source);
-      if (!row) return row.error();
-      if (!row->dof_name.empty()) {
-        for (const std::string& other : dof_names)
-          if (other == row->dof_name) return Error::InField(source, where + ".rows[" + std::to_string(r) + "].dof", "DOF '" + other + "' named twice");
-        dof_names.push_back(row->dof_name);
-      }
-      link.rows.push_back(*row);
-    }
-    links.push_back(std::move(link));
-  }
-  std::vector<Marker> markers;
-  if (root.contains("markers")) {
-    if (!root["markers"].is_array()) return Error::InField(source, "markers", "expected a list");
-    for (size_t i = 0; i < root["markers"].size(); ++i) {
-      const json& m = root["markers"][i];
-      const std::string where = "markers[" + std::to_string(i) + "]";
-      if (!m.is_object()) return Error::InField(source, where, "expected an object");
-      Marker marker;
-      auto name = Text(m, "name", where, source);
-      if (!name) return name.error();
-      marker.name = *name;
-      for (const Marker& other : markers)
-        if (other.name == marker.name) return Error::InField(source, where + ".name", "marker '" + marker.name + "' defined twice");
-      auto link_name = Text(m, "link", where, source);
-      if (!link_name) return link_name.error();
-      marker.link = -1;
-      for (size_t p = 0; p < links.size(); ++p)
-        if (links[p].name == *link_name) marker.link = static_cast<int>(p);
-      if (marker.link < 0) return Error::InField(source, where + ".link", "no link named '" + *link_name + "'");
-      if (m.contains("position")) {
-        const json& p = m["position"];
-        if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
-          return Error::InField(source, where + ".position", "expected [x, y, z] in the link frame");
-        }
-        marker.x_in_link = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) * units->metres_per_unit;
-      }
-      if (m.contains("colour")) {
-        if (!m["colour"].is_string()) return Error::InField(source, where + ".colour", "expected '#rrggbb'");
-        auto colour = Colour(m["colour"].get<std::string>(), where + ".colour", source);
-        if (!colour) return colour.error();
-        marker.colour = *colour;
-      }
-      markers.push_back(std::move(marker));
-    }
-  }
-  return Skeleton(root.value("name", "unnamed"), std::move(groups), std::move(links), std::move(markers));
+  auto groups = ReadGroups(root, source);
+  if (!groups) return groups.error();
+  auto links = ReadLinks(root, static_cast<int>(groups->size()), *units, source);
+  if (!links) return links.error();
+  auto markers = ReadMarkers(root, *links, *units, source);
+  if (!markers) return markers.error();
+  return Skeleton(root.value("name", "unnamed"), std::move(*groups), std::move(*links), std::move(*markers));
 }
 
 Expected<Skeleton> ReadSkeletonFile(const std::string& path) {
