@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/json_file.h"
 #include "core/util/text.h"
 
 namespace chiro::gpdm {
@@ -79,15 +80,9 @@ std::string FormatModelJson(const Model& m) {
 }
 
 util::Expected<Model> ParseModelJson(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return Error{source + ": not valid JSON: " + e.what()};
-  }
-  if (!root.is_object() || root.value("format", "") != "chirotrack-gpdm") {
-    return Error::InField(source, "format", "expected \"chirotrack-gpdm\"");
-  }
+  auto parsed = util::ParseJsonFile(text, source, "chirotrack-gpdm");
+  if (!parsed) return parsed.error();
+  const json& root = *parsed;
   if (root.value("version", 0) != 1) return Error::InField(source, "version", "expected 1");
   Model m;
   auto X = Matrix(root, "X", source);

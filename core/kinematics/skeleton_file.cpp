@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/util/check.h"
+#include "core/util/json_file.h"
 #include "core/util/text.h"
 
 namespace chiro::kinematics {
@@ -256,15 +257,9 @@ Expected<std::vector<Marker>> ReadMarkers(const json& root, const std::vector<Li
 }  // namespace
 
 Expected<Skeleton> ParseSkeletonJson(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return Error{source + ": not valid JSON: " + e.what()};
-  }
-  if (!root.is_object() || root.value("format", "") != "chirotrack-skeleton") {
-    return Error::InField(source, "format", "expected \"chirotrack-skeleton\"");
-  }
+  auto parsed = util::ParseJsonFile(text, source, "chirotrack-skeleton");
+  if (!parsed) return parsed.error();
+  const json& root = *parsed;
   if (root.value("version", 0) != kFormatVersion) {
     return Error::InField(source, "version", "expected " + std::to_string(kFormatVersion) +
                                                  " (this ChiroTrack reads skeleton files of version 1)");
