@@ -3,6 +3,7 @@
 //   reference walking data, 130 x 50 (tests/data/cmu), q = 3.
 #include <benchmark/benchmark.h>
 
+#include "core/export/flight_gpdm.h"
 #include "core/gpdm/trainer.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/flight.h"
@@ -15,12 +16,8 @@ Eigen::MatrixXd SyntheticFlight() {
   const auto& bat = kinematics::BuiltinBat();
   synth::FlightOptions options;
   options.seconds = 80 / 120.0;
-  const synth::Flight flight = synth::SynthesiseFlight(bat, options);
-  Eigen::MatrixXd Y(flight.num_frames(), 48);
-  int column = 0;
-  for (int d = 0; d < bat.num_dof(); ++d)
-    if (bat.dof_row(d).type != kinematics::JointType::kPrismatic) Y.col(column++) = flight.q.col(d);
-  return Y;
+  const exporting::RunAngles angles{.columns = {}, .mean = synth::SynthesiseFlight(bat, options).q, .sigma = {}};
+  return exporting::RotationalPoses(bat, angles).poses;
 }
 
 Eigen::MatrixXd Walking() { return test::ReferenceWalkingData().value().values; }

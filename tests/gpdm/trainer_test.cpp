@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/export/flight_gpdm.h"
 #include "core/gpdm/prediction.h"
 #include "core/gpdm/sampling.h"
 #include "core/kinematics/skeleton_file.h"
@@ -68,13 +69,8 @@ TEST(GpdmTrainer, SyntheticBatFlightIsPeriodicWithTheWingbeat) {
   synth::FlightOptions flight_options;
   flight_options.seconds = 80 / 120.0;
   const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
-  Eigen::MatrixXd Y(flight.num_frames(), 48);
-  int column = 0;
-  for (int d = 0; d < bat.num_dof(); ++d) {
-    if (bat.dof_row(d).type == kinematics::JointType::kPrismatic) continue;
-    Y.col(column++) = flight.q.col(d);
-  }
-  ASSERT_EQ(column, 48);
+  const Eigen::MatrixXd Y = exporting::RotationalPoses(bat, {.columns = {}, .mean = flight.q, .sigma = {}}).poses;
+  ASSERT_EQ(Y.cols(), 48);
   TrainOptions options;  // q = 3, balanced
   TrainSummary summary;
   const auto model = Train(Y, {0}, options, summary);
