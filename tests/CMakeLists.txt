@@ -7,6 +7,7 @@ add_executable(chiro_tests
   support/scene.cpp
   support/test_main.cpp
   util/natural_sort_test.cpp
+  util/check_test.cpp
   camera/lens_distortion_test.cpp
   camera/camera_test.cpp
   camera/triangulation_test.cpp

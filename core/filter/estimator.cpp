@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/util/check.h"
+#include "core/util/check_op.h"
 
 namespace chiro::filter {
 
@@ -73,7 +74,7 @@ void SkeletonEstimator::Initialize(const Eigen::VectorXd& q0) {
 }
 
 void SkeletonEstimator::Restore(const State& state) {
-  CHIRO_CHECK(state.events <= events_.size(), "restore only a state saved from this estimator");
+  CHIRO_CHECK_LE(state.events, events_.size(), "restore only a state saved from this estimator");
   mean_ = state.mean;
   previous_mean_ = state.previous_mean;
   cov_ = state.cov;
@@ -138,7 +139,7 @@ double SkeletonEstimator::Correct(int frame, const Stack& stack, const FrameMeas
 }
 
 FrameEstimate SkeletonEstimator::Step(int frame, const FrameMeasurements& measurements) {
-  CHIRO_CHECK(mean_.size() == skeleton_.num_dof(), "Initialize the estimator first");
+  CHIRO_CHECK_EQ(mean_.size(), skeleton_.num_dof(), "Initialize the estimator first");
   if (started_) {
     const FrameEstimate prior = PredictNext();
     previous_mean_ = mean_;

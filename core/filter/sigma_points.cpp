@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/util/check.h"
+#include "core/util/check_op.h"
 
 namespace chiro::filter {
 namespace {
@@ -51,7 +52,7 @@ SigmaPoints MakeSigmaPoints(const Eigen::VectorXd& mean, const Eigen::MatrixXd& 
       root.block(start, start, size, size) = SquareRoot(cov.block(start, start, size, size), o.square_root);
       start += size;
     }
-    CHIRO_CHECK(start == n, "covariance blocks must cover the state");
+    CHIRO_CHECK_EQ(start, n, "covariance blocks must cover the state");
   }
   const Eigen::MatrixXd spread = std::sqrt(nd + lambda) * root;
   s.points.resize(n, 2 * n + 1);

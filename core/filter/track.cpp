@@ -7,14 +7,15 @@
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/inverse_kinematics.h"
 #include "core/util/check.h"
+#include "core/util/check_op.h"
 
 namespace chiro::filter {
 
 TrackResult RunTracker(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras,
                        const camera::PointTracks2d& tracks, const EstimatorOptions& options, const Eigen::VectorXd& q0,
                        const util::ProgressCallback& progress, const util::CancelToken* cancel) {
-  CHIRO_CHECK(tracks.num_cameras == static_cast<int>(cameras.size()), "tracks and cameras disagree");
-  CHIRO_CHECK(tracks.num_points() == static_cast<int>(skeleton.markers().size()), "one track per skeleton marker");
+  CHIRO_CHECK_EQ(tracks.num_cameras, static_cast<int>(cameras.size()), "tracks and cameras disagree");
+  CHIRO_CHECK_EQ(tracks.num_points(), static_cast<int>(skeleton.markers().size()), "one track per skeleton marker");
   const std::vector<FrameMeasurements> measurements = PrepareMeasurements(tracks, cameras);
   SkeletonEstimator estimator(skeleton, cameras, options);
   estimator.Initialize(q0);

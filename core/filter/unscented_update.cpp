@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 
 #include "core/util/check.h"
+#include "core/util/check_op.h"
 
 namespace chiro::filter {
 namespace {
@@ -73,7 +74,7 @@ void Information(const Eigen::MatrixXd& Xd, const Eigen::MatrixXd& Zd, const Eig
 UpdateResult UnscentedUpdate(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const BatchMeasurement& h,
                              const Eigen::VectorXd& z, const Eigen::VectorXd& r_variance,
                              const SigmaPointOptions& sigma, UpdateForm form, const std::vector<int>& blocks) {
-  CHIRO_CHECK(z.size() == r_variance.size(), "one noise variance per measurement row");
+  CHIRO_CHECK_EQ(z.size(), r_variance.size(), "one noise variance per measurement row");
   UpdateResult result;
   result.mean = mean;
   result.cov = cov;

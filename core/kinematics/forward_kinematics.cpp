@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/util/check.h"
+#include "core/util/check_op.h"
 
 namespace chiro::kinematics {
 
@@ -21,7 +22,7 @@ Eigen::Isometry3d DhTransform(const DhRow& row, double q) {
 
 KinematicState ForwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd& q,
                                  const Eigen::Isometry3d& world_from_root) {
-  CHIRO_CHECK(q.size() == skeleton.num_dof(), "joint vector has the wrong size");
+  CHIRO_CHECK_EQ(q.size(), skeleton.num_dof(), "joint vector has the wrong size");
   KinematicState state;
   const auto& links = skeleton.links();
   state.world_from_link.resize(links.size());

@@ -6,6 +6,7 @@
 
 #include "core/kinematics/forward_kinematics.h"
 #include "core/util/check.h"
+#include "core/util/check_op.h"
 
 namespace chiro::kinematics {
 namespace {
@@ -24,7 +25,7 @@ void Clamp(const Skeleton& s, Eigen::VectorXd& q) {
 }  // namespace
 
 PoseFit FitPose(const Skeleton& s, const Eigen::Matrix3Xd& targets, Eigen::VectorXd q, int max_iterations) {
-  CHIRO_CHECK(targets.cols() == static_cast<Eigen::Index>(s.markers().size()), "one target column per marker");
+  CHIRO_CHECK_EQ(targets.cols(), static_cast<Eigen::Index>(s.markers().size()), "one target column per marker");
   std::vector<int> known;
   for (Eigen::Index m = 0; m < targets.cols(); ++m)
     if (targets.col(m).allFinite()) known.push_back(static_cast<int>(m));
