@@ -5,7 +5,10 @@ include(GoogleTest)
 # ctest still sees every test case.
 add_executable(chiro_tests
   support/scene.cpp
+  support/eigen_matchers.cpp
+  support/finite_differences.cpp
   support/test_main.cpp
+  support/support_test.cpp
   util/natural_sort_test.cpp
   util/check_test.cpp
   camera/lens_distortion_test.cpp
@@ -36,7 +39,7 @@ add_executable(chiro_tests
   cli/chiro_cli_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::tracking chiro::export chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
-  GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)
+  GTest::gtest GTest::gmock nlohmann_json::nlohmann_json chiro_warnings)
 # The CLI tests run the real chiro executable.
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"
   CHIRO_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared" CHIRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

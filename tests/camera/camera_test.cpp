@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/math/rotation.h"
+#include "tests/support/finite_differences.h"
 #include "tests/support/scene.h"
 
 namespace chiro::camera {
@@ -13,15 +14,8 @@ TEST(Camera, ProjectionJacobianMatchesFiniteDifferences) {
   const auto points = test::RandomPointsInVolume(10, 3);
   for (const Camera& camera : cameras) {
     for (const Eigen::Vector3d& x : points) {
-      const Matrix23d analytic = camera.ProjectJacobian(x);
-      Matrix23d numeric;
-      const double h = 1e-6;
-      for (int i = 0; i < 3; ++i) {
-        Eigen::Vector3d step = Eigen::Vector3d::Zero();
-        step(i) = h;
-        numeric.col(i) = (camera.Project(x + step) - camera.Project(x - step)) / (2 * h);
-      }
-      EXPECT_LT((analytic - numeric).norm() / analytic.norm(), 1e-6);
+      const auto project = [&](const Eigen::VectorXd& p) -> Eigen::VectorXd { return camera.Project(p); };
+      EXPECT_TRUE(test::DerivativesAgree(camera.ProjectJacobian(x), test::NumericJacobian(project, x), 1e-6));
     }
   }
 }

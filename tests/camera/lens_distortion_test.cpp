@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/camera/camera.h"
+#include "tests/support/finite_differences.h"
 
 namespace chiro::camera {
 namespace {
@@ -45,15 +46,10 @@ TEST(LensDistortion, DistortionIsActuallyApplied) {
 TEST(LensDistortion, JacobianMatchesFiniteDifferences) {
   const LensDistortion lens = GoProLens();
   for (const Eigen::Vector2d& u : {Eigen::Vector2d(100, 50), Eigen::Vector2d(640, 360), Eigen::Vector2d(1200, 700)}) {
-    const Eigen::Matrix2d analytic = lens.DistortJacobian(u);
-    Eigen::Matrix2d numeric;
-    const double h = 1e-4;
-    for (int i = 0; i < 2; ++i) {
-      Eigen::Vector2d step = Eigen::Vector2d::Zero();
-      step(i) = h;
-      numeric.col(i) = (lens.Distort(u + step) - lens.Distort(u - step)) / (2 * h);
-    }
-    EXPECT_LT((analytic - numeric).norm(), 1e-6) << u.transpose();
+    const auto distort = [&](const Eigen::VectorXd& p) -> Eigen::VectorXd { return lens.Distort(p); };
+    // Pixel-sized inputs: a step of 1e-4 px keeps the rounding (|u| eps / h) small.
+    EXPECT_TRUE(test::DerivativesAgree(lens.DistortJacobian(u), test::NumericJacobian(distort, u, 1e-4), 1e-6))
+        << u.transpose();
   }
 }
 

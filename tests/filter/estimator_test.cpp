@@ -11,33 +11,15 @@
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/camera_rig.h"
 #include "core/synth/flight.h"
-#include "core/synth/observations.h"
+#include "tests/support/scene.h"
 
 namespace chiro::filter {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-struct Scene {
-  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  std::vector<camera::Camera> cameras;
-  synth::Flight flight;
-  camera::PointTracks2d tracks;
-};
-
-Scene MakeScene(double fps, double seconds, int num_cameras = 21, unsigned seed = 3) {
-  Scene scene;
-  synth::RigOptions rig;
-  rig.num_cameras = num_cameras;
-  scene.cameras = synth::MakeCameraRig(rig);
-  synth::FlightOptions flight;
-  flight.fps = fps;
-  flight.seconds = seconds;
-  flight.seed = seed;
-  scene.flight = synth::SynthesiseFlight(scene.bat, flight);
-  scene.tracks = synth::ObserveFlight(scene.bat, scene.flight, scene.cameras, {});
-  return scene;
-}
+using test::FlightScene;
+using test::MakeFlightScene;
 
 EstimatorOptions Options(Method method) {
   EstimatorOptions options;
@@ -47,7 +29,7 @@ EstimatorOptions Options(Method method) {
 }
 
 // RMS error per group over the frames: degrees for rotations, mm for translations.
-std::vector<double> GroupRms(const Scene& scene, const TrackResult& run, bool translation) {
+std::vector<double> GroupRms(const FlightScene& scene, const TrackResult& run, bool translation) {
   std::vector<double> rms;
   for (int g = 1; g <= scene.bat.num_groups(); ++g) {
     double sum = 0;
@@ -66,7 +48,7 @@ std::vector<double> GroupRms(const Scene& scene, const TrackResult& run, bool tr
 }
 
 TEST(Estimator, IscTracksANoiseFree480FpsFlight) {
-  const Scene scene = MakeScene(480, 0.1);
+  const FlightScene scene = MakeFlightScene({.fps = 480, .seconds = 0.1, .seed = 3});
   const TrackResult run =
       RunTracker(scene.bat, scene.cameras, scene.tracks, Options(Method::kIsc), scene.flight.q.row(0).transpose());
   ASSERT_EQ(run.frames.size(), 48u);
@@ -78,7 +60,7 @@ TEST(Estimator, IscTracksANoiseFree480FpsFlight) {
 }
 
 TEST(Estimator, StartsFromLabelsWithInverseKinematics) {
-  const Scene scene = MakeScene(120, 0.1);
+  const FlightScene scene = MakeFlightScene({.fps = 120, .seconds = 0.1, .seed = 3});
   Eigen::VectorXd q0;
   ASSERT_EQ(InitialPoseFromLabels(scene.bat, scene.cameras, scene.tracks, q0), 0);
   const Eigen::Matrix3Xd fitted = kinematics::MarkerPositions(scene.bat, q0);
@@ -87,7 +69,7 @@ TEST(Estimator, StartsFromLabelsWithInverseKinematics) {
 }
 
 TEST(Estimator, InformationAndDenseUpdatesAgree) {
-  const Scene scene = MakeScene(120, 0.03, 3);
+  const FlightScene scene = MakeFlightScene({.cameras = 3, .fps = 120, .seconds = 0.03, .seed = 3});
   for (Method method : {Method::kStandard, Method::kCi, Method::kIsc}) {
     EstimatorOptions dense = Options(method), fast = Options(method);
     dense.form = UpdateForm::kDense;
@@ -103,7 +85,7 @@ TEST(Estimator, InformationAndDenseUpdatesAgree) {
 }
 
 TEST(Estimator, MissingCamerasMarkersAndFrames) {
-  Scene scene = MakeScene(240, 0.1);
+  FlightScene scene = MakeFlightScene({.fps = 240, .seconds = 0.1, .seed = 3});
   const double nan = std::nan("");
   for (int f = 5; f < 12; ++f)  // camera 4 absent for a while
     for (int m = 0; m < scene.tracks.num_points(); ++m) scene.tracks.Set(f, m, 3, {nan, nan});
@@ -129,7 +111,7 @@ TEST(Estimator, MissingCamerasMarkersAndFrames) {
 }
 
 TEST(Estimator, ADivergenceIsReportedWithItsFrameAndGroup) {
-  Scene scene = MakeScene(120, 0.1);
+  FlightScene scene = MakeFlightScene({.fps = 120, .seconds = 0.1, .seed = 3});
   // Frame 6: every label of the right wing's tips thrown 300 px off.
   for (int d = 3; d <= 5; ++d) {
     const int m = *scene.bat.FindMarker("D" + std::to_string(d) + "_tip_R");

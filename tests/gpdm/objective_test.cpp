@@ -8,6 +8,8 @@
 #include <numbers>
 #include <random>
 
+#include "tests/support/finite_differences.h"
+
 namespace chiro::gpdm {
 namespace {
 
@@ -36,21 +38,13 @@ TEST(GpdmObjective, GradientMatchesFiniteDifferences) {
       Model m = RandomModel(12, 5, 3, order, difference, 7);
       const Objective analytic = EvaluateObjective(m, true);
       ASSERT_TRUE(analytic.ok);
-      const Eigen::VectorXd p = PackParameters(m);
-      double worst = 0;
-      for (Eigen::Index i = 0; i < p.size(); ++i) {
-        const double h = 1e-6;
-        Model plus = m, minus = m;
-        Eigen::VectorXd pp = p, pm = p;
-        pp(i) += h;
-        pm(i) -= h;
-        UnpackParameters(pp, plus);
-        UnpackParameters(pm, minus);
-        const double numeric =
-            (EvaluateObjective(plus, false).terms.total() - EvaluateObjective(minus, false).terms.total()) / (2 * h);
-        worst = std::max(worst, std::abs(numeric - analytic.gradient(i)) / (1 + std::abs(numeric)));
-      }
-      EXPECT_LT(worst, 1e-6) << "order " << static_cast<int>(order) << " difference " << difference;
+      const auto energy = [&](const Eigen::VectorXd& p) {
+        Model trial = m;
+        UnpackParameters(p, trial);
+        return EvaluateObjective(trial, false).terms.total();
+      };
+      EXPECT_TRUE(test::DerivativesAgree(analytic.gradient, test::NumericGradient(energy, PackParameters(m)), 1e-6))
+          << "order " << static_cast<int>(order) << " difference " << difference;
     }
   }
 }
@@ -121,14 +115,12 @@ TEST(GpdmObjective, OptimalWeightsZeroTheWeightGradient) {
   // w is refreshed in closed form: at the optimum dE/dw_d = 0.
   Model m = RandomModel(10, 4, 2, DynamicsOrder::kFirst, false, 3);
   m.w = OptimalWeights(m);
-  for (int d = 0; d < m.D(); ++d) {
-    const double h = 1e-6;
-    Model plus = m, minus = m;
-    plus.w(d) += h;
-    minus.w(d) -= h;
-    const double slope = (EvaluateObjective(plus, false).terms.total() - EvaluateObjective(minus, false).terms.total()) / (2 * h);
-    EXPECT_NEAR(slope, 0, 1e-5);
-  }
+  const auto energy = [&](const Eigen::VectorXd& w) {
+    Model trial = m;
+    trial.w = w;
+    return EvaluateObjective(trial, false).terms.total();
+  };
+  EXPECT_TRUE(test::DerivativesAgree(Eigen::VectorXd::Zero(m.D()), test::NumericGradient(energy, m.w), 1e-5));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "core/gpdm/sampling.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/flight.h"
+#include "tests/support/finite_differences.h"
 
 namespace chiro::gpdm {
 namespace {
@@ -142,13 +143,12 @@ TEST(GpdmSampling, DynamicsGradientMatchesFiniteDifferences) {
   m.X = PcaLatents(m.Y, 2);
   const DynamicsTerm term = EvaluateDynamics(m, true);
   ASSERT_TRUE(term.ok);
-  for (Eigen::Index i = 0; i < m.X.size(); i += 7) {
-    Model plus = m, minus = m;
-    plus.X(i) += 1e-6;
-    minus.X(i) -= 1e-6;
-    const double numeric = (EvaluateDynamics(plus, false).energy - EvaluateDynamics(minus, false).energy) / 2e-6;
-    EXPECT_NEAR(term.dX(i), numeric, 1e-5 * (1 + std::abs(numeric)));
-  }
+  const auto energy = [&](const Eigen::VectorXd& x) {
+    Model trial = m;
+    trial.X = x.reshaped(m.X.rows(), m.X.cols());
+    return EvaluateDynamics(trial, false).energy;
+  };
+  EXPECT_TRUE(test::DerivativesAgree(term.dX.reshaped(), test::NumericGradient(energy, m.X.reshaped()), 1e-5));
 }
 
 TEST(GpdmSampling, HmcSamplesStayOnTheManifold) {

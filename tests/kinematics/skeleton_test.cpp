@@ -5,6 +5,7 @@
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/util/text.h"
+#include "tests/support/finite_differences.h"
 #include "tests/support/scene.h"
 
 namespace chiro::kinematics {
@@ -102,16 +103,8 @@ TEST(MarkerJacobian, MatchesFiniteDifferences) {
   for (unsigned seed : {1u, 2u, 3u}) {
     const Eigen::VectorXd q = RandomPose(bat, seed);
     const Eigen::MatrixXd analytic = MarkerJacobian(bat, q);
-    Eigen::MatrixXd numeric(analytic.rows(), analytic.cols());
-    const double h = 1e-6;
-    for (int i = 0; i < bat.num_dof(); ++i) {
-      Eigen::VectorXd plus = q, minus = q;
-      plus(i) += h;
-      minus(i) -= h;
-      const Eigen::Matrix3Xd d = (MarkerPositions(bat, plus) - MarkerPositions(bat, minus)) / (2 * h);
-      numeric.col(i) = Eigen::Map<const Eigen::VectorXd>(d.data(), d.size());
-    }
-    EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-8) << "seed " << seed;
+    const auto markers = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return MarkerPositions(bat, x).reshaped(); };
+    EXPECT_TRUE(test::DerivativesAgree(analytic, test::NumericJacobian(markers, q), 1e-8)) << "seed " << seed;
     // Markers do not depend on DOFs outboard of them: the Jacobian is block-sparse.
     EXPECT_EQ(analytic.col(*bat.FindDof("D3_p2_flex_R")).segment(3 * *bat.FindMarker("wrist_R"), 3).norm(), 0);
   }

@@ -5,34 +5,13 @@
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/labelling/simulated_annotator.h"
-#include "core/synth/camera_rig.h"
-#include "core/synth/flight.h"
-#include "core/synth/observations.h"
+#include "tests/support/scene.h"
 
 namespace chiro::labelling {
 namespace {
 
-struct Scene {
-  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  std::vector<camera::Camera> cameras;
-  camera::PointTracks2d truth;
-  Eigen::MatrixXd q;  // the true joint vector per frame
-};
-
-// distance_m: a far rig sees every marker in every camera (the closed-form tests).
-Scene MakeScene(int num_cameras, double seconds, double distance_m = 2.5) {
-  Scene scene;
-  synth::RigOptions rig;
-  rig.num_cameras = num_cameras;
-  rig.distance_m = distance_m;
-  scene.cameras = synth::MakeCameraRig(rig);
-  synth::FlightOptions flight;
-  flight.seconds = seconds;
-  const synth::Flight motion = synth::SynthesiseFlight(scene.bat, flight);
-  scene.q = motion.q;
-  scene.truth = synth::ObserveFlight(scene.bat, motion, scene.cameras, {});
-  return scene;
-}
+using test::FlightScene;
+using test::MakeFlightScene;
 
 LabellingOptions Options(Guidance guidance) {
   LabellingOptions options;
@@ -40,25 +19,25 @@ LabellingOptions Options(Guidance guidance) {
   return options;
 }
 
-void LabelFrameFromTruth(LabellingSession& session, const Scene& scene, int frame) {
+void LabelFrameFromTruth(LabellingSession& session, const FlightScene& scene, int frame) {
   session.BeginFrame(frame);
-  for (int m = 0; m < scene.truth.num_points(); ++m)
-    for (int k = 0; k < scene.truth.num_cameras; ++k)
-      if (scene.truth.Get(frame, m, k).allFinite()) session.Click(m, k, scene.truth.Get(frame, m, k));
+  for (int m = 0; m < scene.tracks.num_points(); ++m)
+    for (int k = 0; k < scene.tracks.num_cameras; ++k)
+      if (scene.tracks.Get(frame, m, k).allFinite()) session.Click(m, k, scene.tracks.Get(frame, m, k));
   session.EndFrame();
 }
 
 TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
-  const Scene scene = MakeScene(4, 0.05, 6);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kReproject));
+  const FlightScene scene = MakeFlightScene({.cameras = 4, .seconds = 0.05, .distance_m = 6});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kReproject));
   session.BeginFrame(0);
   for (int k = 0; k < 4; ++k) EXPECT_FALSE(session.prediction(0, k).shown);
-  session.Click(0, 0, scene.truth.Get(0, 0, 0));
+  session.Click(0, 0, scene.tracks.Get(0, 0, 0));
   EXPECT_FALSE(session.prediction(0, 2).shown) << "one view cannot be reprojected";
-  session.Click(0, 1, scene.truth.Get(0, 0, 1));
+  session.Click(0, 1, scene.tracks.Get(0, 0, 1));
   for (int k = 2; k < 4; ++k) {
     ASSERT_TRUE(session.prediction(0, k).shown);
-    EXPECT_LT((session.prediction(0, k).mean_px - scene.truth.Get(0, 0, k)).norm(), 1e-6);
+    EXPECT_LT((session.prediction(0, k).mean_px - scene.tracks.Get(0, 0, k)).norm(), 1e-6);
   }
   EXPECT_FALSE(session.prediction(1, 2).shown) << "other markers have no labels yet";
   EXPECT_EQ(session.ReviewOrder().size(), 2u);
@@ -66,7 +45,7 @@ TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
   session.Accept(0, 2);
   EXPECT_EQ(session.provenance(0, 2), Provenance::kAcceptedPrediction);
   EXPECT_EQ(session.provenance(0, 0), Provenance::kManual);
-  EXPECT_LT((session.labels().Get(0, 0, 2) - scene.truth.Get(0, 0, 2)).norm(), 1e-6);
+  EXPECT_LT((session.labels().Get(0, 0, 2) - scene.tracks.Get(0, 0, 2)).norm(), 1e-6);
   EXPECT_EQ(session.AcceptAllPredictions(), 1) << "only camera 3 is left";
   EXPECT_EQ(session.provenance(0, 3), Provenance::kAcceptedPrediction);
   session.MarkAbsent(1, 0);
@@ -75,8 +54,8 @@ TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
 }
 
 TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   EXPECT_FALSE(session.filter_running());
   LabelFrameFromTruth(session, scene, 0);
   ASSERT_TRUE(session.filter_running());
@@ -89,7 +68,7 @@ TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
   }
   // A click corrects the frame: the filter's marker moves towards the click.
   const auto [m, k] = order.front();
-  const Eigen::Vector2d click = scene.truth.Get(1, m, k);
+  const Eigen::Vector2d click = scene.tracks.Get(1, m, k);
   const Prediction before = session.prediction(m, k);
   session.Click(m, k, click);
   const Prediction after = session.prediction(m, k);
@@ -106,28 +85,28 @@ double MarkerDistance(const kinematics::Skeleton& bat, const Eigen::VectorXd& a,
 }
 
 TEST(LabellingSession, ThePosesOfThisFrameTheOneBeforeAndTheNextFollowTheTruth) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   LabelFrameFromTruth(session, scene, 0);
   session.BeginFrame(0);
   ASSERT_TRUE(session.pose()) << "the start frame shows the filter's first posterior";
-  EXPECT_LT(MarkerDistance(scene.bat, *session.pose(), scene.q.row(0).transpose()), 0.01);
+  EXPECT_LT(MarkerDistance(scene.bat, *session.pose(), scene.flight.q.row(0).transpose()), 0.01);
   session.EndFrame();
   LabelFrameFromTruth(session, scene, 1);
   LabelFrameFromTruth(session, scene, 2);
   session.BeginFrame(3);
   ASSERT_TRUE(session.pose() && session.previous_pose() && session.next_pose());
-  const double previous = MarkerDistance(scene.bat, *session.previous_pose(), scene.q.row(2).transpose());
-  const double next = MarkerDistance(scene.bat, *session.next_pose(), scene.q.row(4).transpose());
+  const double previous = MarkerDistance(scene.bat, *session.previous_pose(), scene.flight.q.row(2).transpose());
+  const double next = MarkerDistance(scene.bat, *session.next_pose(), scene.flight.q.row(4).transpose());
   EXPECT_LT(previous, 0.01) << "the posterior of frame 2, all labelled";
   // Two frames past the last labels the wingtips are off by centimetres, but
   // the prediction moves with the flight: nearer frame 4 than frame 2 is.
-  EXPECT_LT(next, MarkerDistance(scene.bat, *session.previous_pose(), scene.q.row(4).transpose()));
+  EXPECT_LT(next, MarkerDistance(scene.bat, *session.previous_pose(), scene.flight.q.row(4).transpose()));
 }
 
 TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   LabelFrameFromTruth(session, scene, 0);
   LabelFrameFromTruth(session, scene, 1);
   session.BeginFrame(2);
@@ -140,19 +119,19 @@ TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
   EXPECT_LT((first.cov_px2 - again.cov_px2).norm(), 1e-9);
 }
 
-void PutFrameFromTruth(LabellingSession& session, const Scene& scene, int frame) {
-  for (int m = 0; m < scene.truth.num_points(); ++m)
-    for (int k = 0; k < scene.truth.num_cameras; ++k)
-      if (scene.truth.Get(frame, m, k).allFinite()) session.Put(frame, m, k, scene.truth.Get(frame, m, k), Provenance::kManual);
+void PutFrameFromTruth(LabellingSession& session, const FlightScene& scene, int frame) {
+  for (int m = 0; m < scene.tracks.num_points(); ++m)
+    for (int k = 0; k < scene.tracks.num_cameras; ++k)
+      if (scene.tracks.Get(frame, m, k).allFinite()) session.Put(frame, m, k, scene.tracks.Get(frame, m, k), Provenance::kManual);
 }
 
 TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession clicked(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession clicked(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   LabelFrameFromTruth(clicked, scene, 0);
   LabelFrameFromTruth(clicked, scene, 1);
   clicked.BeginFrame(2);
-  LabellingSession loaded(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  LabellingSession loaded(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   PutFrameFromTruth(loaded, scene, 0);
   PutFrameFromTruth(loaded, scene, 1);
   EXPECT_EQ(loaded.StartFilterFromLabels(), 0);
@@ -162,13 +141,13 @@ TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
 }
 
 TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
-  const Scene scene = MakeScene(6, 0.2);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.2});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   for (int f = 0; f < 20; ++f) PutFrameFromTruth(session, scene, f);  // past a checkpoint (every 16)
   session.StartFilterFromLabels();
   session.BeginFrame(20);
   const Prediction before = session.prediction(33, 2);
-  const Eigen::Vector2d original = scene.truth.Get(3, 33, 2);
+  const Eigen::Vector2d original = scene.tracks.Get(3, 33, 2);
   session.Put(3, 33, 2, original + Eigen::Vector2d(40, -30), Provenance::kManual);  // a bad label long ago
   const Prediction edited = session.prediction(33, 2);
   EXPECT_GT((edited.mean_px - before.mean_px).norm(), 1e-6) << "the edit must reach the current prediction";
@@ -182,18 +161,18 @@ TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
 }
 
 TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePrediction) {
-  const Scene scene = MakeScene(6, 0.5);
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.5});
   LabellingOptions bounded = Options(Guidance::kFilter);
   bounded.max_replay_frames = 16;
-  LabellingSession slow(scene.bat, scene.cameras, scene.truth.num_frames(), bounded);
-  LabellingSession reference(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  LabellingSession slow(scene.bat, scene.cameras, scene.tracks.num_frames(), bounded);
+  LabellingSession reference(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   for (int f = 0; f < 50; ++f) {
     PutFrameFromTruth(slow, scene, f);
     PutFrameFromTruth(reference, scene, f);
   }
   for (int k : {0, 2}) {  // frame 50: one marker labelled in two cameras
-    slow.Put(50, 33, k, scene.truth.Get(50, 33, k), Provenance::kManual);
-    reference.Put(50, 33, k, scene.truth.Get(50, 33, k), Provenance::kManual);
+    slow.Put(50, 33, k, scene.tracks.Get(50, 33, k), Provenance::kManual);
+    reference.Put(50, 33, k, scene.tracks.Get(50, 33, k), Provenance::kManual);
   }
   slow.StartFilterFromLabels();
   reference.StartFilterFromLabels();
@@ -202,7 +181,7 @@ TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePredicti
   ASSERT_TRUE(slow.replay_pending());
   ASSERT_TRUE(slow.prediction(33, 1).shown);
   EXPECT_EQ(slow.prediction(33, 1).cov_px2.trace(), 0) << "meanwhile: a reprojection, no ellipse";
-  EXPECT_LT((slow.prediction(33, 1).mean_px - scene.truth.Get(50, 33, 1)).norm(), 1e-6);
+  EXPECT_LT((slow.prediction(33, 1).mean_px - scene.tracks.Get(50, 33, 1)).norm(), 1e-6);
   EXPECT_FALSE(slow.prediction(20, 1).shown) << "unlabelled markers wait for the filter";
   int calls = 0;
   while (!slow.ContinueReplay(16)) ++calls;
@@ -213,33 +192,33 @@ TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePredicti
 }
 
 TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVisible) {
-  const Scene scene = MakeScene(5, 0.03, 6);
-  ASSERT_TRUE(scene.truth.values.allFinite()) << "the far rig must see every marker in every camera";
-  const int markers = scene.truth.num_points();
+  const FlightScene scene = MakeFlightScene({.cameras = 5, .seconds = 0.03, .distance_m = 6});
+  ASSERT_TRUE(scene.tracks.values.allFinite()) << "the far rig must see every marker in every camera";
+  const int markers = scene.tracks.num_points();
   AnnotatorOptions exact;
   exact.click_noise_px = 0;
   for (Guidance guidance : {Guidance::kNone, Guidance::kReproject}) {
-    LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(guidance));
-    const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.truth, exact);
-    ASSERT_EQ(static_cast<int>(result.frames.size()), scene.truth.num_frames());
+    LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(guidance));
+    const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.tracks, exact);
+    ASSERT_EQ(static_cast<int>(result.frames.size()), scene.tracks.num_frames());
     const int expected = guidance == Guidance::kNone ? markers * 5 : 2 * markers;
     for (const FrameEffort& frame : result.frames) EXPECT_EQ(frame.actions(), expected) << GuidanceName(guidance);
     EXPECT_EQ(result.missed, 0);
     EXPECT_EQ(result.spurious, 0);
-    EXPECT_EQ(result.labels, markers * 5 * scene.truth.num_frames());
+    EXPECT_EQ(result.labels, markers * 5 * scene.tracks.num_frames());
     EXPECT_LT(result.label_rmse_px, 1e-6);
   }
 }
 
 TEST(SimulatedAnnotator, FilterGuidanceBeatsReprojectionOnAShortFlight) {
-  const Scene scene = MakeScene(8, 0.1);
+  const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.1});
   AnnotationResult results[2];
   int i = 0;
   for (Guidance guidance : {Guidance::kReproject, Guidance::kFilter}) {
-    LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(guidance));
+    LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(guidance));
     AnnotatorOptions careful;
     careful.click_noise_px = 0.3;  // no click lands beyond the tolerance by chance
-    results[i++] = SimulateAnnotator(session, scene.bat, scene.truth, careful);
+    results[i++] = SimulateAnnotator(session, scene.bat, scene.tracks, careful);
   }
   auto actions_after_first = [](const AnnotationResult& r) {
     int total = 0;

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/kinematics/skeleton_file.h"
 #include "core/synth/camera_rig.h"
+#include "core/synth/observations.h"
 #include "core/util/text.h"
 
 namespace chiro::test {
@@ -24,6 +26,20 @@ std::vector<Eigen::Vector3d> RandomPointsInVolume(int count, unsigned seed, doub
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < count; ++i) points.push_back(centre + Eigen::Vector3d(uniform(random), uniform(random), uniform(random)));
   return points;
+}
+
+FlightScene MakeFlightScene(const FlightSceneOptions& options) {
+  synth::RigOptions rig;
+  rig.num_cameras = options.cameras;
+  rig.distance_m = options.distance_m;
+  synth::FlightOptions flight;
+  flight.fps = options.fps;
+  flight.seconds = options.seconds;
+  flight.seed = options.seed;
+  FlightScene scene{kinematics::BuiltinBat(), synth::MakeCameraRig(rig), {}, {}};
+  scene.flight = synth::SynthesiseFlight(scene.bat, flight);
+  scene.tracks = synth::ObserveFlight(scene.bat, scene.flight, scene.cameras, {});
+  return scene;
 }
 
 std::string DltCoefficientsCsv(const std::vector<camera::Camera>& cameras) {
