@@ -27,6 +27,7 @@ add_executable(chiro_tests
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
   gpdm/trainer_test.cpp
+  gpdm/lbfgs_failure_test.cpp
   gpdm/latent_phase_test.cpp
   gpdm/reference_fit_test.cpp
   labelling/labelling_session_test.cpp

@@ -83,17 +83,20 @@ void Train(const GpdmOptions& o) {
     fmt::print(stderr, "\rtraining: {} ({:.0f}% of the iteration budget)   ", message, 100 * fraction);
   }));
   fmt::print(stderr, "\n");
+  if (summary.termination == gpdm::Termination::kNumericalFailure)
+    throw CommandError(o.input + ": training failed, nothing written: " + summary.message);
   model.columns = names;
   OrThrow(util::WriteTextFile(o.out, gpdm::FormatModelJson(model)));
   const nlohmann::json report = {{"frames", model.N()}, {"dimensions", model.D()}, {"latent_dim", model.q()},
                                  {"balance", model.balance}, {"iterations", summary.iterations},
                                  {"rounds", summary.rounds}, {"seconds", summary.seconds},
-                                 {"stop_reason", summary.stop_reason}, {"converged", summary.converged},
+                                 {"termination", gpdm::TerminationName(summary.termination)},
+                                 {"termination_message", summary.message}, {"converged", summary.converged()},
                                  {"initial", Terms(summary.initial)}, {"final", Terms(summary.final)}};
   if (!o.summary.empty()) OrThrow(util::WriteTextFile(o.summary, report.dump(2) + "\n"));
   fmt::print(stderr, "{} x {} -> q = {}: objective {:.6g} -> {:.6g} in {} iterations, {:.2f} s ({}); wrote {}\n", model.N(),
              model.D(), model.q(), summary.initial.total(), summary.final.total(), summary.iterations, summary.seconds,
-             summary.stop_reason, o.out);
+             summary.message, o.out);
 }
 
 void Evaluate(const GpdmOptions& o) {

@@ -226,6 +226,12 @@ void GpdmDock::Train() {
             status_->setText(QString::fromStdString(model->error().message));
             return;
           }
+          if (summary->termination == gpdm::Termination::kNumericalFailure) {
+            progress_->setFormat(QString());
+            status_->setText(tr("Training failed; the project's model is unchanged: %1")
+                                 .arg(QString::fromStdString(summary->message)));
+            return;
+          }
           if (cancelled) {
             progress_->setFormat(tr("cancelled"));
             status_->setText(tr("Cancelled; the project's model is unchanged."));
@@ -240,7 +246,7 @@ void GpdmDock::Train() {
                                .arg(trained.model.q()).arg(run_title).arg(trained.model.N()).arg(trained.model.D())
                                .arg(summary->initial.total(), 0, 'g', 7).arg(summary->final.total(), 0, 'g', 7)
                                .arg(summary->iterations).arg(summary->seconds, 0, 'f', 2)
-                               .arg(QString::fromStdString(summary->stop_reason))
+                               .arg(QString::fromStdString(summary->message))
                                .arg(saved ? tr("Saved in the project.") : QString::fromStdString(saved.error().message)));
           SetModel(std::move(trained));
           ReadSourceRun();

@@ -4,12 +4,65 @@
 #include <LBFGS.h>
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
+#include <limits>
+
+#include "core/gpdm/lbfgs_failure.h"
 
 namespace chiro::gpdm {
 namespace {
 
 struct Cancelled {};
+
+double Total(const Model& m) { return EvaluateObjective(m, false).terms.total(); }
+
+// One round of L-BFGS from m with its w fixed: the lowest point it evaluated and how the round ended.
+struct Round {
+  Model model;
+  int iterations = 0;
+  std::optional<Termination> failure;  // kLineSearchFailed or kCancelled
+  std::string message;
+};
+
+Round RunRound(const Model& m, const LBFGSpp::LBFGSParam<double>& param, const util::CancelToken* cancel) {
+  Round round;
+  round.model = m;
+  Eigen::VectorXd best = PackParameters(m);
+  double best_energy = std::numeric_limits<double>::infinity();
+  auto f = [&](const Eigen::VectorXd& p, Eigen::VectorXd& gradient) {
+    if (cancel && cancel->cancelled()) throw Cancelled{};
+    Model trial = m;
+    UnpackParameters(p, trial);
+    const Objective objective = EvaluateObjective(trial, true);
+    if (!objective.ok) {  // a kernel lost definiteness: make the line search back off
+      gradient.setZero(p.size());
+      return std::numeric_limits<double>::infinity();
+    }
+    if (objective.terms.total() < best_energy) {
+      best_energy = objective.terms.total();
+      best = p;
+    }
+    gradient = objective.gradient;
+    return objective.terms.total();
+  };
+  LBFGSpp::LBFGSSolver<double> solver(param);
+  Eigen::VectorXd p = best;
+  double fx = 0;
+  try {
+    round.iterations = solver.minimize(f, p, fx);
+    best = p;  // the last accepted point, as L-BFGS ends
+  } catch (const Cancelled&) {
+    round.failure = Termination::kCancelled;
+    return round;
+  } catch (const std::exception& e) {
+    if (!IsLineSearchFailure(e)) throw;
+    // p is the last rejected trial: keep the lowest point evaluated instead.
+    round.failure = Termination::kLineSearchFailed;
+    round.message = std::string("the line search failed: ") + e.what();
+    round.iterations = 0;  // LBFGS++ does not say how many it finished: the round counts as one
+  }
+  UnpackParameters(best, round.model);
+  return round;
+}
 
 util::Status ValidateData(const Eigen::MatrixXd& poses, const std::vector<int>& segments, const TrainOptions& o) {
   for (Eigen::Index c = 0; c < poses.cols(); ++c)
@@ -36,6 +89,17 @@ util::Status ValidateData(const Eigen::MatrixXd& poses, const std::vector<int>& 
 }
 
 }  // namespace
+
+const char* TerminationName(Termination termination) {
+  switch (termination) {
+    case Termination::kConvergence: return "convergence";
+    case Termination::kMaxIterations: return "max iterations";
+    case Termination::kLineSearchFailed: return "line search failed";
+    case Termination::kCancelled: return "cancelled";
+    case Termination::kNumericalFailure: return "numerical failure";
+  }
+  return "?";
+}
 
 util::Status TrainOptions::Check() const {
   if (latent_dim < 1) return util::Error{"the latent dimension must be at least 1"};
@@ -77,53 +141,37 @@ util::Expected<Model> Train(const Eigen::MatrixXd& poses, const std::vector<int>
   param.epsilon = 1e-6;
   param.epsilon_rel = 1e-8;
   param.max_linesearch = 40;
-  double energy = summary.initial.total();
-  auto f = [&](const Eigen::VectorXd& p, Eigen::VectorXd& gradient) {
-    if (cancel && cancel->cancelled()) throw Cancelled{};
-    Model trial = m;
-    UnpackParameters(p, trial);
-    const Objective objective = EvaluateObjective(trial, true);
-    if (!objective.ok) {  // a kernel lost definiteness: make the line search back off
-      gradient.setZero(p.size());
-      return std::numeric_limits<double>::infinity();
-    }
-    gradient = objective.gradient;
-    return objective.terms.total();
-  };
+  summary.message = "reached the iteration limit";
   while (summary.iterations < o.max_iterations) {
     m.w = OptimalWeights(m);
-    const double before = EvaluateObjective(m, false).terms.total();
-    param.max_iterations = std::min(o.iterations_per_round, o.max_iterations - summary.iterations);
-    LBFGSpp::LBFGSSolver<double> solver(param);
-    Eigen::VectorXd p = PackParameters(m);
-    double fx = before;
-    int iterations = 0;
-    try {
-      iterations = solver.minimize(f, p, fx);
-    } catch (const Cancelled&) {
-      summary.stop_reason = "cancelled";
+    const double before = Total(m);
+    if (!std::isfinite(before)) {
+      summary.termination = Termination::kNumericalFailure;
+      summary.message = "the objective is not finite at the start of round " + std::to_string(summary.rounds + 1);
       break;
-    } catch (const std::exception& e) {
-      // The line search could not improve: p holds the last accepted point.
-      summary.stop_reason = std::string("line search stopped: ") + e.what();
     }
-    Model next = m;
-    UnpackParameters(p, next);
-    if (EvaluateObjective(next, false).terms.total() <= before) m = next;
-    summary.iterations += std::max(iterations, 1);
+    param.max_iterations = std::min(o.iterations_per_round, o.max_iterations - summary.iterations);
+    Round round = RunRound(m, param, cancel);
+    if (round.failure == Termination::kCancelled) {
+      summary.termination = Termination::kCancelled;
+      summary.message = "cancelled";
+      break;
+    }
+    if (Total(round.model) <= before) m = std::move(round.model);
+    summary.iterations += std::max(round.iterations, 1);
     ++summary.rounds;
-    energy = EvaluateObjective(m, false).terms.total();
+    const double energy = Total(m);
     if (progress) {
       progress(static_cast<double>(summary.iterations) / o.max_iterations,
                "round " + std::to_string(summary.rounds) + ": objective " + std::to_string(energy));
     }
     if (std::abs(before - energy) <= o.tolerance * (1 + std::abs(energy))) {
-      summary.converged = true;
-      summary.stop_reason = "converged: a round changed the objective by less than the tolerance";
+      // A failed line search that gained nothing ends the fit too, but is not a convergence.
+      summary.termination = round.failure ? *round.failure : Termination::kConvergence;
+      summary.message = round.failure ? round.message : "a round changed the objective by less than the tolerance";
       break;
     }
   }
-  if (summary.stop_reason.empty()) summary.stop_reason = "reached the iteration limit";
   m.w = OptimalWeights(m);  // the minimiser in w: never increases the objective
   summary.final = EvaluateObjective(m, false).terms;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,18 +26,31 @@ struct TrainOptions {
   util::Status Check() const;
 };
 
+// Why training stopped (after Ceres's termination types).
+enum class Termination {
+  kConvergence,       // a round changed the objective by less than the tolerance
+  kMaxIterations,     // the iteration budget ran out first
+  kLineSearchFailed,  // L-BFGS found no lower point along its direction, and the round gained nothing
+  kCancelled,         // the cancel token was set: the model is the one of the last finished round
+  kNumericalFailure,  // a round started at a non-finite objective (kernels not positive definite, overflow)
+};
+const char* TerminationName(Termination termination);  // "convergence", "max iterations", ...
+
 struct TrainSummary {
   int iterations = 0;   // L-BFGS iterations
   int rounds = 0;       // w refreshes
   ObjectiveTerms initial, final;
   double seconds = 0;
-  std::string stop_reason;
-  bool converged = false;
+  Termination termination = Termination::kMaxIterations;
+  std::string message;  // the termination in words, with LBFGS++'s own for a failed line search
+
+  bool converged() const { return termination == Termination::kConvergence; }
 };
 
 // Validates the data (N x D poses, finite; segments: first rows, 0-based) and
-// fits a model. Fails with a message on bad input; a cancelled run returns the
-// model as it stood.
+// fits a model. Fails with a message on bad input; otherwise the summary says
+// why it stopped (a cancelled run returns the model as it stood). Exceptions of
+// LBFGS++ other than a failed line search (lbfgs_failure.h) propagate: they are bugs.
 util::Expected<Model> Train(const Eigen::MatrixXd& poses, const std::vector<int>& segments, const TrainOptions& options,
                             TrainSummary& summary, const util::ProgressCallback& progress = {},
                             const util::CancelToken* cancel = nullptr);

@@ -111,6 +111,53 @@ TEST(GpdmTrainer, BadInputsAreRefusedWithAMessage) {
   EXPECT_FALSE(Train(Eigen::MatrixXd::Random(10, 4), {0}, bad, summary).ok());
 }
 
+// A small smooth data set: a 2-D loop in 5-D, with a little noise so no kernel is singular.
+Eigen::MatrixXd LoopData() {
+  std::mt19937 random(2);
+  std::normal_distribution<double> normal(0, 0.01);
+  Eigen::MatrixXd Y(30, 5);
+  for (int t = 0; t < 30; ++t)
+    for (int d = 0; d < 5; ++d) Y(t, d) = std::sin(0.4 * t + d) + normal(random);
+  return Y;
+}
+
+TEST(GpdmTrainer, ReportsWhyItStopped) {
+  TrainOptions options;
+  options.latent_dim = 2;
+  options.tolerance = 1e-2;
+  TrainSummary summary;
+  ASSERT_TRUE(Train(LoopData(), {0}, options, summary).ok());
+  EXPECT_EQ(summary.termination, Termination::kConvergence) << summary.message;
+  EXPECT_TRUE(summary.converged());
+  EXPECT_LT(summary.iterations, options.max_iterations) << summary.rounds << " rounds";
+
+  options.tolerance = 0;
+  options.max_iterations = 7;
+  options.iterations_per_round = 3;
+  ASSERT_TRUE(Train(LoopData(), {0}, options, summary).ok());
+  EXPECT_EQ(summary.termination, Termination::kMaxIterations) << summary.message;
+  EXPECT_EQ(summary.iterations, 7);
+  EXPECT_EQ(summary.rounds, 3);
+  EXPECT_FALSE(summary.converged());
+  EXPECT_STREQ(TerminationName(summary.termination), "max iterations");
+}
+
+TEST(GpdmTrainer, CancelledAndNonFiniteRunsSaySo) {
+  TrainOptions options;
+  options.latent_dim = 2;
+  util::CancelToken cancel;
+  cancel.Cancel();
+  TrainSummary summary;
+  ASSERT_TRUE(Train(LoopData(), {0}, options, summary, {}, &cancel).ok());
+  EXPECT_EQ(summary.termination, Termination::kCancelled);
+  EXPECT_EQ(summary.iterations, 0);
+  // Finite poses whose squares overflow: the objective is infinite from the start.
+  ASSERT_TRUE(Train(LoopData() * 1e160, {0}, options, summary).ok());
+  EXPECT_EQ(summary.termination, Termination::kNumericalFailure) << summary.message;
+  EXPECT_NE(summary.message.find("round 1"), std::string::npos) << summary.message;
+  EXPECT_EQ(summary.rounds, 0);
+}
+
 }  // namespace
 }  // namespace chiro::gpdm
 
