@@ -22,8 +22,8 @@ std::string CheckOperandText(const void* value);
 template <typename T>
 std::string CheckOperandText(const T& value) {
   if constexpr (std::is_same_v<T, bool>) return value ? "true" : "false";
-  else if constexpr (std::is_enum_v<T>) return CheckOperandText(static_cast<long long>(value));
-  else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>) return CheckOperandText(static_cast<long long>(value));
+  else if constexpr (std::is_enum_v<T> || (std::is_integral_v<T> && std::is_signed_v<T>))
+    return CheckOperandText(static_cast<long long>(value));
   else if constexpr (std::is_integral_v<T>) return CheckOperandText(static_cast<unsigned long long>(value));
   else if constexpr (std::is_floating_point_v<T>) return CheckOperandText(static_cast<double>(value));
   else if constexpr (std::is_convertible_v<const T&, std::string_view>) return CheckOperandText(std::string_view(value));

@@ -15,6 +15,7 @@ TEST(CheckOperandText, PrintsNumbersEnumsStringsAndBools) {
   EXPECT_EQ(CheckOperandText(std::size_t{18446744073709551615u}), "18446744073709551615");
   EXPECT_EQ(CheckOperandText(0.1), "0.1");  // the shortest text that reads back exactly
   EXPECT_EQ(CheckOperandText(1.0 / 3), "0.3333333333333333");
+  EXPECT_EQ(CheckOperandText(0.5f), "0.5");
   EXPECT_EQ(CheckOperandText(Colour::kRed), "2");
   EXPECT_EQ(CheckOperandText(std::string("cam1")), "\"cam1\"");
   EXPECT_EQ(CheckOperandText("cam2"), "\"cam2\"");
