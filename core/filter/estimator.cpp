@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "core/util/check.h"
 #include "core/util/check_op.h"
@@ -24,32 +25,32 @@ const char* MethodName(Method method) {
   return "?";
 }
 
-SkeletonEstimator::SkeletonEstimator(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras,
+SkeletonEstimator::SkeletonEstimator(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras,
                                      EstimatorOptions options)
-    : skeleton_(skeleton), projector_(skeleton, cameras), options_(std::move(options)) {
+    : projector_(skeleton, std::move(cameras)), options_(std::move(options)) {
   CHIRO_CHECK(options_.pixel_noise_px > 0, "pixel noise must be positive");
-  process_variance_ = ProcessSigma(skeleton_, options_.process).array().square();
+  process_variance_ = ProcessSigma(skeleton, options_.process).array().square();
   BuildStacks();
 }
 
 void SkeletonEstimator::BuildStacks() {
-  const size_t markers = skeleton_.markers().size();
+  const size_t markers = skeleton().markers().size();
   auto markers_of = [&](int first_group, int last_group) {
     std::vector<bool> mask(markers, false);
     for (int g = first_group; g <= last_group; ++g)
-      for (int m : skeleton_.GroupMarkers(g)) mask[static_cast<size_t>(m)] = true;
+      for (int m : skeleton().GroupMarkers(g)) mask[static_cast<size_t>(m)] = true;
     return mask;
   };
-  const int groups = skeleton_.num_groups();
+  const int groups = skeleton().num_groups();
   if (options_.method == Method::kStandard) {
-    std::vector<int> all(static_cast<size_t>(skeleton_.num_dof()));
+    std::vector<int> all(static_cast<size_t>(skeleton().num_dof()));
     std::iota(all.begin(), all.end(), 0);
-    stacks_.push_back({0, all, {skeleton_.num_dof()}, markers_of(1, groups)});
+    stacks_.push_back({0, all, {skeleton().num_dof()}, markers_of(1, groups)});
     return;
   }
   std::vector<int> inboard;
   for (int g = 1; g <= groups; ++g) {
-    const std::vector<int> own = skeleton_.GroupDofs(g);
+    const std::vector<int> own = skeleton().GroupDofs(g);
     if (own.empty()) continue;
     if (options_.method == Method::kCi) {
       stacks_.push_back({g, own, {static_cast<int>(own.size())}, markers_of(g, g)});
@@ -65,7 +66,7 @@ void SkeletonEstimator::BuildStacks() {
 }
 
 void SkeletonEstimator::Initialize(const Eigen::VectorXd& q0) {
-  CHIRO_CHECK(q0.size() == skeleton_.num_dof() && q0.allFinite(), "initial pose must be finite, one value per DOF");
+  CHIRO_CHECK(q0.size() == skeleton().num_dof() && q0.allFinite(), "initial pose must be finite, one value per DOF");
   mean_ = q0;
   previous_mean_ = q0;
   cov_ = process_variance_.asDiagonal();
@@ -84,7 +85,7 @@ void SkeletonEstimator::Restore(const State& state) {
 
 FrameEstimate SkeletonEstimator::PredictNext() const {
   FrameEstimate next;
-  next.mean = PredictMean(skeleton_, mean_, previous_mean_, options_.process);
+  next.mean = PredictMean(skeleton(), mean_, previous_mean_, options_.process);
   next.cov = cov_;
   next.cov.diagonal() += process_variance_;
   return next;
@@ -124,12 +125,12 @@ double SkeletonEstimator::Correct(int frame, const Stack& stack, const FrameMeas
                        "innovation too large: NIS per row " + std::to_string(per_row) + " (labels or calibration wrong, or the filter lost track)"});
   }
   // Write the stack back; its cross-covariance with the other DOFs is reset.
-  std::vector<bool> in_stack(static_cast<size_t>(skeleton_.num_dof()), false);
+  std::vector<bool> in_stack(static_cast<size_t>(skeleton().num_dof()), false);
   for (int d : stack.dofs) in_stack[static_cast<size_t>(d)] = true;
   for (Eigen::Index i = 0; i < n; ++i) {
     const int di = stack.dofs[static_cast<size_t>(i)];
     mean_(di) = result.mean(i);
-    for (int other = 0; other < skeleton_.num_dof(); ++other) {
+    for (int other = 0; other < skeleton().num_dof(); ++other) {
       if (!in_stack[static_cast<size_t>(other)]) cov_(di, other) = cov_(other, di) = 0;
     }
     for (Eigen::Index j = 0; j < n; ++j) cov_(di, stack.dofs[static_cast<size_t>(j)]) = result.cov(i, j);
@@ -139,7 +140,7 @@ double SkeletonEstimator::Correct(int frame, const Stack& stack, const FrameMeas
 }
 
 FrameEstimate SkeletonEstimator::Step(int frame, const FrameMeasurements& measurements) {
-  CHIRO_CHECK_EQ(mean_.size(), skeleton_.num_dof(), "Initialize the estimator first");
+  CHIRO_CHECK_EQ(mean_.size(), skeleton().num_dof(), "Initialize the estimator first");
   if (started_) {
     const FrameEstimate prior = PredictNext();
     previous_mean_ = mean_;

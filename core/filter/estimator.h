@@ -58,9 +58,10 @@ struct FrameEstimate {
   int rows = 0;        // measurement rows used (2 per labelled marker and camera)
 };
 
+// Keeps its own copy of the skeleton and cameras (in its projector): callers need not keep theirs alive.
 class SkeletonEstimator {
  public:
-  SkeletonEstimator(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras,
+  SkeletonEstimator(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras,
                     EstimatorOptions options);
 
   // Starts at q0 with the process noise as initial covariance.
@@ -80,10 +81,11 @@ class SkeletonEstimator {
   };
   State Save() const { return {mean_, previous_mean_, cov_, started_, events_.size()}; }
   void Restore(const State& state);
-  bool initialized() const { return mean_.size() == skeleton_.num_dof(); }
+  bool initialized() const { return mean_.size() == skeleton().num_dof(); }
 
   const std::vector<DivergenceEvent>& events() const { return events_; }
   const EstimatorOptions& options() const { return options_; }
+  const kinematics::Skeleton& skeleton() const { return projector_.skeleton(); }
 
  private:
   struct Stack {
@@ -95,7 +97,6 @@ class SkeletonEstimator {
   void BuildStacks();
   double Correct(int frame, const Stack& stack, const FrameMeasurements& measurements, int& rows);
 
-  const kinematics::Skeleton& skeleton_;
   MarkerProjector projector_;
   EstimatorOptions options_;
   Eigen::VectorXd process_variance_;

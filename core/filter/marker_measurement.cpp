@@ -1,5 +1,6 @@
 #include "core/filter/marker_measurement.h"
 
+#include <utility>
 
 namespace chiro::filter {
 
@@ -38,13 +39,15 @@ FrameMeasurements SelectMarkers(const FrameMeasurements& all, const std::vector<
   return selected;
 }
 
-MarkerProjector::MarkerProjector(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras)
-    : skeleton_(skeleton), cameras_(cameras), kinematics_(skeleton) {}
+MarkerProjector::MarkerProjector(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras)
+    : skeleton_(std::make_shared<const kinematics::Skeleton>(skeleton)),
+      cameras_(std::move(cameras)),
+      kinematics_(*skeleton_) {}
 
 void MarkerProjector::PredictSigmaPoints(const Eigen::VectorXd& base, const std::vector<int>& dofs,
                                          const Eigen::MatrixXd& sigma, const std::vector<MeasurementRow>& rows,
                                          Eigen::MatrixXd& predicted) const {
-  std::vector<bool> markers(skeleton_.markers().size(), false);
+  std::vector<bool> markers(skeleton_->markers().size(), false);
   for (const MeasurementRow& row : rows) markers[static_cast<size_t>(row.marker)] = true;
   const std::vector<bool> needed = kinematics_.LinksFor(markers);
   Eigen::VectorXd q = base;
@@ -56,7 +59,7 @@ void MarkerProjector::PredictSigmaPoints(const Eigen::VectorXd& base, const std:
     for (size_t r = 0; r < rows.size(); ++r) {
       if (rows[r].marker != last_marker) {  // rows come marker by marker
         last_marker = rows[r].marker;
-        const kinematics::Marker& marker = skeleton_.markers()[static_cast<size_t>(last_marker)];
+        const kinematics::Marker& marker = skeleton_->markers()[static_cast<size_t>(last_marker)];
         x_in_world << link_poses_[static_cast<size_t>(marker.link)] * marker.x_in_link, 1.0;
       }
       const Eigen::Vector3d h = cameras_[static_cast<size_t>(rows[r].camera)].P() * x_in_world;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "core/camera/camera.h"
@@ -36,21 +37,24 @@ std::vector<FrameMeasurements> PrepareMeasurements(const camera::PointTracks2d& 
 // The rows of a frame whose marker is in the given set (markers[m] true).
 FrameMeasurements SelectMarkers(const FrameMeasurements& all, const std::vector<bool>& markers);
 
+// Owns what it projects with, so it outlives its caller's skeleton and cameras: copying them once costs
+// microseconds, a filter frame milliseconds (docs/filters.md). The skeleton is shared so that a copy of the
+// projector keeps its kinematics pointing at a skeleton that stays put.
 class MarkerProjector {
  public:
-  MarkerProjector(const kinematics::Skeleton& skeleton, const std::vector<camera::Camera>& cameras);
+  MarkerProjector(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras);
 
   // Predicted linear pixels (2 per row) for every sigma point: column c of
   // `predicted` for the joint vector base with q(dofs[i]) = sigma(i, c).
   void PredictSigmaPoints(const Eigen::VectorXd& base, const std::vector<int>& dofs, const Eigen::MatrixXd& sigma,
                           const std::vector<MeasurementRow>& rows, Eigen::MatrixXd& predicted) const;
 
-  const kinematics::Skeleton& skeleton() const { return skeleton_; }
+  const kinematics::Skeleton& skeleton() const { return *skeleton_; }
   const std::vector<camera::Camera>& cameras() const { return cameras_; }
 
  private:
-  const kinematics::Skeleton& skeleton_;
-  const std::vector<camera::Camera>& cameras_;
+  std::shared_ptr<const kinematics::Skeleton> skeleton_;
+  std::vector<camera::Camera> cameras_;
   kinematics::FastKinematics kinematics_;
   mutable std::vector<Eigen::Isometry3d> link_poses_;  // reused buffer: one projector per thread
 };

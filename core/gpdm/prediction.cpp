@@ -1,18 +1,19 @@
 #include "core/gpdm/prediction.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "core/util/check.h"
 
 namespace chiro::gpdm {
 
-Predictor::Predictor(const Model& model) : model_(model), pairs_(MakeDynamicsPairs(model)) {
-  Xin_ = DynamicsInputs(model, pairs_, model.X);
-  llt_x_.compute(DynamicsKernel(Xin_, Xin_, model.thetad, true));
-  llt_y_.compute(MappingKernel(model.X, model.X, model.theta, true));
+Predictor::Predictor(Model model) : model_(std::move(model)), pairs_(MakeDynamicsPairs(model_)) {
+  Xin_ = DynamicsInputs(model_, pairs_, model_.X);
+  llt_x_.compute(DynamicsKernel(Xin_, Xin_, model_.thetad, true));
+  llt_y_.compute(MappingKernel(model_.X, model_.X, model_.theta, true));
   CHIRO_CHECK(llt_x_.info() == Eigen::Success && llt_y_.info() == Eigen::Success, "kernel matrices must be positive definite");
-  KX_inv_Xout_ = llt_x_.solve(DynamicsOutputs(model, pairs_, model.X));
-  KY_inv_Y_ = llt_y_.solve(model.Y);
+  KX_inv_Xout_ = llt_x_.solve(DynamicsOutputs(model_, pairs_, model_.X));
+  KY_inv_Y_ = llt_y_.solve(model_.Y);
 }
 
 Eigen::RowVectorXd Predictor::NextLatent(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& x_previous,

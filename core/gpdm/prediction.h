@@ -14,7 +14,7 @@ namespace chiro::gpdm {
 
 class Predictor {
  public:
-  explicit Predictor(const Model& model);  // the model must outlive the predictor
+  explicit Predictor(Model model);  // kept as a copy: O(N D) next to the O(N^3) factorisations here
 
   // The next latent point after x (and the one before it, for second order).
   Eigen::RowVectorXd NextLatent(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& x_previous,
@@ -25,7 +25,7 @@ class Predictor {
   Eigen::RowVectorXd Project(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* variance = nullptr) const;
 
  private:
-  const Model& model_;
+  Model model_;
   DynamicsPairs pairs_;
   Eigen::MatrixXd Xin_;
   Eigen::LLT<Eigen::MatrixXd> llt_x_, llt_y_;
