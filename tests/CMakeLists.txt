@@ -6,9 +6,13 @@ include(GoogleTest)
 add_executable(chiro_tests
   support/scene.cpp
   support/test_data.cpp
+  support/eigen_matchers.cpp
+  support/finite_differences.cpp
   support/test_main.cpp
+  support/support_test.cpp
   util/natural_sort_test.cpp
   math/confidence_ellipse_test.cpp
+  util/check_test.cpp
   camera/lens_distortion_test.cpp
   camera/camera_test.cpp
   camera/triangulation_test.cpp
@@ -26,6 +30,7 @@ add_executable(chiro_tests
   filter/estimator_test.cpp
   gpdm/objective_test.cpp
   gpdm/trainer_test.cpp
+  gpdm/lbfgs_failure_test.cpp
   gpdm/latent_phase_test.cpp
   gpdm/reference_fit_test.cpp
   labelling/labelling_session_test.cpp
@@ -41,7 +46,7 @@ add_executable(chiro_tests
   cli/input_traps_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::tracking chiro::export chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::camera chiro::math chiro::util
-  GTest::gtest nlohmann_json::nlohmann_json chiro_warnings)
+  GTest::gtest GTest::gmock nlohmann_json::nlohmann_json chiro_warnings)
 # The CLI tests run the real chiro executable; real data files are in tests/data (its README).
 target_compile_definitions(chiro_tests PRIVATE CHIRO_CLI_PATH="$<TARGET_FILE:chiro>"
   CHIRO_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")

@@ -232,6 +232,10 @@ void GpdmDock::Train() {
 void GpdmDock::FinishTraining(const Training& training, Trained& trained) {
   Busy(false);
   if (!trained.model) return row_->Ended(JobRow::End::kFailed, QString::fromStdString(trained.model.error().message));
+  if (trained.summary.termination == gpdm::Termination::kNumericalFailure) {
+    return row_->Ended(JobRow::End::kFailed, tr("Training failed; the project's model is unchanged: %1")
+                                                 .arg(QString::fromStdString(trained.summary.message)));
+  }
   if (trained.cancelled)
     return row_->Ended(JobRow::End::kCancelled, tr("Cancelled; the project's model is unchanged."));
   trained.model->columns = training.poses->names;
@@ -252,7 +256,7 @@ QString GpdmDock::TrainingReport(const exporting::ProjectGpdm& gpdm, const Train
   const QString objective =
       tr("objective %1 -> %2").arg(summary.initial.total(), 0, 'g', 7).arg(summary.final.total(), 0, 'g', 7);
   const QString effort = tr("%1 iterations, %2 s").arg(summary.iterations).arg(summary.seconds, 0, 'f', 2);
-  return tr("%1: %2 in %3 (%4).").arg(model, objective, effort, QString::fromStdString(summary.stop_reason));
+  return tr("%1: %2 in %3 (%4).").arg(model, objective, effort, QString::fromStdString(summary.message));
 }
 
 void GpdmDock::Sample() {

@@ -5,37 +5,15 @@
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/labelling/simulated_annotator.h"
-#include "core/synth/camera_rig.h"
-#include "core/synth/flight.h"
-#include "core/synth/observations.h"
 #include "tests/support/label_key.h"
+#include "tests/support/scene.h"
 
 namespace chiro::labelling {
 namespace {
 
 using test::Key;
-
-struct Scene {
-  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  std::vector<camera::Camera> cameras;
-  camera::PointTracks2d truth;
-  Eigen::MatrixXd q;  // the true joint vector per frame
-};
-
-// distance_m: a far rig sees every marker in every camera (the closed-form tests).
-Scene MakeScene(int num_cameras, double seconds, double distance_m = 2.5) {
-  Scene scene;
-  synth::RigOptions rig;
-  rig.num_cameras = num_cameras;
-  rig.distance_m = distance_m;
-  scene.cameras = synth::MakeCameraRig(rig);
-  synth::FlightOptions flight;
-  flight.seconds = seconds;
-  const synth::Flight motion = synth::SynthesiseFlight(scene.bat, flight);
-  scene.q = motion.q;
-  scene.truth = synth::ObserveFlight(scene.bat, motion, scene.cameras, {});
-  return scene;
-}
+using test::FlightScene;
+using test::MakeFlightScene;
 
 LabellingOptions Options(Guidance guidance) {
   LabellingOptions options;
@@ -43,27 +21,27 @@ LabellingOptions Options(Guidance guidance) {
   return options;
 }
 
-void LabelFrameFromTruth(LabellingSession& session, const Scene& scene, int frame) {
+void LabelFrameFromTruth(LabellingSession& session, const FlightScene& scene, int frame) {
   session.BeginFrame(frame);
-  for (int m = 0; m < scene.truth.num_points(); ++m)
-    for (int k = 0; k < scene.truth.num_cameras; ++k)
-      if (const Eigen::Vector2d px = scene.truth.Get(Key(frame, m, k)); px.allFinite())
+  for (int m = 0; m < scene.tracks.num_points(); ++m)
+    for (int k = 0; k < scene.tracks.num_cameras; ++k)
+      if (const Eigen::Vector2d px = scene.tracks.Get(Key(frame, m, k)); px.allFinite())
         session.Click(MarkerIndex(m), CameraIndex(k), px);
   session.EndFrame();
 }
 
 TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
-  const Scene scene = MakeScene(4, 0.05, 6);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kReproject));
+  const FlightScene scene = MakeFlightScene({.cameras = 4, .seconds = 0.05, .distance_m = 6});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kReproject));
   session.BeginFrame(0);
   for (int k = 0; k < 4; ++k) EXPECT_FALSE(session.prediction(MarkerIndex(0), CameraIndex(k)).shown);
-  session.Click(MarkerIndex(0), CameraIndex(0), scene.truth.Get(Key(0, 0, 0)));
+  session.Click(MarkerIndex(0), CameraIndex(0), scene.tracks.Get(Key(0, 0, 0)));
   EXPECT_FALSE(session.prediction(MarkerIndex(0), CameraIndex(2)).shown) << "one view cannot be reprojected";
-  session.Click(MarkerIndex(0), CameraIndex(1), scene.truth.Get(Key(0, 0, 1)));
+  session.Click(MarkerIndex(0), CameraIndex(1), scene.tracks.Get(Key(0, 0, 1)));
   for (int k = 2; k < 4; ++k) {
     ASSERT_TRUE(session.prediction(MarkerIndex(0), CameraIndex(k)).shown);
     const Prediction& p = session.prediction(MarkerIndex(0), CameraIndex(k));
-    EXPECT_LT((p.mean_px - scene.truth.Get(Key(0, 0, k))).norm(), 1e-6);
+    EXPECT_LT((p.mean_px - scene.tracks.Get(Key(0, 0, k))).norm(), 1e-6);
   }
   EXPECT_FALSE(session.prediction(MarkerIndex(1), CameraIndex(2)).shown) << "other markers have no labels yet";
   EXPECT_EQ(session.ReviewOrder().size(), 2u);
@@ -71,7 +49,7 @@ TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
   session.Accept(MarkerIndex(0), CameraIndex(2));
   EXPECT_EQ(session.provenance(MarkerIndex(0), CameraIndex(2)), LabelProvenance::kAcceptedPrediction);
   EXPECT_EQ(session.provenance(MarkerIndex(0), CameraIndex(0)), LabelProvenance::kManual);
-  EXPECT_LT((session.labels().Get(Key(0, 0, 2)) - scene.truth.Get(Key(0, 0, 2))).norm(), 1e-6);
+  EXPECT_LT((session.labels().Get(Key(0, 0, 2)) - scene.tracks.Get(Key(0, 0, 2))).norm(), 1e-6);
   EXPECT_EQ(session.AcceptAllPredictions(), 1) << "only camera 3 is left";
   EXPECT_EQ(session.provenance(MarkerIndex(0), CameraIndex(3)), LabelProvenance::kAcceptedPrediction);
   session.MarkAbsent(MarkerIndex(1), CameraIndex(0));
@@ -80,8 +58,8 @@ TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
 }
 
 TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   EXPECT_FALSE(session.filter_running());
   LabelFrameFromTruth(session, scene, 0);
   ASSERT_TRUE(session.filter_running());
@@ -94,7 +72,7 @@ TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
   }
   // A click corrects the frame: the filter's marker moves towards the click.
   const auto [m, k] = order.front();
-  const Eigen::Vector2d click = scene.truth.Get(camera::FrameIndex(1), m, k);
+  const Eigen::Vector2d click = scene.tracks.Get(camera::FrameIndex(1), m, k);
   const Prediction before = session.prediction(m, k);
   session.Click(m, k, click);
   const Prediction after = session.prediction(m, k);
@@ -111,28 +89,28 @@ double MarkerDistance(const kinematics::Skeleton& bat, const Eigen::VectorXd& a,
 }
 
 TEST(LabellingSession, ThePosesOfThisFrameTheOneBeforeAndTheNextFollowTheTruth) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   LabelFrameFromTruth(session, scene, 0);
   session.BeginFrame(0);
   ASSERT_TRUE(session.pose()) << "the start frame shows the filter's first posterior";
-  EXPECT_LT(MarkerDistance(scene.bat, *session.pose(), scene.q.row(0).transpose()), 0.01);
+  EXPECT_LT(MarkerDistance(scene.bat, *session.pose(), scene.flight.q.row(0).transpose()), 0.01);
   session.EndFrame();
   LabelFrameFromTruth(session, scene, 1);
   LabelFrameFromTruth(session, scene, 2);
   session.BeginFrame(3);
   ASSERT_TRUE(session.pose() && session.previous_pose() && session.next_pose());
-  const double previous = MarkerDistance(scene.bat, *session.previous_pose(), scene.q.row(2).transpose());
-  const double next = MarkerDistance(scene.bat, *session.next_pose(), scene.q.row(4).transpose());
+  const double previous = MarkerDistance(scene.bat, *session.previous_pose(), scene.flight.q.row(2).transpose());
+  const double next = MarkerDistance(scene.bat, *session.next_pose(), scene.flight.q.row(4).transpose());
   EXPECT_LT(previous, 0.01) << "the posterior of frame 2, all labelled";
   // Two frames past the last labels the wingtips are off by centimetres, but
   // the prediction moves with the flight: nearer frame 4 than frame 2 is.
-  EXPECT_LT(next, MarkerDistance(scene.bat, *session.previous_pose(), scene.q.row(4).transpose()));
+  EXPECT_LT(next, MarkerDistance(scene.bat, *session.previous_pose(), scene.flight.q.row(4).transpose()));
 }
 
 TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   LabelFrameFromTruth(session, scene, 0);
   LabelFrameFromTruth(session, scene, 1);
   session.BeginFrame(2);
@@ -145,20 +123,20 @@ TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
   EXPECT_LT((first.cov_px2 - again.cov_px2).norm(), 1e-9);
 }
 
-void PutFrameFromTruth(LabellingSession& session, const Scene& scene, int frame) {
-  for (int m = 0; m < scene.truth.num_points(); ++m)
-    for (int k = 0; k < scene.truth.num_cameras; ++k)
-      if (const Eigen::Vector2d px = scene.truth.Get(Key(frame, m, k)); px.allFinite())
+void PutFrameFromTruth(LabellingSession& session, const FlightScene& scene, int frame) {
+  for (int m = 0; m < scene.tracks.num_points(); ++m)
+    for (int k = 0; k < scene.tracks.num_cameras; ++k)
+      if (const Eigen::Vector2d px = scene.tracks.Get(Key(frame, m, k)); px.allFinite())
         session.Put(Key(frame, m, k), px, LabelProvenance::kManual);
 }
 
 TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
-  const Scene scene = MakeScene(6, 0.05);
-  LabellingSession clicked(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession clicked(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   LabelFrameFromTruth(clicked, scene, 0);
   LabelFrameFromTruth(clicked, scene, 1);
   clicked.BeginFrame(2);
-  LabellingSession loaded(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  LabellingSession loaded(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   PutFrameFromTruth(loaded, scene, 0);
   PutFrameFromTruth(loaded, scene, 1);
   EXPECT_EQ(loaded.StartFilterFromLabels(), 0);
@@ -170,13 +148,13 @@ TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
 }
 
 TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
-  const Scene scene = MakeScene(6, 0.2);
-  LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.2});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   for (int f = 0; f < 20; ++f) PutFrameFromTruth(session, scene, f);  // past a checkpoint (every 16)
   session.StartFilterFromLabels();
   session.BeginFrame(20);
   const Prediction before = session.prediction(MarkerIndex(33), CameraIndex(2));
-  const Eigen::Vector2d original = scene.truth.Get(Key(3, 33, 2));
+  const Eigen::Vector2d original = scene.tracks.Get(Key(3, 33, 2));
   session.Put(Key(3, 33, 2), original + Eigen::Vector2d(40, -30), LabelProvenance::kManual);  // a bad label long ago
   const Prediction edited = session.prediction(MarkerIndex(33), CameraIndex(2));
   EXPECT_GT((edited.mean_px - before.mean_px).norm(), 1e-6) << "the edit must reach the current prediction";
@@ -190,18 +168,18 @@ TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
 }
 
 TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePrediction) {
-  const Scene scene = MakeScene(6, 0.5);
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.5});
   LabellingOptions bounded = Options(Guidance::kFilter);
   bounded.max_replay_frames = 16;
-  LabellingSession slow(scene.bat, scene.cameras, scene.truth.num_frames(), bounded);
-  LabellingSession reference(scene.bat, scene.cameras, scene.truth.num_frames(), Options(Guidance::kFilter));
+  LabellingSession slow(scene.bat, scene.cameras, scene.tracks.num_frames(), bounded);
+  LabellingSession reference(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   for (int f = 0; f < 50; ++f) {
     PutFrameFromTruth(slow, scene, f);
     PutFrameFromTruth(reference, scene, f);
   }
   for (int k : {0, 2}) {  // frame 50: one marker labelled in two cameras
-    slow.Put(Key(50, 33, k), scene.truth.Get(Key(50, 33, k)), LabelProvenance::kManual);
-    reference.Put(Key(50, 33, k), scene.truth.Get(Key(50, 33, k)), LabelProvenance::kManual);
+    slow.Put(Key(50, 33, k), scene.tracks.Get(Key(50, 33, k)), LabelProvenance::kManual);
+    reference.Put(Key(50, 33, k), scene.tracks.Get(Key(50, 33, k)), LabelProvenance::kManual);
   }
   slow.StartFilterFromLabels();
   reference.StartFilterFromLabels();
@@ -212,7 +190,7 @@ TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePredicti
   const CameraIndex k(1);
   ASSERT_TRUE(slow.prediction(m, k).shown);
   EXPECT_EQ(slow.prediction(m, k).cov_px2.trace(), 0) << "meanwhile: a reprojection, no ellipse";
-  EXPECT_LT((slow.prediction(m, k).mean_px - scene.truth.Get(Key(50, 33, 1))).norm(), 1e-6);
+  EXPECT_LT((slow.prediction(m, k).mean_px - scene.tracks.Get(Key(50, 33, 1))).norm(), 1e-6);
   EXPECT_FALSE(slow.prediction(MarkerIndex(20), CameraIndex(1)).shown) << "unlabelled markers wait for the filter";
   int calls = 0;
   while (!slow.ContinueReplay(16)) ++calls;
@@ -223,15 +201,15 @@ TEST(LabellingSession, ABoundedReplayReprojectsUntilItCatchesUpToTheSamePredicti
 }
 
 TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVisible) {
-  const Scene scene = MakeScene(5, 0.03, 6);
-  ASSERT_TRUE(scene.truth.values.allFinite()) << "the far rig must see every marker in every camera";
-  const int markers = scene.truth.num_points();
+  const FlightScene scene = MakeFlightScene({.cameras = 5, .seconds = 0.03, .distance_m = 6});
+  ASSERT_TRUE(scene.tracks.values.allFinite()) << "the far rig must see every marker in every camera";
+  const int markers = scene.tracks.num_points();
   AnnotatorOptions exact;
   exact.click_noise_px = 0;
   for (Guidance guidance : {Guidance::kNone, Guidance::kReproject}) {
-    LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(guidance));
-    const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.truth, exact);
-    ASSERT_EQ(static_cast<int>(result.frames.size()), scene.truth.num_frames());
+    LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(guidance));
+    const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.tracks, exact);
+    ASSERT_EQ(static_cast<int>(result.frames.size()), scene.tracks.num_frames());
     const int expected = guidance == Guidance::kNone ? markers * 5 : 2 * markers;
     for (const FrameEffort& frame : result.frames) {
       EXPECT_EQ(frame.actions(), expected) << GuidanceName(guidance);
@@ -239,20 +217,20 @@ TEST(SimulatedAnnotator, NoneAndReprojectMatchTheirClosedFormsWhenEverythingIsVi
     }
     EXPECT_EQ(result.missed, 0);
     EXPECT_EQ(result.spurious, 0);
-    EXPECT_EQ(result.labels, markers * 5 * scene.truth.num_frames());
+    EXPECT_EQ(result.labels, markers * 5 * scene.tracks.num_frames());
     EXPECT_LT(result.label_rmse_px, 1e-6);
   }
 }
 
 TEST(SimulatedAnnotator, FilterGuidanceBeatsReprojectionOnAShortFlight) {
-  const Scene scene = MakeScene(8, 0.1);
+  const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.1});
   AnnotationResult results[2];
   int i = 0;
   for (Guidance guidance : {Guidance::kReproject, Guidance::kFilter}) {
-    LabellingSession session(scene.bat, scene.cameras, scene.truth.num_frames(), Options(guidance));
+    LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(guidance));
     AnnotatorOptions careful;
     careful.click_noise_px = 0.3;  // no click lands beyond the tolerance by chance
-    results[i++] = SimulateAnnotator(session, scene.bat, scene.truth, careful);
+    results[i++] = SimulateAnnotator(session, scene.bat, scene.tracks, careful);
   }
   auto actions_after_first = [](const AnnotationResult& r) {
     int total = 0;
