@@ -14,8 +14,6 @@ struct Named {
   const char* name;
 };
 
-constexpr std::array<Named<filter::Method>, 3> kMethods{{
-    {filter::Method::kStandard, "std"}, {filter::Method::kCi, "ci"}, {filter::Method::kIsc, "isc"}}};
 constexpr std::array<Named<filter::NoisePreset>, 2> kPresets{{
     {filter::NoisePreset::kAuthorsCode, "code"}, {filter::NoisePreset::kPaper, "paper"}}};
 constexpr std::array<Named<filter::SigmaWeights>, 2> kSigmaPoints{{
@@ -69,7 +67,11 @@ util::Status ReadOptional(const nlohmann::json& json, const char* key, std::opti
 
 }  // namespace
 
-util::Expected<filter::Method> ParseMethodName(const std::string& name) { return ParseNamed(kMethods, name, "method"); }
+// The filter's own parser (it also takes "standard", as stored runs may say), with the error a user needs.
+util::Expected<filter::Method> ParseMethodName(const std::string& name) {
+  if (const auto method = filter::ParseMethod(name)) return *method;
+  return util::Error{"unknown method '" + name + "': expected std, ci or isc"};
+}
 util::Expected<filter::NoisePreset> ParseNoisePreset(const std::string& name) {
   return ParseNamed(kPresets, name, "noise preset");
 }
