@@ -157,10 +157,12 @@ util::Expected<Model> Train(const Eigen::MatrixXd& poses, const std::vector<int>
       summary.message = "cancelled";
       break;
     }
-    if (Total(round.model) <= before) m = std::move(round.model);
+    const double after = Total(round.model);
+    const bool improved = after <= before;  // false for a non-finite round too
+    if (improved) m = std::move(round.model);
     summary.iterations += std::max(round.iterations, 1);
     ++summary.rounds;
-    const double energy = Total(m);
+    const double energy = improved ? after : before;  // m's objective, without evaluating it again
     if (progress) {
       progress(static_cast<double>(summary.iterations) / o.max_iterations,
                "round " + std::to_string(summary.rounds) + ": objective " + std::to_string(energy));
