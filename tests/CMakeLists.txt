@@ -8,6 +8,7 @@ add_executable(chiro_tests
   support/test_data.cpp
   support/eigen_matchers.cpp
   support/finite_differences.cpp
+  support/labelling.cpp
   support/test_main.cpp
   support/support_test.cpp
   util/natural_sort_test.cpp
@@ -42,6 +43,7 @@ add_executable(chiro_tests
   gpdm/latent_phase_test.cpp
   gpdm/reference_fit_test.cpp
   labelling/labelling_session_test.cpp
+  labelling/online_prior_test.cpp
   labelling/label_policy_test.cpp
   session/project_test.cpp
   demo/demo_project_test.cpp

@@ -24,6 +24,7 @@ void AddTrackCommand(CLI::App& app);
 void AddGpdmCommand(CLI::App& app);
 void AddMocapCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddBenchAnnotateCommand(CLI::App& bench);  // under chiro bench
 void AddProjectCommand(CLI::App& app);
 void AddProjectExportCommand(CLI::App& project);  // under chiro project
 

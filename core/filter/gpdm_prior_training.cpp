@@ -1,6 +1,9 @@
 #include "core/filter/gpdm_prior_training.h"
 
+#include <fmt/core.h>
+
 #include <string>
+#include <utility>
 
 namespace chiro::filter {
 
@@ -23,6 +26,26 @@ util::Expected<gpdm::Model> TrainRotationGpdm(const kinematics::Skeleton& skelet
   auto model = gpdm::Train(rotations, segments, options, summary, progress, cancel);
   if (model) model->columns = std::move(names);
   return model;
+}
+
+util::Expected<LearnedGpdmPrior> LearnGpdmPrior(const kinematics::Skeleton& skeleton, const Eigen::MatrixXd& poses,
+                                                const std::vector<int>& segments, const gpdm::TrainOptions& options,
+                                                const util::ProgressCallback& progress,
+                                                const util::CancelToken* cancel) {
+  if (poses.rows() < kMinGpdmPriorFrames) {
+    return util::Error{fmt::format("a GPDM prior needs {} labelled frames to learn from; there are {}",
+                                   kMinGpdmPriorFrames, poses.rows())};
+  }
+  gpdm::TrainSummary summary;
+  auto model = TrainRotationGpdm(skeleton, poses, segments, options, summary, progress, cancel);
+  if (!model) return util::Error{"training the GPDM prior: " + model.error().message};
+  if (summary.termination == gpdm::Termination::kCancelled) return util::Error{"cancelled while training the GPDM"};
+  if (summary.termination == gpdm::Termination::kNumericalFailure)
+    return util::Error{"training the GPDM prior failed: " + summary.message};
+  auto prior = GpdmPrior::Create(skeleton, std::move(*model));
+  if (!prior) return prior.error();
+  return LearnedGpdmPrior{*prior, fmt::format("{} frames, {}, {:.1f} s", poses.rows(),
+                                              gpdm::TerminationName(summary.termination), summary.seconds)};
 }
 
 }  // namespace chiro::filter

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/filter/gpdm_prior.h"
@@ -20,5 +21,21 @@ util::Expected<gpdm::Model> TrainRotationGpdm(const kinematics::Skeleton& skelet
                                               const std::vector<int>& segments, const gpdm::TrainOptions& options,
                                               gpdm::TrainSummary& summary, const util::ProgressCallback& progress = {},
                                               const util::CancelToken* cancel = nullptr);
+
+// Fewer poses than this (two wingbeats at 8 Hz and 120 fps) are refused: a GPDM of less than one cycle per
+// dynamics pair learns no cycle.
+constexpr int kMinGpdmPriorFrames = 30;
+
+struct LearnedGpdmPrior {
+  std::shared_ptr<const GpdmPrior> prior;
+  std::string source;  // how it was trained: frames, termination, seconds
+};
+
+// TrainRotationGpdm, then the prior. Refused with a message: fewer than kMinGpdmPriorFrames poses, a cancelled
+// or failed training, a model that cannot predict (GpdmPrior::Create).
+util::Expected<LearnedGpdmPrior> LearnGpdmPrior(const kinematics::Skeleton& skeleton, const Eigen::MatrixXd& poses,
+                                                const std::vector<int>& segments, const gpdm::TrainOptions& options,
+                                                const util::ProgressCallback& progress = {},
+                                                const util::CancelToken* cancel = nullptr);
 
 }  // namespace chiro::filter

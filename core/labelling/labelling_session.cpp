@@ -83,11 +83,13 @@ LabellingSession::LabellingSession(const kinematics::Skeleton& skeleton, std::ve
       cameras_(std::move(cameras)),
       options_(std::move(options)),
       estimator_(skeleton_, cameras_, options_.estimator),
+      rotation_prior_(options_.estimator.rotation_prior),
       labels_(camera::PointTracks2d::Empty(MarkerNames(skeleton), static_cast<int>(cameras_.size()), num_frames)) {
   CHIRO_CHECK(num_frames > 0 && !cameras_.empty(), "a labelling session needs frames and cameras");
   CHIRO_CHECK_OPTIONS(options_);
   provenance_.assign(static_cast<size_t>(num_frames) * skeleton_.markers().size() * cameras_.size(), std::nullopt);
   predictions_.assign(skeleton_.markers().size() * cameras_.size(), Prediction{});
+  posterior_means_.assign(static_cast<size_t>(num_frames), std::nullopt);
 }
 
 size_t LabellingSession::Index(int marker, int camera) const {
@@ -151,14 +153,15 @@ bool LabellingSession::CatchUp(int limit) {
   if (!estimator_.initialized() || target < start_frame_ || committed_frame_ == target) return true;
   int from = start_frame_;
   if (committed_frame_ >= start_frame_ && committed_frame_ < target) {
-    estimator_.Restore(committed_);
+    Restore(committed_);
     from = committed_frame_ + 1;
   } else {
     const auto checkpoint = checkpoints_.upper_bound(target);
     if (checkpoint == checkpoints_.begin()) {
       estimator_.Initialize(start_pose_);
+      estimator_.SetRotationPrior(rotation_prior_);
     } else {
-      estimator_.Restore(std::prev(checkpoint)->second);
+      Restore(std::prev(checkpoint)->second);
       from = std::prev(checkpoint)->first + 1;
     }
   }
@@ -184,15 +187,48 @@ bool LabellingSession::ContinueReplay(int frames) {
   return true;
 }
 
+void LabellingSession::Restore(const filter::SkeletonEstimator::State& state) {
+  estimator_.Restore(state);
+  // A state saved before the last SetRotationPrior holds the prior before it.
+  if (state.prior != rotation_prior_) estimator_.SetRotationPrior(rotation_prior_);
+}
+
 void LabellingSession::Commit(int frame) {
   committed_ = estimator_.Save();
   committed_frame_ = frame;  // the estimator holds this frame's posterior
   if ((frame - start_frame_) % kCheckpointEvery == 0) checkpoints_[frame] = committed_;
+  const int current = frame_;
+  frame_ = frame;  // FrameLabels() reads frame_
+  const bool labelled = !FrameLabels().rows.empty();
+  frame_ = current;
+  posterior_means_[static_cast<size_t>(frame)] = labelled ? std::optional(committed_.mean) : std::nullopt;
 }
 
 void LabellingSession::Invalidate(int frame) {
   checkpoints_.erase(checkpoints_.lower_bound(frame), checkpoints_.end());
   if (committed_frame_ >= frame) committed_frame_ = -1;
+  for (size_t f = static_cast<size_t>(frame); f < posterior_means_.size(); ++f) posterior_means_[f].reset();
+}
+
+void LabellingSession::SetRotationPrior(std::shared_ptr<const filter::RotationPrior> prior) {
+  rotation_prior_ = std::move(prior);
+  if (estimator_.initialized() && committed_frame_ >= 0) {
+    Restore(committed_);
+    committed_ = estimator_.Save();
+  }
+  if (frame_ >= 0) Refresh();
+}
+
+FilteredPoses LabellingSession::PosesSoFar() const {
+  FilteredPoses out;
+  for (size_t f = 0; f < posterior_means_.size(); ++f)
+    if (posterior_means_[f]) out.frames.push_back(static_cast<int>(f));
+  out.poses.resize(static_cast<Eigen::Index>(out.frames.size()), skeleton_.num_dof());
+  for (size_t i = 0; i < out.frames.size(); ++i) {
+    out.poses.row(static_cast<Eigen::Index>(i)) = posterior_means_[static_cast<size_t>(out.frames[i])]->transpose();
+    if (i == 0 || out.frames[i - 1] + 1 != out.frames[i]) out.segments.push_back(static_cast<int>(i));
+  }
+  return out;
 }
 
 camera::PointTracks2d LabellingSession::CurrentFrameTracks() const {
@@ -219,7 +255,7 @@ void LabellingSession::Refresh() {
   replay_pending_ = options_.guidance == Guidance::kFilter && !CatchUp(ReplayLimit());
   if (!replay_pending_ && options_.guidance == Guidance::kFilter && estimator_.initialized() &&
       committed_frame_ == frame_ - 1) {
-    estimator_.Restore(committed_);
+    Restore(committed_);
     previous_pose_ = committed_.mean;
     const filter::FrameEstimate estimate = estimator_.Step(frame_, FrameLabels());
     pose_ = estimate.mean;
@@ -319,6 +355,7 @@ void LabellingSession::StartFilterIfReady() {
   start_frame_ = frame_;
   start_pose_ = q0;
   estimator_.Initialize(q0);
+  estimator_.SetRotationPrior(rotation_prior_);
   estimator_.Step(frame_, FrameLabels());
   Commit(frame_);
 }
@@ -345,7 +382,7 @@ void LabellingSession::EndFrame() {
   }
   if (!CatchUp(ReplayLimit())) return;         // the replay goes on in ContinueReplay
   if (committed_frame_ != frame_ - 1) return;  // at or before the start frame
-  estimator_.Restore(committed_);
+  Restore(committed_);
   estimator_.Step(frame_, FrameLabels());
   Commit(frame_);
 }

@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,14 @@ struct LabellingOptions {
   util::Status Check() const;
 };
 
+// The guidance filter's posterior means of the frames with labels, from its start to the last finished frame:
+// what an online prior learns from (online_prior.h).
+struct FilteredPoses {
+  std::vector<int> frames;    // ascending
+  Eigen::MatrixXd poses;      // one row per frame, the skeleton's DOFs
+  std::vector<int> segments;  // first rows of each run of consecutive frames
+};
+
 class LabellingSession {
  public:
   LabellingSession(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras, int num_frames,
@@ -101,6 +110,13 @@ class LabellingSession {
   // Replays up to `frames` more frames; true once caught up (the filter's
   // predictions are then in place).
   bool ContinueReplay(int frames);
+
+  // The guidance filter's rotation prior (rotation_prior.h), from the next prediction on and in every replay;
+  // null: options.estimator.process.rotation_model. Starts as options.estimator.rotation_prior.
+  void SetRotationPrior(std::shared_ptr<const filter::RotationPrior> prior);
+  const std::shared_ptr<const filter::RotationPrior>& rotation_prior() const { return rotation_prior_; }
+  FilteredPoses PosesSoFar() const;
+  const filter::EstimatorOptions& estimator_options() const { return options_.estimator; }
 
   int frame() const { return frame_; }
   Guidance guidance() const { return options_.guidance; }
@@ -136,7 +152,8 @@ class LabellingSession {
   // at most `limit` of them. True when caught up.
   bool CatchUp(int limit);
   int ReplayLimit() const;
-  void Commit(int frame);      // the estimator's state becomes the committed one
+  void Restore(const filter::SkeletonEstimator::State& state);  // with the current rotation prior
+  void Commit(int frame);                                       // the estimator's state becomes the committed one
   void Invalidate(int frame);  // labels of this frame changed: forget states from it on
 
   const kinematics::Skeleton& skeleton_;
@@ -151,7 +168,9 @@ class LabellingSession {
   // ~80 KB each on long videos).
   static constexpr int kCheckpointEvery = 16;
   std::map<int, filter::SkeletonEstimator::State> checkpoints_;
-  int start_frame_ = -1;  // the frame the filter started at, from start_pose_
+  std::shared_ptr<const filter::RotationPrior> rotation_prior_;
+  std::vector<std::optional<Eigen::VectorXd>> posterior_means_;  // per frame with labels, committed
+  int start_frame_ = -1;                                         // the frame the filter started at, from start_pose_
   Eigen::VectorXd start_pose_;
   int frame_ = -1;
   bool replay_pending_ = false;

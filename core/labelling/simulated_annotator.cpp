@@ -16,13 +16,20 @@ class Annotator {
  public:
   Annotator(LabellingSession& session, const kinematics::Skeleton& skeleton, const camera::PointTracks2d& truth,
             const AnnotatorOptions& options)
-      : session_(session), truth_(truth), options_(options), rng_(options.seed), noise_(0, options.click_noise_px) {
+      : session_(session),
+        skeleton_(skeleton),
+        truth_(truth),
+        options_(options),
+        rng_(options.seed),
+        noise_(0, options.click_noise_px) {
+    if (options.online_prior) online_prior_.emplace(*options.online_prior);
     marker_group_.assign(static_cast<size_t>(truth.num_points()), 0);
     for (int g = 1; g <= skeleton.num_groups(); ++g)
       for (int m : skeleton.GroupMarkers(g)) marker_group_[static_cast<size_t>(m)] = g;
     result_.clicks_per_group.assign(static_cast<size_t>(skeleton.num_groups()), 0);
     result_.first_look_error_px.resize(static_cast<size_t>(skeleton.num_groups()));
     result_.first_look_nees.resize(static_cast<size_t>(skeleton.num_groups()));
+    result_.first_look_frame.resize(static_cast<size_t>(skeleton.num_groups()));
     result_.first_look_markers.assign(static_cast<size_t>(skeleton.num_groups()), 0);
     result_.first_look_markers_right.assign(static_cast<size_t>(skeleton.num_groups()), 0);
   }
@@ -43,10 +50,12 @@ class Annotator {
     session_.EndFrame();
     effort_.guidance_ms = session_.guidance_ms() - guidance_before;
     result_.frames.push_back(effort_);
+    if (online_prior_) online_prior_->RefitIfDue(session_, skeleton_);
   }
 
   AnnotationResult Finish() {
     ScoreLabels();
+    if (online_prior_) result_.prior_fits = online_prior_->fits();
     return result_;
   }
   AnnotationResult& result() { return result_; }
@@ -173,6 +182,7 @@ class Annotator {
         const Eigen::Vector2d e = p.mean_px - Truth(m, k);
         result_.first_look_error_px[g].push_back(e.norm());
         result_.first_look_nees[g].push_back(e.dot(p.cov_px2.ldlt().solve(e)));
+        result_.first_look_frame[g].push_back(frame_);
       }
     }
   }
@@ -213,6 +223,7 @@ class Annotator {
   }
 
   LabellingSession& session_;
+  const kinematics::Skeleton& skeleton_;
   const camera::PointTracks2d& truth_;
   AnnotatorOptions options_;
   std::mt19937 rng_;
@@ -221,6 +232,7 @@ class Annotator {
   AnnotationResult result_;
   FrameEffort effort_;
   int frame_ = 0;
+  std::optional<OnlinePrior> online_prior_;
 };
 
 }  // namespace
@@ -234,7 +246,8 @@ util::Status AnnotatorOptions::Check() const {
       });
       !fields)
     return fields;
-  return util::CheckMember("policy", policy.Check());
+  if (auto checked = util::CheckMember("policy", policy.Check()); !checked) return checked;
+  return online_prior ? util::CheckMember("online_prior", online_prior->Check()) : util::Status(util::Ok{});
 }
 
 AnnotationResult SimulateAnnotator(LabellingSession& session, const kinematics::Skeleton& skeleton,

@@ -18,13 +18,17 @@
 //              annotator looks again; then one action accepts every shown
 //              prediction. Until the filter starts (first frame) it works as
 //              reproject.
+// With an online prior the annotator fits it as the workbench does, in line
+// after each frame when it is due (online_prior.h).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/camera/point_tracks.h"
 #include "core/labelling/label_policy.h"
 #include "core/labelling/labelling_session.h"
+#include "core/labelling/online_prior.h"
 #include "core/util/progress.h"
 
 namespace chiro::labelling {
@@ -34,8 +38,9 @@ struct AnnotatorOptions {
   double click_noise_px = 0.5;  // standard deviation per coordinate
   unsigned seed = 1;
   LabelPolicy policy;  // the workbench's: which clicks it would flag
+  std::optional<OnlinePriorOptions> online_prior{};
 
-  util::Status Check() const;  // a positive tolerance, click noise >= 0, and the policy's own
+  util::Status Check() const;  // a positive tolerance, click noise >= 0, the policy's and the online prior's own
 };
 
 struct FrameEffort {
@@ -55,6 +60,7 @@ struct AnnotationResult {
   // normalised squared error e' S^-1 e (chi-square with 2 degrees of freedom,
   // median 1.39, when the predicted covariance S is honest).
   std::vector<std::vector<double>> first_look_error_px, first_look_nees;
+  std::vector<std::vector<int>> first_look_frame;  // the frame of each of those
   // Markers looked at first and those right in every camera: each marker with
   // a wrong camera costs at least one click, a floor for the filter mode.
   std::vector<int> first_look_markers, first_look_markers_right;
@@ -62,8 +68,9 @@ struct AnnotationResult {
   double label_rmse_px = 0;
   double share_beyond_tolerance = 0;
   int labels = 0;
-  int missed = 0;    // visible but left unlabelled
-  int spurious = 0;  // labelled where the marker is not visible
+  int missed = 0;                          // visible but left unlabelled
+  int spurious = 0;                        // labelled where the marker is not visible
+  std::vector<OnlinePriorFit> prior_fits;  // with an online prior: every fit, refusals too
   bool cancelled = false;
 };
 

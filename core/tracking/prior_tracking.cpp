@@ -12,9 +12,6 @@
 namespace chiro::tracking {
 namespace {
 
-// Two wingbeats at 8 Hz and 120 fps.
-constexpr int kMinTrainingFrames = 30;
-
 // progress over [from, to) of the whole.
 util::ProgressCallback Part(const util::ProgressCallback& progress, double from, double to, std::string stage) {
   if (!progress) return {};
@@ -45,7 +42,7 @@ Poses LabelledPoses(const filter::TrackResult& run, int dofs) {
 }
 
 struct LearnedModel {
-  gpdm::Model model;
+  std::shared_ptr<const filter::GpdmPrior> prior;
   std::string source;
 };
 
@@ -60,20 +57,10 @@ util::Expected<LearnedModel> LearnFromFirstPass(const kinematics::Skeleton& s,
   if (!first) return first.error();
   if (first->run.cancelled) return util::Error{"cancelled during the first pass"};
   const Poses poses = LabelledPoses(first->run, s.num_dof());
-  if (poses.rows.rows() < kMinTrainingFrames) {
-    return util::Error{fmt::format("a GPDM prior needs {} labelled frames to learn from; the first pass has {}",
-                                   kMinTrainingFrames, poses.rows.rows())};
-  }
-  gpdm::TrainSummary summary;
-  auto model = filter::TrainRotationGpdm(s, poses.rows, poses.segments, prior.training, summary,
-                                         Part(progress, 0.4, 0.6, "training the GPDM"), cancel);
-  if (!model) return util::Error{"training the GPDM prior on the first pass: " + model.error().message};
-  if (summary.termination == gpdm::Termination::kCancelled) return util::Error{"cancelled while training the GPDM"};
-  if (summary.termination == gpdm::Termination::kNumericalFailure)
-    return util::Error{"training the GPDM prior on the first pass failed: " + summary.message};
-  return LearnedModel{std::move(*model),
-                      fmt::format("learned from a first pass (random walk) over {} frames: {}, {:.1f} s",
-                                  poses.rows.rows(), gpdm::TerminationName(summary.termination), summary.seconds)};
+  auto learned = filter::LearnGpdmPrior(s, poses.rows, poses.segments, prior.training,
+                                        Part(progress, 0.4, 0.6, "training the GPDM"), cancel);
+  if (!learned) return util::Error{"on the first pass: " + learned.error().message};
+  return LearnedModel{learned->prior, "learned from a first pass (random walk) over " + learned->source};
 }
 
 util::Expected<TrackOutcome> TrackPeriodic(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
@@ -107,24 +94,30 @@ util::Expected<TrackOutcome> TrackWithRotationPrior(
     return TrackLabels(s, cameras, tracks, *options, progress, cancel, policy);
 
   LearnedModel learned;
-  if (prior.gpdm_model) {
-    learned = {*prior.gpdm_model, "given"};
-  } else if (settings.gpdm_model) {
-    auto model = gpdm::ReadModelFile(*settings.gpdm_model);
-    if (!model) return model.error();
-    learned = {std::move(*model), "from " + *settings.gpdm_model};
+  if (prior.gpdm_model || settings.gpdm_model) {
+    std::string source = "given";
+    gpdm::Model model;
+    if (prior.gpdm_model) {
+      model = *prior.gpdm_model;
+    } else {
+      auto read = gpdm::ReadModelFile(*settings.gpdm_model);
+      if (!read) return read.error();
+      model = std::move(*read);
+      source = "from " + *settings.gpdm_model;
+    }
+    auto gpdm_prior = filter::GpdmPrior::Create(s, std::move(model));
+    if (!gpdm_prior) return gpdm_prior.error();
+    learned = {*gpdm_prior, source};
   } else {
     auto first = LearnFromFirstPass(s, cameras, tracks, *options, prior, progress, cancel, policy);
     if (!first) return first.error();
     learned = std::move(*first);
   }
-  auto gpdm_prior = filter::GpdmPrior::Create(s, std::move(learned.model));
-  if (!gpdm_prior) return gpdm_prior.error();
-  options->rotation_prior = *gpdm_prior;
+  options->rotation_prior = learned.prior;
   const bool learned_here = !prior.gpdm_model && !settings.gpdm_model;
   auto outcome = TrackLabels(s, cameras, tracks, *options,
                              learned_here ? Part(progress, 0.6, 1, "with the prior") : progress, cancel, policy);
-  if (outcome) outcome->summary.rotation_prior = (*gpdm_prior)->Describe() + " (" + learned.source + ")";
+  if (outcome) outcome->summary.rotation_prior = learned.prior->Describe() + " (" + learned.source + ")";
   return outcome;
 }
 

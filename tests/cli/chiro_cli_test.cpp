@@ -321,6 +321,36 @@ TEST(ChiroCli, BenchAnnotateCountsActionsPerMode) {
   EXPECT_NE(bad.err.find("--guidance 'magic'"), std::string::npos) << bad.err;
 }
 
+TEST(ChiroCli, BenchAnnotateLearnsThePriorWhileLabelling) {
+  const std::string dir = test::MakeTempDir();
+  const CliRun run = Chiro(
+      "bench annotate --cameras 6 --seconds 0.3 --rotation gpdm --prior-after-frames 12 "
+      "--prior-every-frames 6 --json " +
+          dir + "/gpdm.json",
+      dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(test::ReadFile(dir + "/gpdm.json"));
+  EXPECT_EQ(out["rotation"], "gpdm");
+  ASSERT_GE(out["prior_fits"].size(), 1u);
+  // 12 frames are fewer than a GPDM prior learns from: refused, said why, and tried again 6 frames later.
+  EXPECT_EQ(out["prior_fits"][0]["labelled_frames"], 12);
+  EXPECT_EQ(out["prior_fits"][0]["first_frame"], -1);
+  EXPECT_NE(out["prior_fits"][0]["description"].get<std::string>().find("needs 30 labelled frames"), std::string::npos);
+  EXPECT_NE(run.out.find("prior refused at 12 labelled frames"), std::string::npos) << run.out;
+  const nlohmann::json& fitted = out["prior_fits"][3];
+  EXPECT_EQ(fitted["labelled_frames"], 30);
+  EXPECT_EQ(fitted["first_frame"], 30);
+  EXPECT_EQ(out["with_prior"]["from_frame"], 30);
+  EXPECT_EQ(out["accuracy"]["missed"], 0);
+
+  const CliRun lonely = Chiro("bench annotate --rotation periodic --gpdm-model " + dir + "/gpdm.json", dir);
+  EXPECT_EQ(lonely.exit_code, 1);
+  EXPECT_NE(lonely.err.find("--gpdm-model needs --rotation gpdm"), std::string::npos) << lonely.err;
+  const CliRun early = Chiro("bench annotate --rotation periodic --prior-after-frames 1", dir);
+  EXPECT_EQ(early.exit_code, 1);
+  EXPECT_NE(early.err.find("--prior-after-frames must be at least 2"), std::string::npos) << early.err;
+}
+
 }  // namespace
 }  // namespace chiro
 

@@ -79,8 +79,8 @@ TEST(TuningDock, AGpdmPriorNeedsLabelledFramesToLearnFromAndSaysSo) {
   dock.rotation_box()->setCurrentText("gpdm");
   QTest::mouseClick(Button(dock, "Run over the sequence"), Qt::LeftButton);
   ASSERT_TRUE(test::WaitUntil([&] { return !dock.running() && !dock.status()->text().contains("Running"); }, 60000));
-  EXPECT_TRUE(
-      dock.status()->text().contains("a GPDM prior needs 30 labelled frames to learn from; the first pass has 2"))
+  EXPECT_TRUE(dock.status()->text().contains(
+      "on the first pass: a GPDM prior needs 30 labelled frames to learn from; there are 2"))
       << dock.status()->text().toStdString();
   EXPECT_EQ(dock.runs_list()->count(), 0);
 }

@@ -6,6 +6,7 @@
 #include "core/kinematics/skeleton_file.h"
 #include "core/labelling/simulated_annotator.h"
 #include "tests/support/label_key.h"
+#include "tests/support/labelling.h"
 #include "tests/support/scene.h"
 
 namespace chiro::labelling {
@@ -13,21 +14,14 @@ namespace {
 
 using test::FlightScene;
 using test::Key;
+using test::LabelFrameFromTruth;
 using test::MakeFlightScene;
+using test::MarkerDistance;
 
 LabellingOptions Options(Guidance guidance) {
   LabellingOptions options;
   options.guidance = guidance;
   return options;
-}
-
-void LabelFrameFromTruth(LabellingSession& session, const FlightScene& scene, int frame) {
-  session.BeginFrame(frame);
-  for (int m = 0; m < scene.tracks.num_points(); ++m)
-    for (int k = 0; k < scene.tracks.num_cameras; ++k)
-      if (const Eigen::Vector2d px = scene.tracks.Get(Key(frame, m, k)); px.allFinite())
-        session.Click(MarkerIndex(m), CameraIndex(k), px);
-  session.EndFrame();
 }
 
 TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
@@ -81,11 +75,6 @@ TEST(LabellingSession, FilterStartsAfterTheFirstFrameAndOrdersByUncertainty) {
   const std::vector<std::pair<MarkerIndex, CameraIndex>> rest = session.ReviewOrder();
   EXPECT_EQ(rest.size() + 1, order.size());
   for (const auto& entry : rest) EXPECT_FALSE(entry == std::make_pair(m, k)) << "labelled cameras leave the review";
-}
-
-// The largest distance between the markers of two joint vectors, in metres.
-double MarkerDistance(const kinematics::Skeleton& bat, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return (kinematics::MarkerPositions(bat, a) - kinematics::MarkerPositions(bat, b)).colwise().norm().maxCoeff();
 }
 
 TEST(LabellingSession, ThePosesOfThisFrameTheOneBeforeAndTheNextFollowTheTruth) {

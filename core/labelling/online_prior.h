@@ -1,0 +1,76 @@
+// The guidance filter's flapping prior, learned while labelling (docs/labelling.md, "The flapping prior while
+// labelling"). Once enough frames are labelled, the prior is fitted to the filter's poses so far
+// (LabellingSession::PosesSoFar) and refitted as labelling goes on; each fit replaces the one before from the
+// next prediction on (LabellingSession::SetRotationPrior). The workbench fits on a worker thread
+// (FitOnlinePrior reads only its arguments); the simulated annotator fits in line (RefitNow), so its figures
+// include the frames before the first prior.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/filter/process_model.h"
+#include "core/filter/rotation_prior.h"
+#include "core/gpdm/trainer.h"
+#include "core/kinematics/skeleton.h"
+#include "core/labelling/labelling_session.h"
+#include "core/util/expected.h"
+#include "core/util/progress.h"
+
+namespace chiro::labelling {
+
+struct OnlinePriorOptions {
+  filter::RotationModel model = filter::RotationModel::kPeriodic;  // kPeriodic or kGpdm
+  double fps = 120;                                                // the periodic prior's time base
+  int first_fit_frames = 30;    // labelled frames before the first fit: two wingbeats at 8 Hz and 120 fps
+  int refit_every_frames = 30;  // labelled frames more before the next
+  // A fit sees at most the latest this many labelled frames: a GPDM's training grows with the cube of its
+  // frames (120 frames: 2 s on this machine), and the periodic prior fits a window of its own.
+  int max_fit_frames = 150;
+  gpdm::TrainOptions training{};
+
+  // model periodic or gpdm, fps finite and positive, first_fit_frames >= 2, refit_every_frames >= 1,
+  // max_fit_frames >= first_fit_frames, training's.
+  util::Status Check() const;
+};
+
+// The latest `frames` of poses (all when there are fewer), with their segments.
+FilteredPoses LatestPoses(const FilteredPoses& poses, int frames);
+
+// Fitted to LatestPoses(poses, options.max_fit_frames). floor_sigma: the least process noise per skeleton DOF (the
+// estimator's ProcessSigma), for the periodic prior.
+util::Expected<std::shared_ptr<const filter::RotationPrior>> FitOnlinePrior(
+    const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options, const Eigen::VectorXd& floor_sigma,
+    const FilteredPoses& poses, const util::ProgressCallback& progress = {}, const util::CancelToken* cancel = nullptr);
+
+struct OnlinePriorFit {
+  int labelled_frames = 0;  // the poses it was fitted to
+  int first_frame = 0;      // the first frame it predicted (-1: refused)
+  std::string description;  // the prior's, or why it was refused
+  double ms = 0;            // wall time of the fit
+};
+
+// When to fit, and what each fit gave.
+class OnlinePrior {
+ public:
+  explicit OnlinePrior(OnlinePriorOptions options);
+
+  const OnlinePriorOptions& options() const { return options_; }
+  bool Due(int labelled_frames) const;
+  // Records a fit (or a refusal, first_frame -1): the next one is due refit_every_frames later either way.
+  void Record(OnlinePriorFit fit);
+  const std::vector<OnlinePriorFit>& fits() const { return fits_; }
+  // The last prior installed, or the last refusal when none was (empty: no fit yet).
+  std::string Status() const;
+
+  // Fits in line when due and installs the prior in the session; true when a prior was installed.
+  bool RefitIfDue(LabellingSession& session, const kinematics::Skeleton& skeleton);
+
+ private:
+  OnlinePriorOptions options_;
+  std::vector<OnlinePriorFit> fits_;
+};
+
+}  // namespace chiro::labelling

@@ -1,0 +1,166 @@
+// The guidance's flapping prior while labelling: the poses it learns from, a prior installed mid-sequence and
+// kept through replays, when it is (re)fitted, and the simulated annotator fitting it as the workbench does.
+#include "core/labelling/online_prior.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "core/labelling/simulated_annotator.h"
+#include "tests/support/label_key.h"
+#include "tests/support/labelling.h"
+#include "tests/support/scene.h"
+
+namespace chiro::labelling {
+namespace {
+
+using test::FlightScene;
+using test::Key;
+using test::LabelFrameFromTruth;
+using test::MakeFlightScene;
+using test::MarkerDistance;
+
+// Knows the flight: predicts the true rotations of the next frame, whatever the estimate.
+class OraclePrior : public filter::RotationPrior {
+ public:
+  explicit OraclePrior(const FlightScene& scene) : q_(scene.flight.q) {
+    for (int d = 0; d < scene.bat.num_dof(); ++d)
+      if (scene.bat.dof_row(d).type == kinematics::JointType::kRevolute) dofs_.push_back(d);
+  }
+  std::string Describe() const override { return "oracle"; }
+  const std::vector<int>& dofs() const override { return dofs_; }
+  Eigen::VectorXd InitialState(int, const Eigen::VectorXd&) const override { return {}; }
+  filter::PriorPrediction Predict(int frame, const Eigen::VectorXd&, const Eigen::VectorXd&) const override {
+    const auto n = static_cast<Eigen::Index>(dofs_.size());
+    Eigen::VectorXd next(n);
+    for (Eigen::Index i = 0; i < n; ++i) next(i) = q_(frame + 1, dofs_[static_cast<size_t>(i)]);
+    return {next, Eigen::MatrixXd::Zero(n, n), Eigen::VectorXd::Constant(n, 1e-6), {}};
+  }
+
+ private:
+  Eigen::MatrixXd q_;
+  std::vector<int> dofs_;
+};
+
+// Median pixel error of the shown predictions of the wing's outermost group, against the truth.
+double WingtipPredictionError(const LabellingSession& session, const FlightScene& scene, int frame) {
+  std::vector<double> errors;
+  for (int m : scene.bat.GroupMarkers(scene.bat.num_groups())) {
+    for (int k = 0; k < scene.tracks.num_cameras; ++k) {
+      const Prediction& p = session.prediction(MarkerIndex(m), CameraIndex(k));
+      const Eigen::Vector2d truth = scene.tracks.Get(Key(frame, m, k));
+      if (p.shown && truth.allFinite()) errors.push_back((p.mean_px - truth).norm());
+    }
+  }
+  std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
+  return errors[errors.size() / 2];
+}
+
+TEST(LabellingSession, PosesSoFarAreThePosteriorsOfTheLabelledFramesInUnbrokenRuns) {
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
+  for (int f = 0; f < 3; ++f) LabelFrameFromTruth(session, scene, f);
+  session.BeginFrame(3);  // looked at, nothing labelled
+  session.EndFrame();
+  LabelFrameFromTruth(session, scene, 4);
+  const FilteredPoses poses = session.PosesSoFar();
+  EXPECT_EQ(poses.frames, (std::vector<int>{0, 1, 2, 4}));
+  EXPECT_EQ(poses.segments, (std::vector<int>{0, 3}));
+  ASSERT_EQ(poses.poses.rows(), 4);
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::VectorXd truth = scene.flight.q.row(poses.frames[static_cast<size_t>(i)]).transpose();
+    EXPECT_LT(MarkerDistance(scene.bat, poses.poses.row(i).transpose(), truth), 0.01) << "frame " << poses.frames[i];
+  }
+  // An edit of frame 2 replays it at once (frame 4 is on screen); frame 4 is back when it is finished again.
+  session.Remove(Key(2, 0, 0));
+  EXPECT_EQ(session.PosesSoFar().frames, (std::vector<int>{0, 1, 2}));
+  session.EndFrame();
+  EXPECT_EQ(session.PosesSoFar().frames, (std::vector<int>{0, 1, 2, 4}));
+}
+
+TEST(LabellingSession, ARotationPriorSetMidwayPredictsTheNextFrameAndSurvivesAReplay) {
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
+  for (int f = 0; f < 3; ++f) LabelFrameFromTruth(session, scene, f);
+  session.BeginFrame(3);
+  const double constant_velocity = WingtipPredictionError(session, scene, 3);
+  session.SetRotationPrior(std::make_shared<OraclePrior>(scene));
+  EXPECT_EQ(session.rotation_prior()->Describe(), "oracle");
+  const double oracle = WingtipPredictionError(session, scene, 3);
+  EXPECT_LT(oracle, 0.5 * constant_velocity) << "the frame on screen is predicted again with the prior";
+  EXPECT_LT(oracle, 1.0);
+  // An edit of frame 1 replays frames 1-2 from a state saved before the prior: the prior stays.
+  session.Put(Key(1, 0, 0), scene.tracks.Get(Key(1, 0, 0)) + Eigen::Vector2d(0.2, 0), LabelProvenance::kManual);
+  EXPECT_NEAR(WingtipPredictionError(session, scene, 3), oracle, 0.2);
+  session.SetRotationPrior(nullptr);
+  EXPECT_NEAR(WingtipPredictionError(session, scene, 3), constant_velocity, 0.5);
+}
+
+TEST(OnlinePrior, IsDueAfterTheFirstFitFramesThenAfterEveryRefitFramesMore) {
+  OnlinePrior prior({.first_fit_frames = 30, .refit_every_frames = 10});
+  EXPECT_FALSE(prior.Due(29));
+  EXPECT_TRUE(prior.Due(30));
+  EXPECT_EQ(prior.Status(), "");
+  prior.Record({.labelled_frames = 31, .first_frame = -1, .description = "too few wingbeats"});
+  EXPECT_EQ(prior.Status(), "refused: too few wingbeats");
+  EXPECT_FALSE(prior.Due(40)) << "a refusal waits for more frames too";
+  EXPECT_TRUE(prior.Due(41));
+  prior.Record({.labelled_frames = 41, .first_frame = 41, .description = "periodic: 8 Hz"});
+  prior.Record({.labelled_frames = 51, .first_frame = -1, .description = "no frequency"});
+  EXPECT_EQ(prior.Status(), "periodic: 8 Hz") << "the prior installed stays in use after a refusal";
+}
+
+TEST(OnlinePrior, FitsTheLatestFramesWithTheirSegments) {
+  FilteredPoses poses{.frames = {0, 1, 2, 4, 5, 7}, .poses = Eigen::MatrixXd(6, 2), .segments = {0, 3, 5}};
+  for (int i = 0; i < 6; ++i) poses.poses.row(i) << i, -i;
+  const FilteredPoses latest = LatestPoses(poses, 4);
+  EXPECT_EQ(latest.frames, (std::vector<int>{2, 4, 5, 7}));
+  EXPECT_EQ(latest.segments, (std::vector<int>{0, 1, 3}));
+  EXPECT_EQ(latest.poses(0, 0), 2);
+  EXPECT_EQ(latest.poses(3, 1), -5);
+  EXPECT_EQ(LatestPoses(poses, 6).frames, poses.frames);
+  EXPECT_EQ(LatestPoses(poses, 3).segments, (std::vector<int>{0, 2})) << "a cut at a segment's start";
+}
+
+TEST(OnlinePrior, RefusesBadOptionsByName) {
+  const util::Status checked = OnlinePriorOptions{.model = filter::RotationModel::kConstantVelocity}.Check();
+  ASSERT_FALSE(checked.ok());
+  EXPECT_EQ(checked.error().message.rfind("model must be periodic or gpdm", 0), 0) << checked.error().message;
+  EXPECT_FALSE(OnlinePriorOptions{.first_fit_frames = 1}.Check().ok());
+  EXPECT_FALSE(OnlinePriorOptions{.refit_every_frames = 0}.Check().ok());
+  EXPECT_FALSE(OnlinePriorOptions{.fps = 0}.Check().ok());
+  EXPECT_FALSE((OnlinePriorOptions{.first_fit_frames = 40, .max_fit_frames = 39}.Check().ok()));
+}
+
+// The annotator learns a GPDM after 30 frames, as the workbench would, and the wing's first look improves.
+TEST(SimulatedAnnotator, AGpdmLearnedWhileLabellingPredictsTheWingBetterThanConstantVelocity) {
+  const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.4});
+  AnnotationResult results[2];
+  for (int i = 0; i < 2; ++i) {
+    LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
+    AnnotatorOptions careful;
+    careful.click_noise_px = 0.3;
+    if (i == 1)
+      careful.online_prior = OnlinePriorOptions{.model = filter::RotationModel::kGpdm, .refit_every_frames = 10};
+    results[i] = SimulateAnnotator(session, scene.bat, scene.tracks, careful);
+  }
+  const AnnotationResult& learned = results[1];
+  ASSERT_FALSE(learned.prior_fits.empty());
+  EXPECT_EQ(learned.prior_fits.front().labelled_frames, 30);
+  EXPECT_EQ(learned.prior_fits.front().first_frame, 30) << learned.prior_fits.front().description;
+  EXPECT_GE(learned.prior_fits.size(), 2u) << "refitted every 10 frames more";
+  auto wing_first_look_after = [](const AnnotationResult& r, int from) {
+    std::vector<double> errors;
+    const size_t g = r.first_look_error_px.size() - 1;
+    for (size_t i = 0; i < r.first_look_error_px[g].size(); ++i)
+      if (r.first_look_frame[g][i] >= from) errors.push_back(r.first_look_error_px[g][i]);
+    std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
+    return errors[errors.size() / 2];
+  };
+  EXPECT_LT(wing_first_look_after(learned, 30), 0.8 * wing_first_look_after(results[0], 30));
+  EXPECT_EQ(learned.share_beyond_tolerance, 0);
+  EXPECT_EQ(learned.missed, 0);
+}
+
+}  // namespace
+}  // namespace chiro::labelling
