@@ -74,6 +74,7 @@ if(CHIRO_GUI)
     gui/workbench_test.cpp
     gui/skeleton_dock_test.cpp
     gui/tuning_dock_test.cpp
+    gui/guidance_prior_test.cpp
     gui/smooth_run_test.cpp
     gui/residual_plots_test.cpp
     gui/gpdm_dock_test.cpp

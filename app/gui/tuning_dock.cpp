@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "app/gui/guidance_prior_box.h"
 #include "app/gui/job_row.h"
 #include "core/export/flight_gpdm.h"
 #include "core/export/project_export.h"
@@ -59,6 +60,8 @@ TuningDock::TuningDock(QWidget* parent) : QDockWidget(tr("Estimator"), parent) {
   setObjectName("estimator");
   auto* panel = new QWidget(this);
   auto* layout = new QVBoxLayout(panel);
+  guidance_box_ = new GuidancePriorBox(panel);
+  layout->addWidget(guidance_box_);
   auto* form = new QFormLayout;
   AddSettings(panel, form);
   name_ = new QLineEdit(panel);
@@ -173,6 +176,7 @@ void TuningDock::SetDocument(WorkbenchDocument* document) {
   job_.Abandon();  // its report, still queued, must not land in the new document
   row_->SetBusy(false);
   document_ = document;
+  guidance_box_->SetDocument(document);
   checked_.clear();
   RefreshRuns();
 }

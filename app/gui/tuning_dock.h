@@ -6,6 +6,7 @@
 // again over the current labels, then RTS-smoothed and stored as a run of its
 // own naming its source), and an optional live re-run over the labelled frames
 // whenever a setting changes (its figures shown, not stored).
+// Above them, the labelling guidance's prior (guidance_prior_box.h).
 // Runs go through a BackgroundJob: a live run gives way to the next setting's
 // live run, while a stored run is never cut short by one.
 #pragma once
@@ -35,6 +36,7 @@ class QPushButton;
 
 namespace chiro::gui {
 
+class GuidancePriorBox;
 class JobRow;
 
 class TuningDock : public QDockWidget {
@@ -56,6 +58,7 @@ class TuningDock : public QDockWidget {
   QComboBox* rotation_box() const { return rotation_model_; }
   QListWidget* runs_list() const { return runs_; }
   QPushButton* smooth_button() const { return smooth_; }
+  GuidancePriorBox* guidance_prior_box() const { return guidance_box_; }
   QLabel* status() const;
 
  signals:
@@ -99,6 +102,7 @@ class TuningDock : public QDockWidget {
   JobRow* row_;
   QListWidget* runs_;
   QPushButton* smooth_;
+  GuidancePriorBox* guidance_box_;
   QTimer live_timer_;
   std::set<std::int64_t> checked_;  // kept across list refreshes
   BackgroundJob job_;               // last: it stops before the rest goes

@@ -6,6 +6,7 @@
 
 #include "app/gui/label_command.h"
 #include "core/export/flight_gpdm.h"
+#include "core/export/project_export.h"
 #include "core/labelling/label_policy.h"
 #include "core/session/project_setup.h"
 #include "core/video/blob_centroid.h"
@@ -121,9 +122,16 @@ util::Expected<std::unique_ptr<WorkbenchDocument>> WorkbenchDocument::Open(const
     }
   }
   doc->guidance_->StartFilterFromLabels();
+  doc->guidance_prior_ =
+      std::make_unique<GuidancePrior>(doc->skeleton(), *doc->guidance_, exporting::FrameRate(doc->project_));
+  doc->guidance_prior_->SetMode(GuidancePrior::Mode::kGpdm);  // the best guidance measured (docs/labelling.md)
 
   doc->loader_ = std::make_unique<video::FrameLoader>(std::move(sources), loader_options);
   WorkbenchDocument* self = doc.get();
+  QObject::connect(doc->guidance_prior_.get(), &GuidancePrior::changed, self, [self] {
+    self->ScheduleReplay();  // a new prior may replay frames
+    emit self->labelsChanged(self->frame_);
+  });
   doc->loader_->on_ready([self](int camera, int frame) {
     // From a decoding thread: only the shown frame wakes the UI (prefetched ones
     // are found in the cache later); hop to the document's thread, dropped if it is gone.
@@ -143,7 +151,10 @@ std::int64_t WorkbenchDocument::Index(const LabelKey& key) const {
 void WorkbenchDocument::SetFrame(int frame) {
   frame = std::clamp(frame, 0, num_frames_ - 1);
   if (frame == frame_) return;
-  if (frame_ >= 0) guidance_->EndFrame();
+  if (frame_ >= 0) {
+    guidance_->EndFrame();
+    guidance_prior_->FrameFinished();
+  }
   frame_ = frame;
   shown_frame_ = frame;
   loader_->SetCurrentFrame(frame);

@@ -26,6 +26,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "app/gui/guidance_prior.h"
 #include "core/camera/label_key.h"
 #include "core/camera/triangulation.h"
 #include "core/labelling/labelling_session.h"
@@ -61,6 +62,7 @@ class WorkbenchDocument : public QObject {
   QUndoStack* undo_stack() { return &undo_; }
   video::FrameLoader& loader() { return *loader_; }
   const labelling::LabellingSession& guidance() const { return *guidance_; }
+  GuidancePrior& guidance_prior() { return *guidance_prior_; }  // the guidance filter's flapping prior
   const std::vector<QString>& source_problems() const { return source_problems_; }
   QString CameraProblem(int camera) const { return camera_problems_[static_cast<size_t>(camera)]; }
 
@@ -142,7 +144,8 @@ class WorkbenchDocument : public QObject {
   QUndoStack undo_;
   QTimer replay_timer_;
   std::unique_ptr<labelling::LabellingSession> guidance_;
-  std::unique_ptr<video::FrameLoader> loader_;  // last: its threads stop before the rest goes
+  std::unique_ptr<GuidancePrior> guidance_prior_;  // after guidance_: its fit stops before the session goes
+  std::unique_ptr<video::FrameLoader> loader_;     // last: its threads stop before the rest goes
 };
 
 }  // namespace chiro::gui

@@ -25,7 +25,7 @@ struct OnlinePriorOptions {
   filter::RotationModel model = filter::RotationModel::kPeriodic;  // kPeriodic or kGpdm
   double fps = 120;                                                // the periodic prior's time base
   int first_fit_frames = 30;    // labelled frames before the first fit: two wingbeats at 8 Hz and 120 fps
-  int refit_every_frames = 30;  // labelled frames more before the next
+  int refit_every_frames = 10;  // labelled frames more before the next (10 against 30: 6-7 actions a frame against 7-9)
   // A fit sees at most the latest this many labelled frames: a GPDM's training grows with the cube of its
   // frames (120 frames: 2 s on this machine), and the periodic prior fits a window of its own.
   int max_fit_frames = 150;

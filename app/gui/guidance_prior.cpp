@@ -1,0 +1,105 @@
+#include "app/gui/guidance_prior.h"
+
+#include <chrono>
+#include <memory>
+#include <utility>
+
+#include "core/filter/gpdm_prior.h"
+
+namespace chiro::gui {
+
+GuidancePrior::GuidancePrior(const kinematics::Skeleton& skeleton, labelling::LabellingSession& session, double fps,
+                             QObject* parent)
+    : QObject(parent), skeleton_(skeleton), session_(session), fps_(fps) {}
+
+void GuidancePrior::SetMode(Mode mode) {
+  job_.Abandon();
+  mode_ = mode;
+  online_.reset();
+  given_.clear();
+  if (mode == Mode::kPeriodic || mode == Mode::kGpdm) {
+    labelling::OnlinePriorOptions options;
+    options.model = mode == Mode::kPeriodic ? filter::RotationModel::kPeriodic : filter::RotationModel::kGpdm;
+    options.fps = fps_;
+    online_.emplace(options);
+  }
+  Install(nullptr);
+  FrameFinished();  // the frames labelled already may be enough
+}
+
+util::Status GuidancePrior::UseGpdm(gpdm::Model model, const QString& source) {
+  auto prior = filter::GpdmPrior::Create(skeleton_, std::move(model));
+  if (!prior) return prior.error();
+  job_.Abandon();
+  mode_ = Mode::kGivenGpdm;
+  online_.reset();
+  given_ = QString::fromStdString((*prior)->Describe()) + tr(" (%1)").arg(source);
+  Install(*prior);
+  return util::Ok{};
+}
+
+void GuidancePrior::Install(std::shared_ptr<const filter::RotationPrior> prior) {
+  session_.SetRotationPrior(std::move(prior));
+  emit changed();
+}
+
+void GuidancePrior::FrameFinished() {
+  if (!online_ || job_.running()) return;
+  labelling::FilteredPoses poses = session_.PosesSoFar();
+  const int labelled = static_cast<int>(poses.frames.size());
+  if (!online_->Due(labelled)) return;
+  const int first_frame = poses.frames.back() + 1;
+  const Eigen::VectorXd floor = filter::ProcessSigma(skeleton_, session_.estimator_options().process);
+  // The worker reads only its copies (and the skeleton, which outlives the document's jobs).
+  BackgroundJob::Work work = [this, options = online_->options(), floor, poses = std::move(poses), labelled,
+                              first_frame](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
+    const auto start = std::chrono::steady_clock::now();
+    auto prior = std::make_shared<util::Expected<std::shared_ptr<const filter::RotationPrior>>>(
+        labelling::FitOnlinePrior(skeleton_, options, floor, poses, progress, &cancel));
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::function<void()>([this, prior, labelled, first_frame, ms] {
+      if (!online_) return;
+      if (!*prior) {
+        online_->Record({labelled, -1, prior->error().message, ms});
+        emit changed();
+        return;
+      }
+      online_->Record({labelled, first_frame, (**prior)->Describe(), ms});
+      Install(**prior);
+    });
+  };
+  job_.Start(std::move(work), [](double, const std::string&) {});
+  emit changed();
+}
+
+int GuidancePrior::LastInstalledFrame() const {
+  for (auto fit = online_->fits().rbegin(); fit != online_->fits().rend(); ++fit)
+    if (fit->first_frame >= 0) return fit->first_frame;
+  return -1;
+}
+
+QString GuidancePrior::status() const {
+  switch (mode_) {
+    case Mode::kConstantVelocity: return tr("constant velocity");
+    case Mode::kGivenGpdm: return given_;
+    case Mode::kPeriodic:
+    case Mode::kGpdm: break;
+  }
+  const QString kind = mode_ == Mode::kPeriodic ? tr("periodic") : tr("GPDM");
+  const std::string last = online_->Status();
+  QString text;
+  if (session_.rotation_prior()) {
+    int fits = 0;
+    for (const labelling::OnlinePriorFit& fit : online_->fits()) fits += fit.first_frame >= 0;
+    text = QString::fromStdString(session_.rotation_prior()->Describe()) +
+           tr(", learned while labelling (fit %1, guiding from frame %2)").arg(fits).arg(LastInstalledFrame());
+  } else if (last.empty())
+    text = tr("constant velocity until %1 frames are labelled (%2 so far), then a %3 prior")
+               .arg(online_->options().first_fit_frames)
+               .arg(session_.PosesSoFar().frames.size())
+               .arg(kind);
+  else text = tr("constant velocity; the %1 prior was %2").arg(kind, QString::fromStdString(last));
+  return fitting() ? text + tr("; fitting a %1 prior to the frames labelled so far…").arg(kind) : text;
+}
+
+}  // namespace chiro::gui
