@@ -6,6 +6,7 @@
 
 #include "core/util/check.h"
 #include "core/util/check_op.h"
+#include "core/util/field_check.h"
 
 namespace chiro::filter {
 
@@ -25,10 +26,21 @@ const char* MethodName(Method method) {
   return "?";
 }
 
+util::Status EstimatorOptions::Check() const {
+  if (auto status = util::CheckMember("sigma", sigma.Check()); !status) return status;
+  if (auto status = util::CheckMember("process", process.Check()); !status) return status;
+  return util::CheckFields({
+      {"pixel_noise_px", std::isfinite(pixel_noise_px) && pixel_noise_px > 0, "must be finite and positive",
+       pixel_noise_px},
+      {"divergence_nis_per_row", divergence_nis_per_row > 0, "must be positive (infinity: never report)",
+       divergence_nis_per_row},
+  });
+}
+
 SkeletonEstimator::SkeletonEstimator(const kinematics::Skeleton& skeleton, std::vector<camera::Camera> cameras,
                                      EstimatorOptions options)
     : projector_(skeleton, std::move(cameras)), options_(std::move(options)) {
-  CHIRO_CHECK(options_.pixel_noise_px > 0, "pixel noise must be positive");
+  CHIRO_CHECK_OPTIONS(options_);
   process_variance_ = ProcessSigma(skeleton, options_.process).array().square();
   limits_ = SkeletonLimits(skeleton);
   BuildStacks();

@@ -36,6 +36,7 @@
 #include "core/filter/sigma_points.h"
 #include "core/filter/unscented_update.h"
 #include "core/kinematics/skeleton.h"
+#include "core/util/expected.h"
 
 namespace chiro::filter {
 
@@ -53,6 +54,9 @@ struct EstimatorOptions {
   // Predicts the prior's DOFs in place of process.rotation_model (null: none; see also SetRotationPrior).
   std::shared_ptr<const RotationPrior> rotation_prior;
   bool joint_limits = true;  // clip sigma points and project estimates onto the skeleton's limits
+
+  // Its members' checks, a finite positive pixel noise and a positive divergence threshold.
+  util::Status Check() const;
 };
 
 struct DivergenceEvent {

@@ -1,7 +1,9 @@
 #include "core/filter/process_model.h"
 
+#include <cmath>
 #include <numbers>
 
+#include "core/util/field_check.h"
 #include "core/util/text.h"
 
 namespace chiro::filter {
@@ -18,7 +20,23 @@ double AuthorsCodeSigmaDeg(const kinematics::Skeleton& s, int dof) {
   return 5;                              // metacarpals and phalanges
 }
 
+bool FiniteAndPositive(double value) { return std::isfinite(value) && value > 0; }
+
 }  // namespace
+
+util::Status ProcessNoiseOptions::Check() const {
+  for (const auto& [group, deg] : group_sigma_deg) {
+    const std::string in_group = "must be finite and positive in group " + std::to_string(group);
+    if (auto status = util::CheckFields({
+            {"group_sigma_deg", group >= 1, "must name groups counted from 1", static_cast<double>(group)},
+            {"group_sigma_deg", FiniteAndPositive(deg), in_group.c_str(), deg},
+        });
+        !status)
+      return status;
+  }
+  return util::CheckFields({{"translation_sigma_mm", !translation_sigma_mm || FiniteAndPositive(*translation_sigma_mm),
+                             "must be finite and positive when set", translation_sigma_mm}});
+}
 
 Eigen::VectorXd ProcessSigma(const kinematics::Skeleton& s, const ProcessNoiseOptions& o) {
   Eigen::VectorXd sigma(s.num_dof());

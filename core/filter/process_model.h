@@ -36,6 +36,9 @@ struct ProcessNoiseOptions {
   std::optional<double> translation_sigma_mm;
   TranslationModel translation_model = TranslationModel::kRandomWalk;
   RotationModel rotation_model = RotationModel::kRandomWalk;
+
+  // The overrides name groups counted from 1 and are finite and positive.
+  util::Status Check() const;
 };
 
 // Per-DOF standard deviation (metres or radians) for one frame.

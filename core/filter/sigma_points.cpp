@@ -6,6 +6,7 @@
 
 #include "core/util/check.h"
 #include "core/util/check_op.h"
+#include "core/util/field_check.h"
 
 namespace chiro::filter {
 namespace {
@@ -16,7 +17,18 @@ Eigen::MatrixXd SymmetricRoot(const Eigen::MatrixXd& P) {
   return eigen.eigenvectors() * roots.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
+bool FiniteAndNotNegative(double value) { return std::isfinite(value) && value >= 0; }
+
 }  // namespace
+
+util::Status SigmaPointOptions::Check() const {
+  return util::CheckFields({
+      {"lambda", FiniteAndNotNegative(lambda), "must be finite and not negative", lambda},
+      {"alpha", alpha > 0 && alpha <= 1, "must be in (0, 1]", alpha},
+      {"beta", FiniteAndNotNegative(beta), "must be finite and not negative", beta},
+      {"kappa", FiniteAndNotNegative(kappa), "must be finite and not negative", kappa},
+  });
+}
 
 Eigen::MatrixXd SquareRoot(const Eigen::MatrixXd& P, MatrixSquareRoot kind) {
   if (kind == MatrixSquareRoot::kSymmetric) return SymmetricRoot(P);

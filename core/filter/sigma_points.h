@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/util/expected.h"
+
 namespace chiro::filter {
 
 enum class SigmaWeights { kAuthors, kMerwe };
@@ -27,6 +29,9 @@ struct SigmaPointOptions {
   double beta = 2;
   double kappa = 0;  // kMerwe
   MatrixSquareRoot square_root = MatrixSquareRoot::kSymmetric;
+
+  // Every parameter finite; alpha in (0, 1]; beta, lambda and kappa not negative (so n + lambda > 0 for any n).
+  util::Status Check() const;
 };
 
 struct SigmaPoints {

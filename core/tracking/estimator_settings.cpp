@@ -3,6 +3,7 @@
 #include <array>
 
 #include "core/util/check.h"
+#include "core/util/field_check.h"
 #include "core/util/text.h"
 
 namespace chiro::tracking {
@@ -72,6 +73,26 @@ util::Status ReadOptional(const nlohmann::json& json, const char* key, std::opti
   return util::Ok{};
 }
 
+// Unchecked: Check() checks the result, so the filter's rules are written once.
+filter::EstimatorOptions Convert(const EstimatorSettings& s) {
+  filter::EstimatorOptions options;
+  options.method = s.method;
+  options.pixel_noise_px = s.pixel_noise_px;
+  options.process.preset = s.noise_preset;
+  options.process.translation_model = s.translation;
+  options.process.rotation_model = s.rotation;
+  options.process.group_sigma_deg = s.group_noise_deg;
+  options.process.translation_sigma_mm = s.translation_noise_mm;
+  options.sigma.weights = s.sigma_points;
+  if (s.sigma_points == filter::SigmaWeights::kMerwe) options.sigma.alpha = 1;
+  options.sigma.alpha = s.sigma_alpha.value_or(options.sigma.alpha);
+  options.sigma.beta = s.sigma_beta.value_or(options.sigma.beta);
+  options.sigma.lambda = s.sigma_lambda.value_or(options.sigma.lambda);
+  options.sigma.kappa = s.sigma_kappa.value_or(options.sigma.kappa);
+  options.sigma.square_root = s.square_root;
+  return options;
+}
+
 }  // namespace
 
 // The filter's own parser (it also takes "standard", as stored runs may say), with the error a user needs.
@@ -101,19 +122,15 @@ std::string Name(filter::TranslationModel value) { return NameOf(kTranslationMod
 std::string Name(filter::RotationModel value) { return NameOf(kRotationModels, value); }
 
 util::Status EstimatorSettings::Check() const {
-  if (!(pixel_noise_px > 0)) return util::Error{"the pixel noise must be positive"};
-  for (const auto& [group, noise] : group_noise_deg) {
-    if (group < 1)
-      return util::Error{"process noise: group " + std::to_string(group) + " does not exist (groups count from 1)"};
-    if (!(noise > 0)) return util::Error{"process noise: group " + std::to_string(group) + "'s noise must be positive"};
-  }
-  if (translation_noise_mm && !(*translation_noise_mm > 0))
-    return util::Error{"the translation's process noise must be positive"};
-  if (sigma_alpha && !(*sigma_alpha > 0 && *sigma_alpha <= 1))
-    return util::Error{"sigma-point alpha must be in (0, 1]"};
-  for (const auto& [name, value] :
-       {std::pair{"beta", sigma_beta}, std::pair{"lambda", sigma_lambda}, std::pair{"kappa", sigma_kappa}}) {
-    if (value && !(*value >= 0)) return util::Error{std::string("sigma-point ") + name + " must be >= 0"};
+  if (auto status = Convert(*this).Check(); !status) {
+    return util::Error{
+        util::RenameField(status.error().message, {{"pixel_noise_px", "the pixel noise"},
+                                                   {"process.group_sigma_deg", "the process noise per group"},
+                                                   {"process.translation_sigma_mm", "the translation's process noise"},
+                                                   {"sigma.alpha", "sigma-point alpha"},
+                                                   {"sigma.beta", "sigma-point beta"},
+                                                   {"sigma.lambda", "sigma-point lambda"},
+                                                   {"sigma.kappa", "sigma-point kappa"}})};
   }
   if (gpdm_model && rotation != filter::RotationModel::kGpdm)
     return util::Error{"a GPDM model is used only with the rotation model gpdm"};
@@ -122,22 +139,7 @@ util::Status EstimatorSettings::Check() const {
 
 util::Expected<filter::EstimatorOptions> ToEstimatorOptions(const EstimatorSettings& s) {
   if (auto status = s.Check(); !status) return status.error();
-  filter::EstimatorOptions options;
-  options.method = s.method;
-  options.pixel_noise_px = s.pixel_noise_px;
-  options.process.preset = s.noise_preset;
-  options.process.translation_model = s.translation;
-  options.process.rotation_model = s.rotation;
-  options.process.group_sigma_deg = s.group_noise_deg;
-  options.process.translation_sigma_mm = s.translation_noise_mm;
-  options.sigma.weights = s.sigma_points;
-  if (s.sigma_points == filter::SigmaWeights::kMerwe) options.sigma.alpha = 1;
-  options.sigma.alpha = s.sigma_alpha.value_or(options.sigma.alpha);
-  options.sigma.beta = s.sigma_beta.value_or(options.sigma.beta);
-  options.sigma.lambda = s.sigma_lambda.value_or(options.sigma.lambda);
-  options.sigma.kappa = s.sigma_kappa.value_or(options.sigma.kappa);
-  options.sigma.square_root = s.square_root;
-  return options;
+  return Convert(s);
 }
 
 util::Status ParseProcessNoise(const std::string& text, EstimatorSettings& settings) {

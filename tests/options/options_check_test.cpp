@@ -9,7 +9,9 @@
 #include "core/camera/epipolar.h"
 #include "core/camera/triangulation.h"
 #include "core/demo/demo_project.h"
+#include "core/filter/estimator.h"
 #include "core/gpdm/sampling.h"
+#include "core/kinematics/skeleton_file.h"
 #include "core/labelling/label_policy.h"
 #include "core/labelling/labelling_session.h"
 #include "core/labelling/simulated_annotator.h"
@@ -164,6 +166,60 @@ TEST(OptionsCheck, LabelPolicyAndAnnotator) {
   Annotator annotator;
   annotator.policy.snap_probability = 1;
   EXPECT_EQ(annotator.Check().error().message, "policy.snap_probability must be in (0, 1) (is 1)");
+}
+
+TEST(OptionsCheck, SigmaPoints) {
+  using Sigma = filter::SigmaPointOptions;
+  EXPECT_EQ(Refused(Sigma{}.Check()), "passed");
+  EXPECT_EQ(Refused(Sigma{.weights = filter::SigmaWeights::kMerwe, .alpha = 1e-3}.Check()), "passed");
+  EXPECT_EQ(Refused(Sigma{.lambda = 0, .alpha = 1, .beta = 0, .kappa = 0}.Check()), "passed");  // the edges
+  EXPECT_EQ(Refused(Sigma{.lambda = -1}.Check()), "lambda");
+  EXPECT_EQ(Refused(Sigma{.lambda = kInf}.Check()), "lambda");
+  EXPECT_EQ(Sigma{.alpha = 0}.Check().error().message, "alpha must be in (0, 1] (is 0)");
+  EXPECT_EQ(Refused(Sigma{.alpha = 1.5}.Check()), "alpha");
+  EXPECT_EQ(Refused(Sigma{.alpha = kNan}.Check()), "alpha");
+  EXPECT_EQ(Refused(Sigma{.beta = -0.5}.Check()), "beta");
+  EXPECT_EQ(Refused(Sigma{.beta = kNan}.Check()), "beta");
+  EXPECT_EQ(Refused(Sigma{.kappa = -3}.Check()), "kappa");
+  EXPECT_EQ(Refused(Sigma{.kappa = kInf}.Check()), "kappa");
+}
+
+TEST(OptionsCheck, ProcessNoise) {
+  using Noise = filter::ProcessNoiseOptions;
+  EXPECT_EQ(Refused(Noise{}.Check()), "passed");
+  EXPECT_EQ(RefusedWith<Noise>([](Noise& o) { o.group_sigma_deg = {{1, 8}, {5, 0.5}}; }), "passed");
+  EXPECT_EQ(RefusedWith<Noise>([](Noise& o) { o.translation_sigma_mm = 10; }), "passed");
+  Noise zeroth;
+  zeroth.group_sigma_deg[0] = 5;
+  EXPECT_EQ(zeroth.Check().error().message, "group_sigma_deg must name groups counted from 1 (is 0)");
+  Noise negative;
+  negative.group_sigma_deg = {{1, 8}, {3, -2}};
+  EXPECT_EQ(negative.Check().error().message, "group_sigma_deg must be finite and positive in group 3 (is -2)");
+  EXPECT_EQ(RefusedWith<Noise>([](Noise& o) { o.group_sigma_deg[2] = 0; }), "group_sigma_deg");
+  EXPECT_EQ(RefusedWith<Noise>([](Noise& o) { o.group_sigma_deg[2] = kInf; }), "group_sigma_deg");
+  EXPECT_EQ(RefusedWith<Noise>([](Noise& o) { o.translation_sigma_mm = 0; }), "translation_sigma_mm");
+  EXPECT_EQ(RefusedWith<Noise>([](Noise& o) { o.translation_sigma_mm = kNan; }), "translation_sigma_mm");
+}
+
+TEST(OptionsCheck, Estimator) {
+  using Estimator = filter::EstimatorOptions;
+  EXPECT_EQ(Refused(Estimator{}.Check()), "passed");
+  EXPECT_EQ(RefusedWith<Estimator>([](Estimator& o) { o.divergence_nis_per_row = kInf; }), "passed");  // never
+  EXPECT_EQ(RefusedWith<Estimator>([](Estimator& o) { o.pixel_noise_px = 0; }), "pixel_noise_px");
+  EXPECT_EQ(RefusedWith<Estimator>([](Estimator& o) { o.pixel_noise_px = kInf; }), "pixel_noise_px");
+  EXPECT_EQ(RefusedWith<Estimator>([](Estimator& o) { o.divergence_nis_per_row = 0; }), "divergence_nis_per_row");
+  EXPECT_EQ(RefusedWith<Estimator>([](Estimator& o) { o.divergence_nis_per_row = kNan; }), "divergence_nis_per_row");
+  // The members' checks, under the member's name.
+  EXPECT_EQ(RefusedWith<Estimator>([](Estimator& o) { o.sigma.alpha = 2; }), "sigma.alpha");
+  EXPECT_EQ(RefusedWith<Estimator>([](Estimator& o) { o.process.translation_sigma_mm = -1; }),
+            "process.translation_sigma_mm");
+  Estimator estimator;
+  estimator.process.group_sigma_deg[-1] = 4;
+  EXPECT_EQ(estimator.Check().error().message, "process.group_sigma_deg must name groups counted from 1 (is -1)");
+  // The estimator's constructor is an entry point: bad options there are the caller's bug.
+  Estimator bad;
+  bad.sigma.lambda = -1;
+  EXPECT_DEATH(filter::SkeletonEstimator(kinematics::BuiltinBat(), {}, bad), "sigma.lambda must be finite");
 }
 
 }  // namespace

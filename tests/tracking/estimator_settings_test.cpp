@@ -49,14 +49,24 @@ TEST(EstimatorSettings, CheckRefusesEachOutOfRangeValue) {
     const util::Status status = s.Check();
     return status ? std::string() : status.error().message;
   };
-  EXPECT_EQ(refused([](EstimatorSettings& s) { s.pixel_noise_px = 0; }), "the pixel noise must be positive");
-  EXPECT_NE(refused([](EstimatorSettings& s) { s.group_noise_deg[0] = 5; }).find("groups count from 1"),
-            std::string::npos);
-  EXPECT_NE(refused([](EstimatorSettings& s) { s.group_noise_deg[2] = -1; }).find("must be positive"),
-            std::string::npos);
-  EXPECT_NE(refused([](EstimatorSettings& s) { s.translation_noise_mm = 0; }).find("translation"), std::string::npos);
-  EXPECT_EQ(refused([](EstimatorSettings& s) { s.sigma_beta = -1; }), "sigma-point beta must be >= 0");
-  EXPECT_EQ(refused([](EstimatorSettings& s) { s.sigma_kappa = -2; }), "sigma-point kappa must be >= 0");
+  // The filter's rules (EstimatorOptions::Check), named as a person knows the settings.
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.pixel_noise_px = 0; }),
+            "the pixel noise must be finite and positive (is 0)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.group_noise_deg[0] = 5; }),
+            "the process noise per group must name groups counted from 1 (is 0)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.group_noise_deg[2] = -1; }),
+            "the process noise per group must be finite and positive in group 2 (is -1)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.translation_noise_mm = 0; }),
+            "the translation's process noise must be finite and positive when set (is 0)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.sigma_alpha = 0; }), "sigma-point alpha must be in (0, 1] (is 0)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.sigma_beta = -1; }),
+            "sigma-point beta must be finite and not negative (is -1)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.sigma_lambda = -1; }),
+            "sigma-point lambda must be finite and not negative (is -1)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.sigma_kappa = -2; }),
+            "sigma-point kappa must be finite and not negative (is -2)");
+  EXPECT_EQ(refused([](EstimatorSettings& s) { s.gpdm_model = "walk.json"; }),
+            "a GPDM model is used only with the rotation model gpdm");
 }
 
 TEST(EstimatorSettings, UnknownNamesAreRefusedWithTheAcceptedOnes) {
