@@ -43,6 +43,7 @@ std::optional<Eigen::Vector2d> BlobCentroid(const cv::Mat& bgr, const Eigen::Vec
   }
   if (region.size() < 3) return std::nullopt;
   std::vector<double> greys;
+  greys.reserve(region.size());
   for (const Sample& s : region) greys.push_back(s.grey);
   std::nth_element(greys.begin(), greys.begin() + greys.size() / 2, greys.end());
   const double median = greys[greys.size() / 2];

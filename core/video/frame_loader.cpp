@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -22,7 +23,7 @@ util::Status LoaderOptions::Check() const {
 }
 
 FrameLoader::FrameLoader(std::vector<std::unique_ptr<FrameSource>> sources, LoaderOptions options)
-    : options_(options), cache_(options.cache_budget_bytes) {
+    : options_(std::move(options)), cache_(options_.cache_budget_bytes) {
   CHIRO_CHECK_OPTIONS(options_);
   CHIRO_CHECK(options_.frame_offsets.empty() || options_.frame_offsets.size() == sources.size(),
               "one frame offset per camera");

@@ -39,6 +39,7 @@ util::Expected<std::vector<std::string>> ListImageSequence(const std::string& fo
   if (names.empty()) return Error{folder + ": no images (png, jpg, tif, bmp) in this folder"};
   util::NaturalSort(names);
   std::vector<std::string> paths;
+  paths.reserve(names.size());
   for (const std::string& name : names) paths.push_back((fs::path(folder) / name).string());
   return paths;
 }
