@@ -1,5 +1,6 @@
 // Reader for OpenCV FileStorage calibration files (YAML or XML), including the
 // ROS camera_info layout and files holding several cameras as top-level maps.
+#include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -33,6 +34,7 @@ Expected<Eigen::MatrixXd> ReadMatrix(const cv::FileNode& node, const std::string
     if (node["data"].empty()) return Error::InField(path, field, "expected a matrix with 'data'");
     rows = static_cast<int>(node["rows"]);
     cols = static_cast<int>(node["cols"]);
+    if (rows < 0 || cols < 0) return Error::InField(path, field, "rows and cols must not be negative");
     data = node["data"];
   }
   if (!data.isSeq()) return Error::InField(path, field, "expected a matrix or a sequence of numbers");
@@ -45,14 +47,16 @@ Expected<Eigen::MatrixXd> ReadMatrix(const cv::FileNode& node, const std::string
     rows = static_cast<int>(values.size());
     cols = 1;
   }
-  if (rows * cols != static_cast<int>(values.size())) {
-    return Error::InField(path, field,
-                          "rows x cols = " + std::to_string(rows * cols) + " but data holds " +
-                              std::to_string(values.size()) + " numbers");
+  const int64_t count = int64_t{rows} * cols;  // a file's rows x cols may overflow an int
+  if (count != static_cast<int64_t>(values.size())) {
+    return Error::InField(
+        path, field,
+        "rows x cols = " + std::to_string(count) + " but data holds " + std::to_string(values.size()) + " numbers");
   }
   Eigen::MatrixXd m(rows, cols);
+  size_t next = 0;  // data is row-major
   for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) m(r, c) = values[static_cast<size_t>(r * cols + c)];
+    for (int c = 0; c < cols; ++c) m(r, c) = values[next++];
   return m;
 }
 

@@ -193,6 +193,16 @@ TEST(OpenCvYaml, MalformedFilesAreReported) {
   auto read = ReadCalibration({dir + "/short.yaml"});
   ASSERT_FALSE(read.ok());
   EXPECT_NE(read.error().message.find("short.yaml: field 'camera_matrix'"), std::string::npos) << read.error().message;
+  // A ROS map's sizes as the file gives them: negative ones, and a product beyond an int, are refused, not used.
+  WriteFile(dir + "/negative.yaml", "%YAML:1.0\ncamera_matrix:\n  rows: 0\n  cols: -5\n  data: []\n");
+  read = ReadCalibration({dir + "/negative.yaml"});
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().message.find("rows and cols must not be negative"), std::string::npos) << read.error().message;
+  WriteFile(dir + "/huge.yaml", "%YAML:1.0\ncamera_matrix:\n  rows: 65536\n  cols: 65536\n  data: []\n");
+  read = ReadCalibration({dir + "/huge.yaml"});
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().message.find("rows x cols = 4294967296 but data holds 0 numbers"), std::string::npos)
+      << read.error().message;
   WriteFile(dir + "/none.yaml", "%YAML:1.0\nfoo: 1\n");
   read = ReadCalibration({dir + "/none.yaml"});
   ASSERT_FALSE(read.ok());
