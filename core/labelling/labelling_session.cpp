@@ -212,11 +212,14 @@ void LabellingSession::Invalidate(int frame) {
 
 void LabellingSession::SetRotationPrior(std::shared_ptr<const filter::RotationPrior> prior) {
   rotation_prior_ = std::move(prior);
+  // The frames up to the committed one keep the posteriors they were labelled with; states after it were
+  // derived with the prior before and are derived again (a replay restores only states of one history).
+  checkpoints_.erase(checkpoints_.upper_bound(committed_frame_), checkpoints_.end());
   if (estimator_.initialized() && committed_frame_ >= 0) {
     Restore(committed_);
     committed_ = estimator_.Save();
   }
-  if (frame_ >= 0) Refresh();
+  if (frame_ >= 0 && committed_frame_ == frame_ - 1) Refresh();  // the frame on screen, predicted again
 }
 
 FilteredPoses LabellingSession::PosesSoFar() const {

@@ -13,7 +13,7 @@ namespace chiro::tracking {
 namespace {
 
 // progress over [from, to) of the whole.
-util::ProgressCallback Part(const util::ProgressCallback& progress, double from, double to, std::string stage) {
+util::ProgressCallback Part(const util::ProgressCallback& progress, double from, double to, const std::string& stage) {
   if (!progress) return {};
   return [=](double fraction, const std::string& message) {
     progress(from + (to - from) * fraction, stage + ": " + message);
@@ -64,7 +64,7 @@ util::Expected<LearnedModel> LearnFromFirstPass(const kinematics::Skeleton& s,
 }
 
 util::Expected<TrackOutcome> TrackPeriodic(const kinematics::Skeleton& s, const std::vector<camera::Camera>& cameras,
-                                           const camera::PointTracks2d& tracks, filter::EstimatorOptions options,
+                                           const camera::PointTracks2d& tracks, const filter::EstimatorOptions& options,
                                            const PriorTrackingOptions& prior, const util::ProgressCallback& progress,
                                            const util::CancelToken* cancel, const StartFitPolicy& policy) {
   filter::PeriodicPriorOptions periodic;

@@ -25,6 +25,7 @@ double FitRmse(const kinematics::Skeleton& skeleton, const std::vector<camera::C
 
 std::vector<camera::Camera> Scaled(const std::vector<camera::Camera>& cameras, double scale) {
   std::vector<camera::Camera> scaled;
+  scaled.reserve(cameras.size());
   for (const camera::Camera& c : cameras) scaled.push_back(c.WithWorldScaled(scale));
   return scaled;
 }

@@ -96,6 +96,22 @@ TEST(LabellingSession, ARotationPriorSetMidwayPredictsTheNextFrameAndSurvivesARe
   EXPECT_NEAR(WingtipPredictionError(session, scene, 3), constant_velocity, 0.5);
 }
 
+// A prior fitted after a finished frame (as the annotator and the workbench fit it) changes no posterior
+// already made: it predicts the next frame only.
+TEST(LabellingSession, ARotationPriorSetAfterAFinishedFrameLeavesThePosteriorsSoFar) {
+  const FlightScene scene = MakeFlightScene({.cameras = 4, .seconds = 0.2});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
+  for (int f = 0; f < 18; ++f) LabelFrameFromTruth(session, scene, f);  // a checkpoint at frame 16
+  const FilteredPoses before = session.PosesSoFar();
+  session.SetRotationPrior(std::make_shared<OraclePrior>(scene));
+  EXPECT_EQ((session.PosesSoFar().poses - before.poses).cwiseAbs().maxCoeff(), 0);
+  session.BeginFrame(18);
+  EXPECT_LT(WingtipPredictionError(session, scene, 18), 1.0) << "frame 18 is predicted with the prior";
+  session.BeginFrame(10);  // back: replays from frame 0 with the prior, then forward again
+  session.BeginFrame(18);
+  EXPECT_LT(WingtipPredictionError(session, scene, 18), 1.0);
+}
+
 TEST(OnlinePrior, IsDueAfterTheFirstFitFramesThenAfterEveryRefitFramesMore) {
   OnlinePrior prior({.first_fit_frames = 30, .refit_every_frames = 10});
   EXPECT_FALSE(prior.Due(29));
