@@ -29,6 +29,12 @@ util::Expected<TrackOutcome> TrackLabels(const kinematics::Skeleton& s, const st
                                          const camera::PointTracks2d& tracks, const filter::EstimatorOptions& options,
                                          const util::ProgressCallback& progress, const util::CancelToken* cancel,
                                          const StartFitPolicy& policy, const filter::PriorRefit& refit) {
+  // A process-noise override of a group the skeleton lacks would change nothing: say so.
+  for (const auto& [group, sigma] : options.process.group_sigma_deg) {
+    if (group > s.num_groups())
+      return util::Error{"process noise given for group " + std::to_string(group) + ", but the skeleton has " +
+                         std::to_string(s.num_groups()) + " groups"};
+  }
   TrackOutcome outcome;
   const StartFit start = FitStartPose(s, cameras, tracks);
   if (start.frame < 0) return util::Error{"no frame has 6 or more markers seen by 2 cameras: cannot find a start pose"};

@@ -388,6 +388,12 @@ TEST(ChiroCli, SynthThenTrack) {
               dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("--process-noise 'wing=3'"), std::string::npos) << run.err;
+  run = Chiro("track --calibration " + dir + "/flight/calibration.toml --points " + dir +
+                  "/flight/xypts.csv --process-noise 9=3 --out " + dir + "/x.csv",
+              dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("process noise given for group 9, but the skeleton has 5 groups"), std::string::npos)
+      << run.err;
   // A typo is refused, never read as the default.
   run = Chiro("track --calibration " + dir + "/flight/calibration.toml --points " + dir +
                   "/flight/xypts.csv --translation damped --out " + dir + "/x.csv",
