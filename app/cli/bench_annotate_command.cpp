@@ -39,6 +39,7 @@ struct AnnotateOptions {
   int prior_after_frames = labelling::OnlinePriorOptions{}.first_fit_frames;
   int prior_every_frames = labelling::OnlinePriorOptions{}.refit_every_frames;
   bool no_joint_limits = false;
+  bool limits_before_prior = false;
   std::string process_noise;
   unsigned seed = 1;
   std::string json;
@@ -203,6 +204,7 @@ void Run(const AnnotateOptions& o) {
   options.accepted_noise_scale = o.accepted_noise_scale;
   options.estimator.process.translation_model = OrThrow(tracking::ParseTranslationModel(o.translation));
   options.estimator.joint_limits = !o.no_joint_limits;
+  options.limits_before_prior = o.limits_before_prior;
   if (!o.process_noise.empty()) OrThrow(filter::ParseProcessNoiseOverrides(o.process_noise, options.estimator.process));
   OrThrowFlags(options.Check(), {{"accepted_noise_scale", "--accepted-noise-scale"}});
   labelling::AnnotatorOptions annotator;
@@ -240,6 +242,7 @@ void Run(const AnnotateOptions& o) {
                               {"rotation", o.rotation},
                               {"gpdm_model", o.gpdm_model},
                               {"joint_limits", !o.no_joint_limits},
+                              {"limits_before_prior", o.limits_before_prior},
                               {"prior_fits", PriorFits(result)},
                               {"with_prior", WithPrior(result)},
                               {"process_noise", o.process_noise},
@@ -301,6 +304,8 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate->add_option("--prior-every-frames", o->prior_every_frames, "Labelled frames more before each refit")
       ->capture_default_str();
   annotate->add_flag("--no-joint-limits", o->no_joint_limits, "Let the guidance filter ignore the joint limits");
+  annotate->add_flag("--limits-before-prior", o->limits_before_prior,
+                     "Apply the joint limits before a prior guides too (by default only while one does)");
   annotate->add_option("--process-noise", o->process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
   annotate->add_option("--seed", o->seed, "Random seed (flight and clicks)")->capture_default_str();
   annotate->add_option("--json", o->json, "Write every figure as JSON");

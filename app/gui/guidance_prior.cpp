@@ -72,9 +72,9 @@ void GuidancePrior::FrameFinished() {
   emit changed();
 }
 
-int GuidancePrior::LastInstalledFrame() const {
+int GuidancePrior::LastFittedFrame() const {
   for (auto fit = online_->fits().rbegin(); fit != online_->fits().rend(); ++fit)
-    if (fit->first_frame >= 0) return fit->first_frame;
+    if (fit->first_frame >= 0) return fit->first_frame - 1;
   return -1;
 }
 
@@ -92,7 +92,7 @@ QString GuidancePrior::status() const {
     int fits = 0;
     for (const labelling::OnlinePriorFit& fit : online_->fits()) fits += fit.first_frame >= 0;
     text = QString::fromStdString(session_.rotation_prior()->Describe()) +
-           tr(", learned while labelling (fit %1, guiding from frame %2)").arg(fits).arg(LastInstalledFrame());
+           tr(", learned while labelling (fit %1, to the frames up to %2)").arg(fits).arg(LastFittedFrame());
   } else if (last.empty())
     text = tr("constant velocity until %1 frames are labelled (%2 so far), then a %3 prior")
                .arg(online_->options().first_fit_frames)

@@ -92,6 +92,8 @@ class SkeletonEstimator {
   // Switches the rotations' prior from the next prediction on (null: back to process.rotation_model); the
   // prior's state starts from the current estimate. The labelling loop swaps in each refitted prior.
   void SetRotationPrior(std::shared_ptr<const RotationPrior> prior);
+  // Switches options.joint_limits from the next step on (the labelling loop applies them once a prior guides).
+  void SetJointLimits(bool on) { options_.joint_limits = on; }
 
   // The whole filter state, so a caller can re-run a frame with more labels
   // (the labelling loop corrects the same prior again after every click).

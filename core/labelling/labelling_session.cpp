@@ -90,6 +90,7 @@ LabellingSession::LabellingSession(const kinematics::Skeleton& skeleton, std::ve
   provenance_.assign(static_cast<size_t>(num_frames) * skeleton_.markers().size() * cameras_.size(), std::nullopt);
   predictions_.assign(skeleton_.markers().size() * cameras_.size(), Prediction{});
   posterior_means_.assign(static_cast<size_t>(num_frames), std::nullopt);
+  estimator_.SetJointLimits(JointLimits());
 }
 
 size_t LabellingSession::Index(int marker, int camera) const {
@@ -159,7 +160,7 @@ bool LabellingSession::CatchUp(int limit) {
     const auto checkpoint = checkpoints_.upper_bound(target);
     if (checkpoint == checkpoints_.begin()) {
       estimator_.Initialize(start_pose_);
-      estimator_.SetRotationPrior(rotation_prior_);
+      ApplyRotationPrior();
     } else {
       Restore(std::prev(checkpoint)->second);
       from = std::prev(checkpoint)->first + 1;
@@ -190,7 +191,16 @@ bool LabellingSession::ContinueReplay(int frames) {
 void LabellingSession::Restore(const filter::SkeletonEstimator::State& state) {
   estimator_.Restore(state);
   // A state saved before the last SetRotationPrior holds the prior before it.
-  if (state.prior != rotation_prior_) estimator_.SetRotationPrior(rotation_prior_);
+  if (state.prior != rotation_prior_) ApplyRotationPrior();
+}
+
+bool LabellingSession::JointLimits() const {
+  return options_.estimator.joint_limits && (rotation_prior_ || options_.limits_before_prior);
+}
+
+void LabellingSession::ApplyRotationPrior() {
+  estimator_.SetRotationPrior(rotation_prior_);
+  estimator_.SetJointLimits(JointLimits());
 }
 
 void LabellingSession::Commit(int frame) {
@@ -272,8 +282,8 @@ void LabellingSession::Refresh() {
 }
 
 void LabellingSession::PredictFromFilter(const filter::FrameEstimate& estimate) {
-  const filter::PixelPredictions pixels = filter::PredictMarkerPixels(
-      skeleton_, cameras_, estimate, options_.estimator.sigma, options_.estimator.joint_limits);
+  const filter::PixelPredictions pixels =
+      filter::PredictMarkerPixels(skeleton_, cameras_, estimate, options_.estimator.sigma, JointLimits());
   for (int m = 0; m < labels_.num_points(); ++m) {
     for (int k = 0; k < labels_.num_cameras; ++k) {
       const filter::PixelPrediction& p = pixels[static_cast<size_t>(m)][static_cast<size_t>(k)];
@@ -358,7 +368,7 @@ void LabellingSession::StartFilterIfReady() {
   start_frame_ = frame_;
   start_pose_ = q0;
   estimator_.Initialize(q0);
-  estimator_.SetRotationPrior(rotation_prior_);
+  ApplyRotationPrior();
   estimator_.Step(frame_, FrameLabels());
   Commit(frame_);
 }

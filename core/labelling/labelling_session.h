@@ -71,6 +71,10 @@ struct LabellingOptions {
   // reprojection until ContinueReplay() has caught the filter up, so an
   // interactive caller stays responsive.
   int max_replay_frames = 0;
+  // estimator.joint_limits apply only while a rotation prior guides (SetRotationPrior), unless this is set:
+  // with constant-velocity joint angles the limits cost 27 against 20 actions a frame at 120 fps and 248
+  // against 29 at 60, while a learned GPDM needs them (docs/labelling.md, "The joint limits and constant velocity").
+  bool limits_before_prior = false;
 
   // min_markers_to_start >= 1, accepted_noise_scale > 0, max_replay_frames >= 0; not the estimator's options.
   util::Status Check() const;
@@ -153,7 +157,9 @@ class LabellingSession {
   bool CatchUp(int limit);
   int ReplayLimit() const;
   void Restore(const filter::SkeletonEstimator::State& state);  // with the current rotation prior
-  void Commit(int frame);                                       // the estimator's state becomes the committed one
+  void ApplyRotationPrior();   // the prior, and the joint limits that go with it, to the estimator
+  bool JointLimits() const;    // applied now
+  void Commit(int frame);      // the estimator's state becomes the committed one
   void Invalidate(int frame);  // labels of this frame changed: forget states from it on
 
   const kinematics::Skeleton& skeleton_;

@@ -62,7 +62,7 @@ TEST(GuidancePrior, AGpdmLearnedInTheBackgroundGuidesOnceThirtyFramesAreLabelled
   for (int f = 2; f < 32; ++f) QTest::keyClick(&window, Qt::Key_Right);  // frames 0-31 looked at and left
   ASSERT_EQ(window.document()->frame(), 32);
   ASSERT_TRUE(test::WaitUntil([&] { return StatusOf(box).find("Guiding: gpdm:") == 0; }, 60000)) << StatusOf(box);
-  EXPECT_NE(StatusOf(box).find("30 training frames, 48 DOFs, learned while labelling (fit 1, guiding from frame 30)"),
+  EXPECT_NE(StatusOf(box).find("30 training frames, 48 DOFs, learned while labelling (fit 1, to the frames up to 29)"),
             std::string::npos)
       << StatusOf(box);
   ASSERT_TRUE(window.document()->guidance().rotation_prior());
