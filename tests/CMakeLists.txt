@@ -13,6 +13,7 @@ add_executable(chiro_tests
   support/support_test.cpp
   util/natural_sort_test.cpp
   math/confidence_ellipse_test.cpp
+  math/assignment_test.cpp
   util/check_test.cpp
   util/field_check_test.cpp
   options/options_check_test.cpp
