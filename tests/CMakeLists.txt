@@ -50,6 +50,7 @@ add_executable(chiro_tests
   demo/demo_project_test.cpp
   video/frame_source_test.cpp
   video/blob_centroid_test.cpp
+  video/blob_search_test.cpp
   synth/flight_video_test.cpp
   synth/h264_writer_test.cpp
   cli/cli_run.cpp

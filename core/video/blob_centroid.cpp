@@ -6,6 +6,7 @@
 
 #include "core/math/confidence_ellipse.h"
 #include "core/util/field_check.h"
+#include "core/video/grey_level.h"
 
 namespace chiro::video {
 
@@ -37,8 +38,7 @@ std::optional<Eigen::Vector2d> BlobCentroid(const cv::Mat& bgr, const Eigen::Vec
     for (int x = x0; x <= x1; ++x) {
       const Eigen::Vector2d d(x - guess_px.x(), y - guess_px.y());
       if (math::MahalanobisSquared(d, search_cov_px2) > chi2) continue;
-      const cv::Vec3b& p = row[x];
-      region.push_back({x, y, 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]});
+      region.push_back({x, y, GreyLevel(row[x])});
     }
   }
   if (region.size() < 3) return std::nullopt;

@@ -1,0 +1,190 @@
+#include "core/video/blob_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/math/confidence_ellipse.h"
+#include "core/util/field_check.h"
+#include "core/video/grey_level.h"
+
+namespace chiro::video {
+namespace {
+
+// The grey levels of the search window, row-major, and where it lies in the image.
+struct Window {
+  int x0 = 0, y0 = 0, width = 0, height = 0;
+  std::vector<float> grey;
+
+  float At(int x, int y) const { return grey[static_cast<size_t>(y * width + x)]; }
+};
+
+Window ReadWindow(const cv::Mat& bgr, const Eigen::Vector2d& centre, const Eigen::Matrix2d& cov, double chi2,
+                  const BlobOptions& options) {
+  const double margin = std::ceil(std::sqrt(options.max_area_px / std::numbers::pi)) + 1;
+  const double reach_x = std::sqrt(chi2 * cov(0, 0)) + margin, reach_y = std::sqrt(chi2 * cov(1, 1)) + margin;
+  // Clamped as doubles first: a gate far off the image must not overflow the int conversion.
+  const auto clamp_x = [&](double x) { return static_cast<int>(std::clamp(x, -1.0, double(bgr.cols))); };
+  const auto clamp_y = [&](double y) { return static_cast<int>(std::clamp(y, -1.0, double(bgr.rows))); };
+  Window w;
+  w.x0 = std::max(0, clamp_x(std::floor(centre.x() - reach_x)));
+  w.y0 = std::max(0, clamp_y(std::floor(centre.y() - reach_y)));
+  const int x1 = std::min(bgr.cols - 1, clamp_x(std::ceil(centre.x() + reach_x)));
+  const int y1 = std::min(bgr.rows - 1, clamp_y(std::ceil(centre.y() + reach_y)));
+  w.width = std::max(0, x1 - w.x0 + 1);
+  w.height = std::max(0, y1 - w.y0 + 1);
+  w.grey.resize(static_cast<size_t>(w.width * w.height));
+  for (int y = 0; y < w.height; ++y) {
+    const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(w.y0 + y) + w.x0;
+    for (int x = 0; x < w.width; ++x)
+      w.grey[static_cast<size_t>(y * w.width + x)] = static_cast<float>(GreyLevel(row[x]));
+  }
+  return w;
+}
+
+struct Levels {
+  double median = 0;   // of the whole window: the background, even where a large blob fills the gate
+  double peak = 0;     // inside the gate: a brighter blob outside it does not raise the threshold
+  size_t in_gate = 0;  // pixels
+};
+
+Levels MeasureLevels(const Window& w, const Eigen::Vector2d& centre, const Eigen::Matrix2d& cov, double chi2) {
+  Levels levels;
+  for (int y = 0; y < w.height; ++y) {
+    for (int x = 0; x < w.width; ++x) {
+      const Eigen::Vector2d d(w.x0 + x - centre.x(), w.y0 + y - centre.y());
+      if (math::MahalanobisSquared(d, cov) > chi2) continue;
+      ++levels.in_gate;
+      levels.peak = std::max(levels.peak, double(w.At(x, y)));
+    }
+  }
+  if (w.grey.empty()) return levels;
+  std::vector<float> sorted = w.grey;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  levels.median = sorted[sorted.size() / 2];
+  return levels;
+}
+
+// The running sums of one connected component, in window coordinates.
+struct Component {
+  int area = 0;
+  bool touches_edge = false;
+  double peak = 0;
+  double weight = 0, wx = 0, wy = 0, wxx = 0, wxy = 0, wyy = 0;  // moments weighted by (grey - threshold)^2
+
+  void Add(int x, int y, double grey, double threshold) {
+    ++area;
+    peak = std::max(peak, grey);
+    const double w = (grey - threshold) * (grey - threshold);  // squared: see centroid_px
+    weight += w;
+    wx += w * x;
+    wy += w * y;
+    wxx += w * x * x;
+    wxy += w * x * y;
+    wyy += w * y * y;
+  }
+
+  // Ratio of the weighted second-moment eigenvalues, each pixel a unit square (variance 1/12 per axis).
+  double Elongation() const {
+    const double mx = wx / weight, my = wy / weight;
+    const double a = wxx / weight - mx * mx + 1.0 / 12, b = wxy / weight - mx * my;
+    const double c = wyy / weight - my * my + 1.0 / 12;
+    const double mean = 0.5 * (a + c), spread = std::hypot(0.5 * (a - c), b);
+    return (mean + spread) / (mean - spread);
+  }
+};
+
+// The 8-connected components of the window's pixels above the threshold.
+std::vector<Component> LabelComponents(const Window& w, double threshold) {
+  std::vector<unsigned char> above(w.grey.size());
+  for (size_t i = 0; i < w.grey.size(); ++i) above[i] = w.grey[i] > threshold;
+  std::vector<Component> components;
+  std::vector<int> stack;
+  for (size_t start = 0; start < above.size(); ++start) {
+    if (!above[start]) continue;
+    Component component;
+    above[start] = 0;
+    stack.assign(1, static_cast<int>(start));
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const int x = i % w.width, y = i / w.width;
+      component.Add(x, y, w.grey[static_cast<size_t>(i)], threshold);
+      if (x == 0 || y == 0 || x == w.width - 1 || y == w.height - 1) component.touches_edge = true;
+      for (int ny = std::max(0, y - 1); ny <= std::min(w.height - 1, y + 1); ++ny) {
+        for (int nx = std::max(0, x - 1); nx <= std::min(w.width - 1, x + 1); ++nx) {
+          const size_t n = static_cast<size_t>(ny * w.width + nx);
+          if (!above[n]) continue;
+          above[n] = 0;
+          stack.push_back(static_cast<int>(n));
+        }
+      }
+    }
+    components.push_back(component);
+  }
+  return components;
+}
+
+BlobVerdict Judge(const BlobCandidate& blob, bool touches_edge, const BlobOptions& options) {
+  if (blob.contrast < options.min_contrast) return BlobVerdict::kLowContrast;
+  if (blob.area_px < options.min_area_px) return BlobVerdict::kTooSmall;
+  if (blob.area_px > options.max_area_px) return BlobVerdict::kTooLarge;
+  if (touches_edge) return BlobVerdict::kCutOff;
+  if (blob.elongation > options.max_elongation) return BlobVerdict::kTooElongated;
+  return BlobVerdict::kAccepted;
+}
+
+}  // namespace
+
+util::Status BlobOptions::Check() const {
+  return util::CheckFields({
+      {"fraction", fraction >= 0 && fraction < 1, "must be in [0, 1)", fraction},
+      {"min_contrast", min_contrast > 0 && std::isfinite(min_contrast), "must be finite and positive", min_contrast},
+      {"min_area_px", min_area_px >= 1, "must be at least 1", min_area_px},
+      {"max_area_px", max_area_px >= min_area_px, "must be at least min_area_px", max_area_px},
+      {"max_elongation", max_elongation >= 1, "must be at least 1", max_elongation},
+  });
+}
+
+const char* BlobVerdictName(BlobVerdict verdict) {
+  switch (verdict) {
+    case BlobVerdict::kAccepted: return "accepted";
+    case BlobVerdict::kLowContrast: return "low contrast";
+    case BlobVerdict::kTooSmall: return "too small";
+    case BlobVerdict::kTooLarge: return "too large";
+    case BlobVerdict::kCutOff: return "cut off by the search window";
+    case BlobVerdict::kTooElongated: return "too elongated";
+  }
+  return "unknown";
+}
+
+std::vector<BlobCandidate> FindBlobs(const cv::Mat& bgr, const Eigen::Vector2d& centre_px,
+                                     const Eigen::Matrix2d& gate_cov_px2, double chi2, const BlobOptions& options) {
+  CHIRO_CHECK_OPTIONS(options);
+  if (bgr.empty() || bgr.type() != CV_8UC3 || !centre_px.allFinite() || !(chi2 >= 0)) return {};
+  if (std::isinf(math::MahalanobisSquared(Eigen::Vector2d::Zero(), gate_cov_px2))) return {};
+  const Window window = ReadWindow(bgr, centre_px, gate_cov_px2, chi2, options);
+  const Levels levels = MeasureLevels(window, centre_px, gate_cov_px2, chi2);
+  if (levels.in_gate < 3) return {};
+  const double threshold =
+      levels.median + options.fraction * std::max(levels.peak - levels.median, options.min_contrast);
+  std::vector<BlobCandidate> candidates;
+  for (const Component& component : LabelComponents(window, threshold)) {
+    BlobCandidate blob;
+    blob.centroid_px =
+        Eigen::Vector2d(window.x0 + component.wx / component.weight, window.y0 + component.wy / component.weight);
+    const double d2 = math::MahalanobisSquared(blob.centroid_px - centre_px, gate_cov_px2);
+    if (!(d2 <= chi2)) continue;
+    blob.mahalanobis = std::sqrt(d2);
+    blob.area_px = component.area;
+    blob.elongation = component.Elongation();
+    blob.contrast = component.peak - levels.median;
+    blob.verdict = Judge(blob, component.touches_edge, options);
+    candidates.push_back(blob);
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const BlobCandidate& a, const BlobCandidate& b) { return a.mahalanobis < b.mahalanobis; });
+  return candidates;
+}
+
+}  // namespace chiro::video
