@@ -20,6 +20,7 @@
 #include "core/synth/h264_writer.h"
 #include "core/synth/observations.h"
 #include "core/video/blob_centroid.h"
+#include "core/video/blob_search.h"
 #include "core/video/frame_loader.h"
 
 namespace chiro {
@@ -124,6 +125,17 @@ TEST(OptionsCheck, Snap) {
   EXPECT_EQ(Refused(video::SnapOptions{.fraction = 1}.Check()), "fraction");
   EXPECT_EQ(Refused(video::SnapOptions{.fraction = -0.5}.Check()), "fraction");
   EXPECT_EQ(Refused(video::SnapOptions{.min_contrast = 0}.Check()), "min_contrast");
+}
+
+TEST(OptionsCheck, Blob) {
+  EXPECT_EQ(Refused(video::BlobOptions{}.Check()), "passed");
+  EXPECT_EQ(Refused(video::BlobOptions{.fraction = 1}.Check()), "fraction");
+  EXPECT_EQ(Refused(video::BlobOptions{.min_contrast = 0}.Check()), "min_contrast");
+  EXPECT_EQ(Refused(video::BlobOptions{.min_contrast = kInf}.Check()), "min_contrast");
+  EXPECT_EQ(Refused(video::BlobOptions{.min_area_px = 0}.Check()), "min_area_px");
+  EXPECT_EQ(Refused(video::BlobOptions{.min_area_px = 5, .max_area_px = 4}.Check()), "max_area_px");
+  EXPECT_EQ(Refused(video::BlobOptions{.max_elongation = 0.9}.Check()), "max_elongation");
+  EXPECT_EQ(Refused(video::BlobOptions{.max_elongation = kNan}.Check()), "max_elongation");
 }
 
 TEST(OptionsCheck, Loader) {

@@ -185,17 +185,10 @@ TEST(FindBlobs, BadInputGivesNone) {
   EXPECT_TRUE(FindBlobs(image, centre, kGate, NAN).empty());
 }
 
-TEST(BlobOptions, CheckNamesTheFieldOutOfRange) {
-  EXPECT_TRUE(BlobOptions{}.Check());
+TEST(BlobOptions, CheckSaysWhatWasExpected) {  // each field's refusal: tests/options/options_check_test.cpp
   BlobOptions options;
   options.max_area_px = 1;
   EXPECT_EQ(options.Check().error().message, "max_area_px must be at least min_area_px (is 1)");
-  options = {};
-  options.max_elongation = 0.5;
-  EXPECT_EQ(options.Check().error().message, "max_elongation must be at least 1 (is 0.5)");
-  options = {};
-  options.fraction = 1;
-  EXPECT_EQ(options.Check().error().message, "fraction must be in [0, 1) (is 1)");
 }
 
 }  // namespace
