@@ -1,6 +1,8 @@
 #include "core/video/blob_search.h"
 
+#include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -50,23 +52,31 @@ struct Levels {
 
 Levels MeasureLevels(const Window& w, const Eigen::Vector2d& centre, const Eigen::Matrix2d& cov, double chi2) {
   Levels levels;
+  // The symmetric part, as MahalanobisSquared takes it; positive definite (checked by the caller).
+  const Eigen::Matrix2d information = (0.5 * (cov + cov.transpose())).inverse();
   for (int y = 0; y < w.height; ++y) {
     for (int x = 0; x < w.width; ++x) {
       const Eigen::Vector2d d(w.x0 + x - centre.x(), w.y0 + y - centre.y());
-      if (math::MahalanobisSquared(d, cov) > chi2) continue;
+      if (d.dot(information * d) > chi2) continue;
       ++levels.in_gate;
       levels.peak = std::max(levels.peak, double(w.At(x, y)));
     }
   }
   if (w.grey.empty()) return levels;
-  std::vector<float> sorted = w.grey;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  levels.median = sorted[sorted.size() / 2];
+  // The median from a histogram of quarter grey levels: sorting the window took a quarter of the search's time.
+  constexpr int kBinsPerGrey = 4;
+  std::array<int, 256 * kBinsPerGrey> histogram{};
+  for (float g : w.grey) ++histogram[std::min<size_t>(histogram.size() - 1, static_cast<size_t>(g * kBinsPerGrey))];
+  const size_t half = w.grey.size() / 2;
+  size_t below = 0, bin = 0;
+  while (below + static_cast<size_t>(histogram[bin]) <= half) below += static_cast<size_t>(histogram[bin++]);
+  levels.median = (static_cast<double>(bin) + 0.5) / kBinsPerGrey;
   return levels;
 }
 
 // The running sums of one connected component, in window coordinates.
 struct Component {
+  std::vector<int> pixels;  // indices into the window
   int area = 0;
   bool touches_edge = false;
   double peak = 0;
@@ -94,10 +104,10 @@ struct Component {
   }
 };
 
-// The 8-connected components of the window's pixels above the threshold.
-std::vector<Component> LabelComponents(const Window& w, double threshold) {
+// The 8-connected components of the window's eligible pixels above the threshold.
+std::vector<Component> LabelComponents(const Window& w, const std::vector<unsigned char>& eligible, double threshold) {
   std::vector<unsigned char> above(w.grey.size());
-  for (size_t i = 0; i < w.grey.size(); ++i) above[i] = w.grey[i] > threshold;
+  for (size_t i = 0; i < w.grey.size(); ++i) above[i] = eligible[i] && w.grey[i] > threshold;
   std::vector<Component> components;
   std::vector<int> stack;
   for (size_t start = 0; start < above.size(); ++start) {
@@ -109,6 +119,7 @@ std::vector<Component> LabelComponents(const Window& w, double threshold) {
       const int i = stack.back();
       stack.pop_back();
       const int x = i % w.width, y = i / w.width;
+      component.pixels.push_back(i);
       component.Add(x, y, w.grey[static_cast<size_t>(i)], threshold);
       if (x == 0 || y == 0 || x == w.width - 1 || y == w.height - 1) component.touches_edge = true;
       for (int ny = std::max(0, y - 1); ny <= std::min(w.height - 1, y + 1); ++ny) {
@@ -120,7 +131,7 @@ std::vector<Component> LabelComponents(const Window& w, double threshold) {
         }
       }
     }
-    components.push_back(component);
+    components.push_back(std::move(component));
   }
   return components;
 }
@@ -134,6 +145,25 @@ BlobVerdict Judge(const BlobCandidate& blob, bool touches_edge, const BlobOption
   return BlobVerdict::kAccepted;
 }
 
+// A blob too large, cut off or too elongated may be several things joined (a marker on a bone, two markers
+// merged by a bright edge): a higher threshold may separate them. Too faint or too small only get worse.
+bool MaySplit(BlobVerdict verdict) {
+  return verdict == BlobVerdict::kTooLarge || verdict == BlobVerdict::kCutOff || verdict == BlobVerdict::kTooElongated;
+}
+
+BlobCandidate Measure(const Component& component, const Window& window, const Levels& levels,
+                      const Eigen::Vector2d& centre, const Eigen::Matrix2d& cov, const BlobOptions& options) {
+  BlobCandidate blob;
+  blob.centroid_px =
+      Eigen::Vector2d(window.x0 + component.wx / component.weight, window.y0 + component.wy / component.weight);
+  blob.mahalanobis = std::sqrt(math::MahalanobisSquared(blob.centroid_px - centre, cov));
+  blob.area_px = component.area;
+  blob.elongation = component.Elongation();
+  blob.contrast = component.peak - levels.median;
+  blob.verdict = Judge(blob, component.touches_edge, options);
+  return blob;
+}
+
 }  // namespace
 
 util::Status BlobOptions::Check() const {
@@ -143,6 +173,7 @@ util::Status BlobOptions::Check() const {
       {"min_area_px", min_area_px >= 1, "must be at least 1", min_area_px},
       {"max_area_px", max_area_px >= min_area_px, "must be at least min_area_px", max_area_px},
       {"max_elongation", max_elongation >= 1, "must be at least 1", max_elongation},
+      {"threshold_levels", threshold_levels >= 1 && threshold_levels <= 16, "must be in [1, 16]", threshold_levels},
   });
 }
 
@@ -166,21 +197,29 @@ std::vector<BlobCandidate> FindBlobs(const cv::Mat& bgr, const Eigen::Vector2d& 
   const Window window = ReadWindow(bgr, centre_px, gate_cov_px2, chi2, options);
   const Levels levels = MeasureLevels(window, centre_px, gate_cov_px2, chi2);
   if (levels.in_gate < 3) return {};
-  const double threshold =
-      levels.median + options.fraction * std::max(levels.peak - levels.median, options.min_contrast);
+  // Level k thresholds at fraction + k (1 - fraction) / threshold_levels of the way from background to peak.
+  const auto threshold = [&](int level) {
+    const double f = options.fraction + level * (1 - options.fraction) / options.threshold_levels;
+    return levels.median + f * std::max(levels.peak - levels.median, options.min_contrast);
+  };
+  const double gate_radius = std::sqrt(chi2);
   std::vector<BlobCandidate> candidates;
-  for (const Component& component : LabelComponents(window, threshold)) {
-    BlobCandidate blob;
-    blob.centroid_px =
-        Eigen::Vector2d(window.x0 + component.wx / component.weight, window.y0 + component.wy / component.weight);
-    const double d2 = math::MahalanobisSquared(blob.centroid_px - centre_px, gate_cov_px2);
-    if (!(d2 <= chi2)) continue;
-    blob.mahalanobis = std::sqrt(d2);
-    blob.area_px = component.area;
-    blob.elongation = component.Elongation();
-    blob.contrast = component.peak - levels.median;
-    blob.verdict = Judge(blob, component.touches_edge, options);
-    candidates.push_back(blob);
+  std::vector<unsigned char> eligible(window.grey.size(), 1), next(window.grey.size());
+  bool search = true;
+  for (int level = 0; search && level < options.threshold_levels; ++level) {
+    std::fill(next.begin(), next.end(), 0);
+    search = false;
+    const bool last = level + 1 == options.threshold_levels;
+    for (const Component& component : LabelComponents(window, eligible, threshold(level))) {
+      const BlobCandidate blob = Measure(component, window, levels, centre_px, gate_cov_px2, options);
+      if (!last && MaySplit(blob.verdict) && component.peak > threshold(level + 1)) {
+        for (int i : component.pixels) next[static_cast<size_t>(i)] = 1;  // searched again, higher
+        search = true;
+      } else if (blob.mahalanobis <= gate_radius) {
+        candidates.push_back(blob);
+      }
+    }
+    eligible.swap(next);
   }
   std::sort(candidates.begin(), candidates.end(),
             [](const BlobCandidate& a, const BlobCandidate& b) { return a.mahalanobis < b.mahalanobis; });

@@ -5,10 +5,12 @@
 // snapping (blob_centroid.h), the threshold lies a fraction of the way from the background to the peak:
 //   median of the window + fraction * max(peak inside the gate - median, min_contrast)
 // (the window's median stays the background where a large blob fills the gate; min_contrast keeps a flat,
-// noisy gate from thresholding its own noise), and the connected components
-// (8-neighbours) of the window's pixels above it are the blobs. Each blob whose centroid lies in the gate is a
-// candidate, measured and checked; those that fail a check are returned too, with the check they failed, so the
-// caller can say why a proposal was dropped ("the only blob in the gate is too large").
+// noisy gate from thresholding its own noise), and the connected components (8-neighbours) of the window's pixels
+// above it are the blobs. A blob too large, cut off or too elongated is searched again at higher thresholds
+// (threshold_levels of them, evenly from fraction towards the peak), so a marker on a bright bone, or two markers
+// joined by a bright edge, come apart. Each blob whose centroid lies in the gate is a candidate, measured and
+// checked; those that fail a check (at the last level they reached) are returned too, with the check they
+// failed, so the caller can say why a proposal was dropped ("the only blob in the gate is too large").
 #pragma once
 
 #include <Eigen/Core>
@@ -25,8 +27,10 @@ struct BlobOptions {
   int min_area_px = 2;       // pixels above the threshold
   int max_area_px = 200;
   double max_elongation = 6;  // ratio of the blob's second-moment eigenvalues (a 2:1 ellipse has 4)
+  int threshold_levels = 4;   // 1: the first threshold only
 
-  // fraction in [0, 1), a positive contrast, 1 <= min_area_px <= max_area_px, max_elongation >= 1.
+  // fraction in [0, 1), a positive contrast, 1 <= min_area_px <= max_area_px, max_elongation >= 1,
+  // threshold_levels in [1, 16].
   util::Status Check() const;
 };
 

@@ -136,6 +136,8 @@ TEST(OptionsCheck, Blob) {
   EXPECT_EQ(Refused(video::BlobOptions{.min_area_px = 5, .max_area_px = 4}.Check()), "max_area_px");
   EXPECT_EQ(Refused(video::BlobOptions{.max_elongation = 0.9}.Check()), "max_elongation");
   EXPECT_EQ(Refused(video::BlobOptions{.max_elongation = kNan}.Check()), "max_elongation");
+  EXPECT_EQ(Refused(video::BlobOptions{.threshold_levels = 0}.Check()), "threshold_levels");
+  EXPECT_EQ(Refused(video::BlobOptions{.threshold_levels = 17}.Check()), "threshold_levels");
 }
 
 TEST(OptionsCheck, Loader) {

@@ -29,6 +29,19 @@ class Canvas {
     });
     return *this;
   }
+  // A bright bone under the markers, as the renderer draws it (grey 160, 2 px thick).
+  Canvas& Line(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    cv::line(grey_, cv::Point2d(a.x(), a.y()), cv::Point2d(b.x(), b.y()), cv::Scalar(160), 2);
+    return *this;
+  }
+  // A dot painted over what is there (a marker hides the bone under it), brightest 22 + amplitude.
+  Canvas& PaintDot(const Eigen::Vector2d& centre, double sigma_px, double amplitude = 200) {
+    ForEachPixel([&](double& g, int x, int y) {
+      const double r2 = (Eigen::Vector2d(x, y) - centre).squaredNorm();
+      g = std::max(g, 22 + amplitude * std::exp(-r2 / (2 * sigma_px * sigma_px)));
+    });
+    return *this;
+  }
   cv::Mat Bgr() const {
     cv::Mat grey8, bgr;
     grey_.convertTo(grey8, CV_8U);
@@ -115,6 +128,31 @@ TEST(FindBlobs, ADotOutsideTheGateIsNotReturnedThoughItIsInTheWindow) {
   ASSERT_EQ(blobs.size(), 1u);
   EXPECT_LT((blobs[0].centroid_px - side).norm(), 0.1);
   EXPECT_TRUE(FindBlobs(Canvas(3).Dot(below, 1.5).Bgr(), guess, gate, kChi2).empty());
+}
+
+TEST(FindBlobs, AMarkerOnABrightBoneComesApartAtAHigherThreshold) {
+  const Eigen::Vector2d centre(61.3, 44.6), guess(60, 45);
+  const cv::Mat image = Canvas(3).Line({30, 46}, {95, 43}).PaintDot(centre, 1.5, 228).Bgr();
+  const std::vector<BlobCandidate> blobs = FindBlobs(image, guess, kGate, kChi2);
+  ASSERT_EQ(CountAccepted(blobs), 1);
+  EXPECT_EQ(blobs[0].verdict, BlobVerdict::kAccepted);
+  EXPECT_LT((blobs[0].centroid_px - centre).norm(), 0.1);
+  // At the first threshold alone the bone and the marker are one line, cut off by the window.
+  BlobOptions one_level;
+  one_level.threshold_levels = 1;
+  const std::vector<BlobCandidate> joined = FindBlobs(image, guess, kGate, kChi2, one_level);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_EQ(joined[0].verdict, BlobVerdict::kCutOff) << BlobVerdictName(joined[0].verdict);
+}
+
+TEST(FindBlobs, TwoMarkersJoinedByABoneGiveTwoCandidates) {
+  const Eigen::Vector2d guess(60, 45), left(57.2, 45.3), right(63.6, 44.4);
+  const cv::Mat image = Canvas(3).Line(left, right).PaintDot(left, 1.5, 228).PaintDot(right, 1.5, 228).Bgr();
+  const std::vector<BlobCandidate> blobs = FindBlobs(image, guess, kGate, kChi2);
+  ASSERT_EQ(blobs.size(), 2u);
+  EXPECT_EQ(CountAccepted(blobs), 2);
+  EXPECT_LT((blobs[0].centroid_px - left).norm(), 0.1);  // 2.8 px from the guess, the other 3.6
+  EXPECT_LT((blobs[1].centroid_px - right).norm(), 0.1);
 }
 
 TEST(FindBlobs, ALineIsTooElongated) {
