@@ -18,7 +18,8 @@ struct Window {
   int x0 = 0, y0 = 0, width = 0, height = 0;
   std::vector<float> grey;
 
-  float At(int x, int y) const { return grey[static_cast<size_t>(y * width + x)]; }
+  size_t Index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width) + size_t(x); }
+  float At(int x, int y) const { return grey[Index(x, y)]; }
 };
 
 Window ReadWindow(const cv::Mat& bgr, const Eigen::Vector2d& centre, const Eigen::Matrix2d& cov, double chi2,
@@ -35,11 +36,10 @@ Window ReadWindow(const cv::Mat& bgr, const Eigen::Vector2d& centre, const Eigen
   const int y1 = std::min(bgr.rows - 1, clamp_y(std::ceil(centre.y() + reach_y)));
   w.width = std::max(0, x1 - w.x0 + 1);
   w.height = std::max(0, y1 - w.y0 + 1);
-  w.grey.resize(static_cast<size_t>(w.width * w.height));
+  w.grey.resize(w.Index(0, w.height));
   for (int y = 0; y < w.height; ++y) {
     const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(w.y0 + y) + w.x0;
-    for (int x = 0; x < w.width; ++x)
-      w.grey[static_cast<size_t>(y * w.width + x)] = static_cast<float>(GreyLevel(row[x]));
+    for (int x = 0; x < w.width; ++x) w.grey[w.Index(x, y)] = static_cast<float>(GreyLevel(row[x]));
   }
   return w;
 }
@@ -124,7 +124,7 @@ std::vector<Component> LabelComponents(const Window& w, const std::vector<unsign
       if (x == 0 || y == 0 || x == w.width - 1 || y == w.height - 1) component.touches_edge = true;
       for (int ny = std::max(0, y - 1); ny <= std::min(w.height - 1, y + 1); ++ny) {
         for (int nx = std::max(0, x - 1); nx <= std::min(w.width - 1, x + 1); ++nx) {
-          const size_t n = static_cast<size_t>(ny * w.width + nx);
+          const size_t n = w.Index(nx, ny);
           if (!above[n]) continue;
           above[n] = 0;
           stack.push_back(static_cast<int>(n));

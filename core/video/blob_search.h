@@ -46,9 +46,10 @@ enum class BlobVerdict {
 const char* BlobVerdictName(BlobVerdict verdict);  // "accepted", "low contrast", ...
 
 struct BlobCandidate {
-  // Weighted by (grey - threshold)^2; pixel centres at integers, top-left origin. Squared weights rise smoothly
-  // from the threshold, so a sampled dot aliases less: a noise-free Gaussian dot of sigma 1.5 px is found to
-  // 0.012 px over sub-pixel positions, against 0.058 px with snapping's linear weights.
+  // Weighted by (grey - threshold)^2, the threshold of the level it was found at; pixel centres at integers,
+  // top-left origin. Squared weights rise smoothly from the threshold, so a sampled dot aliases less: a
+  // noise-free Gaussian dot of sigma 1.5 px is found to 0.012 px over sub-pixel positions, against 0.058 px with
+  // snapping's linear weights.
   Eigen::Vector2d centroid_px;
   int area_px = 0;
   double elongation = 1;   // of the weighted second moments, each pixel a unit square (so a 1-px line is finite)

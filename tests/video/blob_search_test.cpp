@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "core/math/assignment.h"
 #include "core/math/confidence_ellipse.h"
 #include "core/video/blob_centroid.h"
 
@@ -153,6 +154,51 @@ TEST(FindBlobs, TwoMarkersJoinedByABoneGiveTwoCandidates) {
   EXPECT_EQ(CountAccepted(blobs), 2);
   EXPECT_LT((blobs[0].centroid_px - left).norm(), 0.1);  // 2.8 px from the guess, the other 3.6
   EXPECT_LT((blobs[1].centroid_px - right).norm(), 0.1);
+}
+
+// Contention inside one camera, as auto-labelling settles it: every prediction's accepted blobs pooled (one
+// column per blob, however many gates found it), squared Mahalanobis cost, pairs outside a gate forbidden, and
+// no blob at the gate's own cost. Returns each prediction's blob, or none.
+std::vector<std::optional<Eigen::Vector2d>> Settle(const cv::Mat& image,
+                                                   const std::vector<Eigen::Vector2d>& predictions) {
+  std::vector<Eigen::Vector2d> blobs;
+  for (const Eigen::Vector2d& p : predictions) {
+    for (const BlobCandidate& b : FindBlobs(image, p, kGate, kChi2)) {
+      const auto same = [&](const Eigen::Vector2d& x) { return (x - b.centroid_px).norm() < 1; };
+      if (b.verdict == BlobVerdict::kAccepted && std::none_of(blobs.begin(), blobs.end(), same))
+        blobs.push_back(b.centroid_px);
+    }
+  }
+  Eigen::MatrixXd cost(static_cast<Eigen::Index>(predictions.size()), static_cast<Eigen::Index>(blobs.size()));
+  for (Eigen::Index r = 0; r < cost.rows(); ++r) {
+    for (Eigen::Index c = 0; c < cost.cols(); ++c) {
+      const double d2 = math::MahalanobisSquared(blobs[size_t(c)] - predictions[size_t(r)], kGate);
+      cost(r, c) = d2 <= kChi2 ? d2 : math::kForbidden;
+    }
+  }
+  std::vector<std::optional<Eigen::Vector2d>> settled;
+  for (int c : math::SolveAssignment(cost, kChi2).column_of_row) {
+    settled.push_back(c < 0 ? std::nullopt : std::optional(blobs[size_t(c)]));
+  }
+  return settled;
+}
+
+TEST(FindBlobs, OneAssignmentSettlesTwoPredictionsSharingABlobAndAGateHoldingTwo) {
+  const Eigen::Vector2d shared(40.3, 45.2), near(80.4, 44.7), far(85.1, 48.6);
+  const cv::Mat image = Canvas(3).Dot(shared, 1.5).Dot(near, 1.5).Dot(far, 1.5).Bgr();
+  // Predictions 0 and 1 both hold only `shared` (0 nearer); prediction 2 holds `near` and `far`.
+  const std::vector<Eigen::Vector2d> predictions = {{39.5, 45.8}, {43.6, 47.1}, {79.8, 45.5}};
+  const std::vector<std::optional<Eigen::Vector2d>> settled = Settle(image, predictions);
+  ASSERT_EQ(settled.size(), 3u);
+  ASSERT_TRUE(settled[0]);
+  EXPECT_LT((*settled[0] - shared).norm(), 0.1);
+  EXPECT_FALSE(settled[1]);
+  ASSERT_TRUE(settled[2]);
+  EXPECT_LT((*settled[2] - near).norm(), 0.1);
+  // Prediction 1 alone takes the blob it shared.
+  const std::vector<std::optional<Eigen::Vector2d>> alone = Settle(image, {predictions[1]});
+  ASSERT_TRUE(alone[0]);
+  EXPECT_LT((*alone[0] - shared).norm(), 0.1);
 }
 
 TEST(FindBlobs, ALineIsTooElongated) {
