@@ -72,7 +72,8 @@ double WorstCentroidError(double noise, double sigma_px) {
   const Eigen::Vector2d guess(60, 45);
   double worst = 0;
   for (int i = 0; i < 25; ++i) {
-    const Eigen::Vector2d centre = guess + Eigen::Vector2d(0.2 * (i % 5) + 0.1 - 1.5, 0.2 * (i / 5) + 0.05 + 1.0);
+    const int column = i % 5, row = i / 5;  // of the grid of offsets
+    const Eigen::Vector2d centre = guess + Eigen::Vector2d(0.2 * column + 0.1 - 1.5, 0.2 * row + 0.05 + 1.0);
     const cv::Mat image = Canvas(noise).Dot(centre, sigma_px).Bgr();
     const std::vector<BlobCandidate> blobs = FindBlobs(image, guess, kGate, kChi2);
     EXPECT_EQ(blobs.size(), 1u) << "dot at " << centre.transpose();
