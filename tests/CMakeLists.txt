@@ -13,6 +13,7 @@ add_executable(chiro_tests
   support/support_test.cpp
   util/natural_sort_test.cpp
   math/confidence_ellipse_test.cpp
+  math/assignment_test.cpp
   util/check_test.cpp
   util/field_check_test.cpp
   options/options_check_test.cpp
@@ -49,6 +50,7 @@ add_executable(chiro_tests
   demo/demo_project_test.cpp
   video/frame_source_test.cpp
   video/blob_centroid_test.cpp
+  video/blob_search_test.cpp
   synth/flight_video_test.cpp
   synth/h264_writer_test.cpp
   cli/cli_run.cpp
