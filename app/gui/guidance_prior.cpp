@@ -1,6 +1,6 @@
 #include "app/gui/guidance_prior.h"
 
-#include <chrono>
+#include <algorithm>
 #include <memory>
 #include <utility>
 
@@ -46,36 +46,22 @@ void GuidancePrior::Install(std::shared_ptr<const filter::RotationPrior> prior) 
 void GuidancePrior::FrameFinished() {
   if (!online_ || job_.running()) return;
   labelling::FilteredPoses poses = session_.PosesSoFar();
-  const int labelled = static_cast<int>(poses.frames.size());
-  if (!online_->Due(labelled)) return;
-  const int first_frame = poses.frames.back() + 1;
-  const Eigen::VectorXd floor = filter::ProcessSigma(skeleton_, session_.estimator_options().process);
+  if (!online_->Due(static_cast<int>(poses.frames.size()))) return;
   // The worker reads only its copies (and the skeleton, which outlives the document's jobs).
-  BackgroundJob::Work work = [this, options = online_->options(), floor, poses = std::move(poses), labelled,
-                              first_frame](const util::ProgressCallback& progress, const util::CancelToken& cancel) {
-    const auto start = std::chrono::steady_clock::now();
-    auto prior = std::make_shared<util::Expected<std::shared_ptr<const filter::RotationPrior>>>(
-        labelling::FitOnlinePrior(skeleton_, options, floor, poses, progress, &cancel));
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return std::function<void()>([this, prior, labelled, first_frame, ms] {
+  BackgroundJob::Work work = [this, options = online_->options(), process = session_.estimator_options().process,
+                              poses = std::move(poses)](const util::ProgressCallback& progress,
+                                                        const util::CancelToken& cancel) {
+    auto fitted = std::make_shared<labelling::FittedOnlinePrior>(
+        labelling::FitOnlinePrior(skeleton_, options, process, poses, progress, &cancel));
+    return std::function<void()>([this, fitted] {
       if (!online_) return;
-      if (!*prior) {
-        online_->Record({labelled, -1, prior->error().message, ms});
-        emit changed();
-        return;
-      }
-      online_->Record({labelled, first_frame, (**prior)->Describe(), ms});
-      Install(**prior);
+      online_->Record(fitted->fit);
+      if (fitted->prior) Install(fitted->prior);
+      else emit changed();
     });
   };
   job_.Start(std::move(work), [](double, const std::string&) {});
   emit changed();
-}
-
-int GuidancePrior::LastFittedFrame() const {
-  for (auto fit = online_->fits().rbegin(); fit != online_->fits().rend(); ++fit)
-    if (fit->first_frame >= 0) return fit->first_frame - 1;
-  return -1;
 }
 
 QString GuidancePrior::status() const {
@@ -88,11 +74,11 @@ QString GuidancePrior::status() const {
   const QString kind = mode_ == Mode::kPeriodic ? tr("periodic") : tr("GPDM");
   const std::string last = online_->Status();
   QString text;
-  if (session_.rotation_prior()) {
-    int fits = 0;
-    for (const labelling::OnlinePriorFit& fit : online_->fits()) fits += fit.first_frame >= 0;
+  if (const labelling::OnlinePriorFit* installed = online_->last_installed(); session_.rotation_prior() && installed) {
+    const auto fits = std::count_if(online_->fits().begin(), online_->fits().end(),
+                                    [](const labelling::OnlinePriorFit& fit) { return fit.first_frame >= 0; });
     text = QString::fromStdString(session_.rotation_prior()->Describe()) +
-           tr(", learned while labelling (fit %1, to the frames up to %2)").arg(fits).arg(LastFittedFrame());
+           tr(", learned while labelling (fit %1, to the frames up to %2)").arg(fits).arg(installed->first_frame - 1);
   } else if (last.empty())
     text = tr("constant velocity until %1 frames are labelled (%2 so far), then a %3 prior")
                .arg(online_->options().first_fit_frames)

@@ -43,7 +43,6 @@ class GuidancePrior : public QObject {
 
  private:
   void Install(std::shared_ptr<const filter::RotationPrior> prior);
-  int LastFittedFrame() const;  // the last labelled frame the online prior in use was fitted to
 
   const kinematics::Skeleton& skeleton_;
   labelling::LabellingSession& session_;

@@ -207,10 +207,7 @@ void LabellingSession::Commit(int frame) {
   committed_ = estimator_.Save();
   committed_frame_ = frame;  // the estimator holds this frame's posterior
   if ((frame - start_frame_) % kCheckpointEvery == 0) checkpoints_[frame] = committed_;
-  const int current = frame_;
-  frame_ = frame;  // FrameLabels() reads frame_
-  const bool labelled = !FrameLabels().rows.empty();
-  frame_ = current;
+  const bool labelled = labels_.values.row(frame).array().isFinite().any();
   posterior_means_[static_cast<size_t>(frame)] = labelled ? std::optional(committed_.mean) : std::nullopt;
 }
 

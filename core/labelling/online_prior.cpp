@@ -38,20 +38,42 @@ FilteredPoses LatestPoses(const FilteredPoses& poses, int frames) {
   return out;
 }
 
-util::Expected<std::shared_ptr<const filter::RotationPrior>> FitOnlinePrior(
-    const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options, const Eigen::VectorXd& floor_sigma,
-    const FilteredPoses& all_poses, const util::ProgressCallback& progress, const util::CancelToken* cancel) {
-  const FilteredPoses poses = LatestPoses(all_poses, options.max_fit_frames);
+namespace {
+
+util::Expected<std::shared_ptr<const filter::RotationPrior>> Fit(
+    const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options, const filter::ProcessNoiseOptions& process,
+    const FilteredPoses& poses, const util::ProgressCallback& progress, const util::CancelToken* cancel) {
   if (options.model == filter::RotationModel::kGpdm) {
     auto learned = filter::LearnGpdmPrior(skeleton, poses.poses, poses.segments, options.training, progress, cancel);
     if (!learned) return learned.error();
     return std::shared_ptr<const filter::RotationPrior>(learned->prior);
   }
   filter::PeriodicPriorOptions periodic;
-  periodic.floor_sigma = floor_sigma;
+  periodic.floor_sigma = filter::ProcessSigma(skeleton, process);
   auto prior = filter::FitPeriodicPrior(skeleton, poses.frames, options.fps, poses.poses, periodic);
   if (!prior) return prior.error();
   return std::shared_ptr<const filter::RotationPrior>(*prior);
+}
+
+}  // namespace
+
+FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options,
+                                 const filter::ProcessNoiseOptions& process, const FilteredPoses& all_poses,
+                                 const util::ProgressCallback& progress, const util::CancelToken* cancel) {
+  const auto start = std::chrono::steady_clock::now();
+  auto prior = Fit(skeleton, options, process, LatestPoses(all_poses, options.max_fit_frames), progress, cancel);
+  FittedOnlinePrior out;
+  out.fit.labelled_frames = static_cast<int>(all_poses.frames.size());
+  out.fit.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!prior) {
+    out.fit.first_frame = -1;
+    out.fit.description = prior.error().message;
+    return out;
+  }
+  out.prior = std::move(*prior);
+  out.fit.first_frame = all_poses.frames.back() + 1;
+  out.fit.description = out.prior->Describe();
+  return out;
 }
 
 OnlinePrior::OnlinePrior(OnlinePriorOptions options) : options_(std::move(options)) { CHIRO_CHECK_OPTIONS(options_); }
@@ -63,26 +85,24 @@ bool OnlinePrior::Due(int labelled_frames) const {
 
 void OnlinePrior::Record(OnlinePriorFit fit) { fits_.push_back(std::move(fit)); }
 
-std::string OnlinePrior::Status() const {
+const OnlinePriorFit* OnlinePrior::last_installed() const {
   for (auto fit = fits_.rbegin(); fit != fits_.rend(); ++fit)
-    if (fit->first_frame >= 0) return fit->description;
+    if (fit->first_frame >= 0) return &*fit;
+  return nullptr;
+}
+
+std::string OnlinePrior::Status() const {
+  if (const OnlinePriorFit* installed = last_installed()) return installed->description;
   return fits_.empty() ? "" : "refused: " + fits_.back().description;
 }
 
 bool OnlinePrior::RefitIfDue(LabellingSession& session, const kinematics::Skeleton& skeleton) {
   const FilteredPoses poses = session.PosesSoFar();
-  const int labelled = static_cast<int>(poses.frames.size());
-  if (!Due(labelled)) return false;
-  const auto start = std::chrono::steady_clock::now();
-  auto prior =
-      FitOnlinePrior(skeleton, options_, filter::ProcessSigma(skeleton, session.estimator_options().process), poses);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (!prior) {
-    Record({labelled, -1, prior.error().message, ms});
-    return false;
-  }
-  session.SetRotationPrior(*prior);
-  Record({labelled, poses.frames.back() + 1, (*prior)->Describe(), ms});
+  if (!Due(static_cast<int>(poses.frames.size()))) return false;
+  FittedOnlinePrior fitted = FitOnlinePrior(skeleton, options_, session.estimator_options().process, poses);
+  Record(fitted.fit);
+  if (!fitted.prior) return false;
+  session.SetRotationPrior(std::move(fitted.prior));
   return true;
 }
 

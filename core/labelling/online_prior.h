@@ -39,18 +39,24 @@ struct OnlinePriorOptions {
 // The latest `frames` of poses (all when there are fewer), with their segments.
 FilteredPoses LatestPoses(const FilteredPoses& poses, int frames);
 
-// Fitted to LatestPoses(poses, options.max_fit_frames). floor_sigma: the least process noise per skeleton DOF (the
-// estimator's ProcessSigma), for the periodic prior.
-util::Expected<std::shared_ptr<const filter::RotationPrior>> FitOnlinePrior(
-    const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options, const Eigen::VectorXd& floor_sigma,
-    const FilteredPoses& poses, const util::ProgressCallback& progress = {}, const util::CancelToken* cancel = nullptr);
-
 struct OnlinePriorFit {
   int labelled_frames = 0;  // the poses it was fitted to
   int first_frame = 0;      // the first frame it predicted (-1: refused)
   std::string description;  // the prior's, or why it was refused
   double ms = 0;            // wall time of the fit
 };
+
+struct FittedOnlinePrior {
+  std::shared_ptr<const filter::RotationPrior> prior;  // null: refused
+  OnlinePriorFit fit;
+};
+
+// Fitted to LatestPoses(poses, options.max_fit_frames), timed. process: the guidance estimator's, whose
+// ProcessSigma is the periodic prior's least process noise per DOF.
+FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options,
+                                 const filter::ProcessNoiseOptions& process, const FilteredPoses& poses,
+                                 const util::ProgressCallback& progress = {},
+                                 const util::CancelToken* cancel = nullptr);
 
 // When to fit, and what each fit gave.
 class OnlinePrior {
@@ -62,6 +68,7 @@ class OnlinePrior {
   // Records a fit (or a refusal, first_frame -1): the next one is due refit_every_frames later either way.
   void Record(OnlinePriorFit fit);
   const std::vector<OnlinePriorFit>& fits() const { return fits_; }
+  const OnlinePriorFit* last_installed() const;  // null: none yet
   // The last prior installed, or the last refusal when none was (empty: no fit yet).
   std::string Status() const;
 
