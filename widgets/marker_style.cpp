@@ -24,6 +24,10 @@ void DrawLabelShape(QPainter& painter, const QPointF& at, double r, camera::Labe
     case P::kInterpolated:
       painter.drawPolygon(QPolygonF({at + QPointF(0, -r), at + QPointF(r, r), at + QPointF(-r, r)}));
       break;
+    case P::kAuto:  // a hexagon: found in the image, not by hand
+      painter.drawPolygon(QPolygonF({at + QPointF(r, 0), at + QPointF(r / 2, -r), at + QPointF(-r / 2, -r),
+                                     at + QPointF(-r, 0), at + QPointF(-r / 2, r), at + QPointF(r / 2, r)}));
+      break;
     case P::kUntrackable:
       painter.setPen(QPen(color, 2));
       painter.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));

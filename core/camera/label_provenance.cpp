@@ -6,8 +6,8 @@ namespace chiro::camera {
 namespace {
 
 // In the enum's order; stored in project files, so never renamed.
-constexpr std::array<const char*, 6> kProvenanceNames = {"manual",   "accepted",     "snapped",
-                                                         "imported", "interpolated", "untrackable"};
+constexpr std::array<const char*, 7> kProvenanceNames = {"manual",       "accepted",    "snapped", "imported",
+                                                         "interpolated", "untrackable", "auto"};
 
 }  // namespace
 

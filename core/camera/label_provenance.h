@@ -16,6 +16,7 @@ enum class LabelProvenance : std::uint8_t {
   kImported,            // from a points file
   kInterpolated,
   kUntrackable,  // the marker is not visible in that camera: no position
+  kAuto,         // a blob's centroid proposed by auto-labelling (auto_label.h) and kept
 };
 
 const char* ProvenanceName(LabelProvenance provenance);  // "manual", "accepted", "snapped", ...

@@ -135,6 +135,18 @@ void LabellingSession::Remove(const LabelKey& key) {
   if (frame_ >= 0 && (frame == frame_ || filtered_past)) Refresh();
 }
 
+void LabellingSession::PutFrameLabels(const std::vector<FrameLabel>& labels) {
+  CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
+  for (const FrameLabel& label : labels) {
+    const bool has_pixel = camera::HasPixel(label.provenance);
+    CHIRO_CHECK(!has_pixel || label.px.allFinite(), "a label must be a finite pixel");
+    Store(label.marker.value, label.camera.value,
+          has_pixel ? label.px : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()),
+          label.provenance);
+  }
+  if (!labels.empty()) Refresh();
+}
+
 const Prediction& LabellingSession::prediction(MarkerIndex marker, CameraIndex camera) const {
   return predictions_[Index(marker.value, camera.value)];
 }
@@ -261,6 +273,7 @@ void LabellingSession::Refresh() {
   pose_.reset();
   previous_pose_.reset();
   next_pose_.reset();
+  estimate_.reset();
   if (options_.guidance == Guidance::kNone) return;
   replay_pending_ = options_.guidance == Guidance::kFilter && !CatchUp(ReplayLimit());
   if (!replay_pending_ && options_.guidance == Guidance::kFilter && estimator_.initialized() &&
@@ -271,6 +284,7 @@ void LabellingSession::Refresh() {
     pose_ = estimate.mean;
     next_pose_ = estimator_.PredictNext().mean;
     PredictFromFilter(estimate);
+    estimate_ = estimate;
   } else {
     // The frame the filter started at: its posterior is the committed state.
     if (!replay_pending_ && estimator_.initialized() && committed_frame_ == frame_) pose_ = committed_.mean;

@@ -47,6 +47,14 @@ using camera::LabelKey;
 using camera::LabelProvenance;
 using camera::MarkerIndex;
 
+// A label of the current frame, for PutFrameLabels.
+struct FrameLabel {
+  MarkerIndex marker;
+  CameraIndex camera;
+  Eigen::Vector2d px;  // finite unless the provenance has no pixel
+  LabelProvenance provenance = LabelProvenance::kManual;
+};
+
 struct Prediction {
   bool shown = false;  // in front of the camera and inside its image
   Eigen::Vector2d mean_px = Eigen::Vector2d::Zero();
@@ -106,6 +114,8 @@ class LabellingSession {
   // every other provenance with a pixel counts as a click.
   void Put(const LabelKey& key, const Eigen::Vector2d& px, LabelProvenance provenance);
   void Remove(const LabelKey& key);
+  // Many labels of the current frame with one refresh of the guidance (auto-labelling puts a frame's blobs at once).
+  void PutFrameLabels(const std::vector<FrameLabel>& labels);
   // After labels were Put: starts the filter at the first frame with enough
   // labelled markers, as finishing that frame would have. Returns that frame or -1.
   int StartFilterFromLabels();
@@ -121,6 +131,11 @@ class LabellingSession {
   const std::shared_ptr<const filter::RotationPrior>& rotation_prior() const { return rotation_prior_; }
   FilteredPoses PosesSoFar() const;
   const filter::EstimatorOptions& estimator_options() const { return options_.estimator; }
+  const kinematics::Skeleton& skeleton() const { return skeleton_; }
+  // The filter's estimate of this frame after its labels, which the predictions project (nullopt when the
+  // filter does not guide this frame), and whether those projections clip into the joint limits.
+  const std::optional<filter::FrameEstimate>& guidance_estimate() const { return estimate_; }
+  bool guidance_joint_limits() const { return JointLimits(); }
 
   int frame() const { return frame_; }
   Guidance guidance() const { return options_.guidance; }
@@ -169,6 +184,7 @@ class LabellingSession {
   filter::SkeletonEstimator::State committed_;  // after the last finished frame
   int committed_frame_ = -1;
   std::optional<Eigen::VectorXd> pose_, previous_pose_, next_pose_;
+  std::optional<filter::FrameEstimate> estimate_;
   // Posteriors every kCheckpointEvery frames from the start, so a jump back or
   // an edit replays at most that many frames (a state per frame would cost
   // ~80 KB each on long videos).

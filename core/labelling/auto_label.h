@@ -1,0 +1,94 @@
+// Auto-labelling one frame from image evidence, gated, assigned and checked by the skeleton filter.
+//
+// For every marker and camera without a label whose prediction is shown:
+//   1. the gate: the prediction's covariance plus the centroid's own noise, at gate_probability (chi-square,
+//      2 degrees of freedom); a reprojected prediction (no covariance yet) gets a disc of reprojection_gate_px;
+//   2. the evidence: the bright blobs inside it (video::FindBlobs); a blob seen from several gates is one blob;
+//   3. contention inside a camera: one global assignment of predictions to blobs on squared Mahalanobis cost
+//      (math::SolveAssignment), "no blob" costing the gate itself;
+//   4. the cross-view check: per marker, the cameras' centroids (and its labels) are triangulated, and the camera
+//      whose centroid lies furthest from the point seen by the others, beyond cross_view_probability of
+//      chi-square on cross_view_noise_px, is dropped, again until the rest agree;
+//   5. the confidence of a kept proposal: its likelihood against every other explanation of the same evidence
+//      (another blob in its gate, another marker's gate holding its blob), so two markers sharing one blob, or
+//      one gate holding two, are doubtful;
+//   6. the filter corrects the frame with the confident proposals (provenance kAuto, one PutFrameLabels), and the
+//      search runs again for the markers still unlabelled, whose predictions have moved, up to max_rounds.
+// Doubtful proposals are not labels: the caller shows them apart and a person accepts (Put kAuto) or corrects them.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/labelling/labelling_session.h"
+#include "core/util/expected.h"
+#include "core/video/blob_search.h"
+
+namespace chiro::labelling {
+
+struct AutoLabelOptions {
+  double gate_probability = 0.99;
+  double centroid_noise_px = 0.5;         // a blob centroid's error, standard deviation per coordinate
+  double reprojection_gate_px = 8;        // gate radius where the prediction is a reprojection
+  double cross_view_noise_px = 1.0;       // a centroid's residual against the point the other views see
+  double cross_view_probability = 0.999;  // beyond it a camera is an outlier
+  double min_confidence = 0.9;            // below it a proposal is doubtful
+  int max_rounds = 3;                     // searches, each after the filter corrected with the last one's labels
+  video::BlobOptions blobs;
+
+  // Probabilities in (0, 1), positive noises and gate, min_confidence in [0, 1], max_rounds >= 1, the blobs' own.
+  util::Status Check() const;
+};
+
+enum class ProposalStatus {
+  kLabelled,  // kept with confidence: stored as a kAuto label
+  kDoubtful,  // found but not trusted: shown for a person to check
+  kDropped,   // nothing to propose (no usable blob in the gate)
+};
+const char* ProposalStatusName(ProposalStatus status);  // "labelled", "doubtful", "dropped"
+
+enum class ProposalReason {
+  kClearBlob,        // one blob, nothing else explains it
+  kSharedBlob,       // another marker's gate holds the same blob
+  kCrowdedGate,      // another blob in the gate is nearly as likely
+  kCrossViewOutlier, // the other views put the marker elsewhere
+  kNoBlob,           // no blob in the gate
+  kBlobRejected,     // the gate's blobs all failed a check (blob_verdict says which)
+  kBlobTaken,        // the gate's blobs went to other markers
+};
+const char* ProposalReasonText(ProposalReason reason);  // a phrase for the status bar: "another marker's gate ..."
+
+struct Proposal {
+  MarkerIndex marker;
+  CameraIndex camera;
+  Eigen::Vector2d px = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN when dropped
+  Eigen::Vector2d predicted_px = Eigen::Vector2d::Zero();
+  double confidence = 0;   // in [0, 1]; 0 when dropped
+  double mahalanobis = 0;  // of the centroid in the prediction's gate
+  double cross_view_px = 0;  // residual against the point the other views see (0: fewer than 3 views)
+  ProposalStatus status = ProposalStatus::kDropped;
+  ProposalReason reason = ProposalReason::kNoBlob;
+  video::BlobVerdict blob_verdict = video::BlobVerdict::kAccepted;  // with kBlobRejected: the nearest blob's
+  int round = 1;  // the search that made it
+};
+
+struct AutoLabelResult {
+  // One per (marker, camera) searched, its last search's outcome, by marker then camera.
+  std::vector<Proposal> proposals;
+  int labelled = 0, doubtful = 0, dropped = 0;
+  int rounds = 0;
+  double ms = 0;
+  bool guided = false;  // false: no shown prediction to search from (BeginFrame first; or nothing labelled yet)
+
+  // The doubtful proposals, most doubtful (lowest confidence) first: the order N jumps through.
+  std::vector<const Proposal*> DoubtOrder() const;
+};
+
+// images[k]: camera k's decoded frame (BGR) of session.frame(); an empty Mat leaves that camera unsearched.
+// The labelled proposals are in the session when it returns (provenance kAuto).
+AutoLabelResult AutoLabelFrame(LabellingSession& session, const std::vector<cv::Mat>& images,
+                               const AutoLabelOptions& options = {});
+
+}  // namespace chiro::labelling
