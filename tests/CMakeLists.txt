@@ -45,6 +45,9 @@ add_executable(chiro_tests
   gpdm/reference_fit_test.cpp
   labelling/labelling_session_test.cpp
   labelling/online_prior_test.cpp
+  labelling/camera_proposals_test.cpp
+  labelling/cross_view_check_test.cpp
+  labelling/auto_label_test.cpp
   labelling/label_policy_test.cpp
   session/project_test.cpp
   demo/demo_project_test.cpp

@@ -1,3 +1,4 @@
 chiro_add_module(labelling
-  SOURCES labelling_session.cpp label_policy.cpp online_prior.cpp simulated_annotator.cpp
-  DEPS chiro::filter chiro::gpdm chiro::camera chiro::kinematics chiro::math chiro::util Eigen3::Eigen)
+  SOURCES labelling_session.cpp label_policy.cpp online_prior.cpp simulated_annotator.cpp auto_label.cpp
+    camera_proposals.cpp cross_view_check.cpp
+  DEPS chiro::filter chiro::gpdm chiro::video chiro::camera chiro::kinematics chiro::math chiro::util Eigen3::Eigen)

@@ -11,7 +11,8 @@
 //      chi-square on cross_view_noise_px, is dropped, again until the rest agree;
 //   5. the confidence of a kept proposal: its likelihood against every other explanation of the same evidence
 //      (another blob in its gate, another marker's gate holding its blob), so two markers sharing one blob, or
-//      one gate holding two, are doubtful;
+//      one gate holding two, are doubtful; so is a blob with another marker's label or prediction inside it
+//      (two dots merged into one have a centroid between them, which no gate need contain twice);
 //   6. the filter corrects the frame with the confident proposals (provenance kAuto, one PutFrameLabels), and the
 //      search runs again for the markers still unlabelled, whose predictions have moved, up to max_rounds.
 // Doubtful proposals are not labels: the caller shows them apart and a person accepts (Put kAuto) or corrects them.
@@ -53,6 +54,7 @@ enum class ProposalReason {
   kClearBlob,        // one blob, nothing else explains it
   kSharedBlob,       // another marker's gate holds the same blob
   kCrowdedGate,      // another blob in the gate is nearly as likely
+  kMergedBlob,       // another marker lies inside the blob: their dots may have merged
   kCrossViewOutlier, // the other views put the marker elsewhere
   kNoBlob,           // no blob in the gate
   kBlobRejected,     // the gate's blobs all failed a check (blob_verdict says which)

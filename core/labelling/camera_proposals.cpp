@@ -1,0 +1,175 @@
+#include "core/labelling/camera_proposals.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/math/assignment.h"
+#include "core/math/confidence_ellipse.h"
+
+namespace chiro::labelling {
+namespace {
+
+// A blob found from two gates has two slightly different centroids (each gate thresholds its own window).
+constexpr double kSameBlobPx = 1.0;
+// "This gate has no blob" against a blob at its edge: log 100, a visible marker rarely makes no blob.
+constexpr double kMissPenalty = 4.6;
+
+// Of the pixels of a marker to count as inside a blob, beyond the blob's own radius.
+constexpr double kMergeMarginPx = 1.0;
+
+struct Hit {
+  int blob = 0;
+  double d2 = 0;
+};
+
+struct Blob {
+  Eigen::Vector2d px;
+  int area_px = 0;
+};
+
+struct CameraEvidence {
+  std::vector<Blob> blobs;
+  std::vector<std::vector<Hit>> hits;             // per gate: the accepted blobs inside it
+  std::vector<video::BlobVerdict> nearest_refused;  // per gate without hits: the nearest candidate's verdict
+  std::vector<bool> saw_candidate;
+};
+
+int BlobIndex(std::vector<Blob>& blobs, const video::BlobCandidate& candidate) {
+  for (size_t i = 0; i < blobs.size(); ++i)
+    if ((blobs[i].px - candidate.centroid_px).norm() <= kSameBlobPx) return static_cast<int>(i);
+  blobs.push_back({candidate.centroid_px, candidate.area_px});
+  return static_cast<int>(blobs.size()) - 1;
+}
+
+CameraEvidence Search(const cv::Mat& bgr, const std::vector<ProposalGate>& gates, double chi2,
+                      const video::BlobOptions& blob_options) {
+  CameraEvidence evidence;
+  evidence.hits.resize(gates.size());
+  evidence.nearest_refused.assign(gates.size(), video::BlobVerdict::kAccepted);
+  evidence.saw_candidate.assign(gates.size(), false);
+  for (size_t g = 0; g < gates.size(); ++g) {
+    for (const video::BlobCandidate& c : video::FindBlobs(bgr, gates[g].centre_px, gates[g].cov_px2, chi2, blob_options)) {
+      if (c.verdict != video::BlobVerdict::kAccepted) {
+        if (!evidence.saw_candidate[g]) evidence.nearest_refused[g] = c.verdict;
+        evidence.saw_candidate[g] = true;
+        continue;
+      }
+      evidence.hits[g].push_back({BlobIndex(evidence.blobs, c), c.mahalanobis * c.mahalanobis});
+    }
+  }
+  return evidence;
+}
+
+// Gates linked through shared blobs (union-find); the group of every gate.
+std::vector<int> Groups(const CameraEvidence& evidence) {
+  std::vector<int> parent(evidence.hits.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&parent](int g) {
+    while (parent[static_cast<size_t>(g)] != g) g = parent[static_cast<size_t>(g)];
+    return g;
+  };
+  std::vector<int> gate_of_blob(evidence.blobs.size(), -1);
+  for (size_t g = 0; g < evidence.hits.size(); ++g) {
+    for (const Hit& hit : evidence.hits[g]) {
+      int& first = gate_of_blob[static_cast<size_t>(hit.blob)];
+      if (first < 0) first = static_cast<int>(g);
+      else parent[static_cast<size_t>(root(static_cast<int>(g)))] = root(first);
+    }
+  }
+  std::vector<int> group(evidence.hits.size());
+  for (size_t g = 0; g < group.size(); ++g) group[g] = root(static_cast<int>(g));
+  return group;
+}
+
+double Logistic(double x) { return 1 / (1 + std::exp(-x)); }
+
+bool OtherMarkerInside(const Blob& blob, MarkerIndex own, const std::vector<MarkerInView>& markers) {
+  const double radius = std::sqrt(blob.area_px / M_PI) + kMergeMarginPx;
+  for (const MarkerInView& m : markers)
+    if (m.marker.value != own.value && (m.px - blob.px).norm() <= radius) return true;
+  return false;
+}
+
+// The best group assignment's total cost, and how much worse the best one without pair (r, c) is.
+double PenaltyOfLosing(const Eigen::MatrixXd& cost, const math::Assignment& best, size_t r, int c,
+                       bool& blob_taken_by_other) {
+  if (cost.size() == 1) {  // one gate, one blob: without the pair, the gate has none
+    blob_taken_by_other = false;
+    return kMissPenalty - best.total_cost;
+  }
+  Eigen::MatrixXd without = cost;
+  without(static_cast<Eigen::Index>(r), c) = math::kForbidden;
+  const math::Assignment alternative = math::SolveAssignment(without, kMissPenalty);
+  blob_taken_by_other = std::find(alternative.column_of_row.begin(), alternative.column_of_row.end(), c) !=
+                        alternative.column_of_row.end();
+  return alternative.total_cost - best.total_cost;
+}
+// One group's gates (rows) against its blobs (columns): assign, then score every kept pair.
+void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, double chi2,
+                 const std::vector<MarkerInView>& markers, const AutoLabelOptions& options, std::vector<Proposal>& out) {
+  std::vector<int> columns;
+  for (int g : rows)
+    for (const Hit& hit : evidence.hits[static_cast<size_t>(g)])
+      if (std::find(columns.begin(), columns.end(), hit.blob) == columns.end()) columns.push_back(hit.blob);
+  Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(rows.size()),
+                                                   static_cast<Eigen::Index>(columns.size()), math::kForbidden);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    for (const Hit& hit : evidence.hits[static_cast<size_t>(rows[r])]) {
+      const auto c = std::find(columns.begin(), columns.end(), hit.blob) - columns.begin();
+      cost(static_cast<Eigen::Index>(r), c) = 0.5 * (hit.d2 - chi2);
+    }
+  }
+  const math::Assignment best = math::SolveAssignment(cost, kMissPenalty);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    Proposal& p = out[static_cast<size_t>(rows[r])];
+    const int c = best.column_of_row[r];
+    if (c < 0) {
+      p.reason = evidence.hits[static_cast<size_t>(rows[r])].empty() ? p.reason : ProposalReason::kBlobTaken;
+      continue;
+    }
+    const Blob& blob = evidence.blobs[static_cast<size_t>(columns[static_cast<size_t>(c)])];
+    bool blob_taken_by_other = false;
+    p.px = blob.px;
+    p.mahalanobis = std::sqrt(std::max(0.0, 2 * cost(static_cast<Eigen::Index>(r), c) + chi2));
+    p.confidence = Logistic(PenaltyOfLosing(cost, best, r, c, blob_taken_by_other));
+    const bool merged = OtherMarkerInside(blob, p.marker, markers);
+    const bool confident = p.confidence >= options.min_confidence && !merged;
+    p.status = confident ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
+    p.reason = confident                                        ? ProposalReason::kClearBlob
+               : p.confidence >= options.min_confidence && merged ? ProposalReason::kMergedBlob
+               : blob_taken_by_other                              ? ProposalReason::kSharedBlob
+                                                                  : ProposalReason::kCrowdedGate;
+  }
+}
+
+}  // namespace
+
+std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, const std::vector<ProposalGate>& gates,
+                                      const std::vector<MarkerInView>& markers, const AutoLabelOptions& options,
+                                      int round) {
+  const double chi2 = math::ChiSquareTwoDof(options.gate_probability);
+  const CameraEvidence evidence = Search(bgr, gates, chi2, options.blobs);
+  std::vector<Proposal> out(gates.size());
+  for (size_t g = 0; g < gates.size(); ++g) {
+    Proposal& p = out[g];
+    p.marker = gates[g].marker;
+    p.camera = camera;
+    p.predicted_px = gates[g].centre_px;
+    p.round = round;
+    p.status = ProposalStatus::kDropped;
+    p.reason = evidence.saw_candidate[g] ? ProposalReason::kBlobRejected : ProposalReason::kNoBlob;
+    p.blob_verdict = evidence.nearest_refused[g];
+  }
+  const std::vector<int> group = Groups(evidence);
+  for (size_t g = 0; g < gates.size(); ++g) {
+    if (group[g] != static_cast<int>(g) || evidence.hits[g].empty()) continue;  // each group once, from its root
+    std::vector<int> rows;
+    for (size_t h = 0; h < gates.size(); ++h)
+      if (group[h] == static_cast<int>(g)) rows.push_back(static_cast<int>(h));
+    SettleGroup(rows, evidence, chi2, markers, options, out);
+  }
+  return out;
+}
+
+}  // namespace chiro::labelling

@@ -1,0 +1,104 @@
+// Auto-labelling inside one camera, on drawn images: gates against blobs, contention settled by one assignment,
+// and the doubt that contention leaves.
+#include "core/labelling/camera_proposals.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace chiro::labelling {
+namespace {
+
+// A dark 720p frame with Gaussian dots (sigma 1.3 px, peak 200 grey levels above the background) added.
+cv::Mat Frame(const std::vector<Eigen::Vector2d>& dots) {
+  cv::Mat grey(720, 1280, CV_64F, cv::Scalar(20));
+  for (const Eigen::Vector2d& dot : dots)
+    for (int y = static_cast<int>(dot.y()) - 6; y <= static_cast<int>(dot.y()) + 6; ++y)
+      for (int x = static_cast<int>(dot.x()) - 6; x <= static_cast<int>(dot.x()) + 6; ++x)
+        grey.at<double>(y, x) += 200 * std::exp(-(Eigen::Vector2d(x, y) - dot).squaredNorm() / (2 * 1.3 * 1.3));
+  cv::Mat grey8, bgr;
+  grey.convertTo(grey8, CV_8U);
+  cv::merge(std::vector<cv::Mat>{grey8, grey8, grey8}, bgr);
+  return bgr;
+}
+
+ProposalGate Gate(int marker, const Eigen::Vector2d& centre, double sigma_px) {
+  return {MarkerIndex(marker), centre, sigma_px * sigma_px * Eigen::Matrix2d::Identity()};
+}
+
+TEST(CameraProposals, ALoneBlobInItsGateIsLabelledAtItsCentroid) {
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame({{400.3, 300.6}}), CameraIndex(2), {Gate(7, {403, 299}, 3)}, {}, {}, 1);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].status, ProposalStatus::kLabelled);
+  EXPECT_EQ(out[0].reason, ProposalReason::kClearBlob);
+  EXPECT_EQ(out[0].marker.value, 7);
+  EXPECT_EQ(out[0].camera.value, 2);
+  EXPECT_LT((out[0].px - Eigen::Vector2d(400.3, 300.6)).norm(), 0.05);
+  EXPECT_GT(out[0].confidence, 0.99);
+}
+
+TEST(CameraProposals, AnEmptyGateIsDroppedAndSaysSo) {
+  const std::vector<Proposal> out = ProposeInCamera(Frame({{800, 300}}), CameraIndex(0), {Gate(0, {400, 300}, 3)}, {}, {}, 1);
+  EXPECT_EQ(out[0].status, ProposalStatus::kDropped);
+  EXPECT_EQ(out[0].reason, ProposalReason::kNoBlob);
+  EXPECT_FALSE(out[0].px.allFinite());
+}
+
+TEST(CameraProposals, TwoPredictionsSharingOneBlobGiveItToTheNearerAndDoubtIt) {
+  // Both gates hold the one blob; marker 1's prediction is nearer.
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame({{500, 400}}), CameraIndex(0), {Gate(0, {506, 400}, 4), Gate(1, {501, 401}, 4)}, {}, {}, 1);
+  EXPECT_EQ(out[0].status, ProposalStatus::kDropped);
+  EXPECT_EQ(out[0].reason, ProposalReason::kBlobTaken);
+  EXPECT_EQ(out[1].status, ProposalStatus::kDoubtful);
+  EXPECT_EQ(out[1].reason, ProposalReason::kSharedBlob);
+  EXPECT_LT((out[1].px - Eigen::Vector2d(500, 400)).norm(), 0.05);
+}
+
+TEST(CameraProposals, OneGateHoldingTwoBlobsTakesTheLikelierAndDoubtsIt) {
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame({{500, 400}, {512, 400}}), CameraIndex(0), {Gate(0, {505, 400}, 5)}, {}, {}, 1);
+  EXPECT_EQ(out[0].status, ProposalStatus::kDoubtful);
+  EXPECT_EQ(out[0].reason, ProposalReason::kCrowdedGate);
+  EXPECT_LT((out[0].px - Eigen::Vector2d(500, 400)).norm(), 0.05);
+}
+
+TEST(CameraProposals, TwoGatesOverThreeBlobsAreSettledTogether) {
+  // Gate 0 (at 504) holds the blobs at 500 and 509, gate 1 (at 515) those at 509 and 518. Squared distances
+  // (gate variance 16): 0-500 1.00, 0-509 1.56, 1-509 2.25, 1-518 0.56. The best pair of choices is
+  // 500 and 518 (1.56 in total), though 509 is almost as likely for each: both are doubtful.
+  const std::vector<Proposal> out = ProposeInCamera(Frame({{500, 400}, {509, 400}, {518, 400}}), CameraIndex(0),
+                                                    {Gate(0, {504, 400}, 4), Gate(1, {515, 400}, 4)}, {}, {}, 1);
+  EXPECT_LT((out[0].px - Eigen::Vector2d(500, 400)).norm(), 0.05);
+  EXPECT_LT((out[1].px - Eigen::Vector2d(518, 400)).norm(), 0.05);
+  for (const Proposal& p : out) {
+    EXPECT_EQ(p.status, ProposalStatus::kDoubtful) << p.marker.value;
+    EXPECT_EQ(p.reason, ProposalReason::kCrowdedGate) << p.marker.value;
+  }
+}
+
+TEST(CameraProposals, NeighboursWithTheirOwnClearBlobsAreBothConfident) {
+  // Gates overlap, but each prediction is on its own blob: the swap costs far more, so neither is in doubt.
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame({{500, 400}, {514, 400}}), CameraIndex(0), {Gate(0, {500.5, 400}, 3), Gate(1, {513.5, 400}, 3)},
+                      {{MarkerIndex(0), {500.5, 400}}, {MarkerIndex(1), {513.5, 400}}}, {}, 1);
+  EXPECT_EQ(out[0].status, ProposalStatus::kLabelled);
+  EXPECT_EQ(out[1].status, ProposalStatus::kLabelled);
+  EXPECT_LT((out[0].px - Eigen::Vector2d(500, 400)).norm(), 0.05);
+  EXPECT_LT((out[1].px - Eigen::Vector2d(514, 400)).norm(), 0.05);
+}
+
+TEST(CameraProposals, ABlobWithAnotherMarkerInsideIsDoubtful) {
+  // Dots 3 px apart merge into one blob whose centroid lies between them; marker 1 is already labelled at its dot,
+  // and marker 0's tight gate holds only the merged centroid.
+  const std::vector<Proposal> out = ProposeInCamera(Frame({{500, 400}, {503, 400}}), CameraIndex(0),
+                                                    {Gate(0, {500.5, 400}, 1.5)},
+                                                    {{MarkerIndex(0), {500.5, 400}}, {MarkerIndex(1), {503, 400}}}, {}, 1);
+  EXPECT_EQ(out[0].status, ProposalStatus::kDoubtful);
+  EXPECT_EQ(out[0].reason, ProposalReason::kMergedBlob);
+  EXPECT_GT((out[0].px - Eigen::Vector2d(500, 400)).norm(), 1);  // the merged centroid is wrong: hence the doubt
+}
+
+}  // namespace
+}  // namespace chiro::labelling
