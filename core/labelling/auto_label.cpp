@@ -1,7 +1,10 @@
 #include "core/labelling/auto_label.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <functional>
+#include <thread>
 
 #include "core/labelling/camera_proposals.h"
 #include "core/labelling/cross_view_check.h"
@@ -28,35 +31,72 @@ std::vector<MarkerInView> MarkersInView(const LabellingSession& session, int cam
   return markers;
 }
 
-// The gates of one camera: every unlabelled marker with a shown prediction.
-std::vector<ProposalGate> CameraGates(const LabellingSession& session, int camera, const AutoLabelOptions& options) {
+// A gate searched again only when the filter's correction moved it: its centre by a quarter of its standard
+// deviation, or its area shrunk by a third; a smaller step rarely changes what the gate holds.
+bool Moved(const ProposalGate& now, const std::optional<ProposalGate>& before) {
+  if (!before) return true;
+  return math::MahalanobisSquared(now.centre_px - before->centre_px, before->cov_px2) > 0.25 * 0.25 ||
+         now.cov_px2.determinant() < (2.0 / 3) * (2.0 / 3) * before->cov_px2.determinant();
+}
+
+// The gates of one camera: every unlabelled marker of the groups up to max_group with a shown prediction whose gate
+// moved since it was last searched (searched: per slot, marker * cameras + camera).
+std::vector<ProposalGate> CameraGates(const LabellingSession& session, int camera, const AutoLabelOptions& options,
+                                      const std::vector<int>& group_of_marker, int max_group,
+                                      const std::vector<std::optional<ProposalGate>>& searched) {
   const double chi2 = math::ChiSquareTwoDof(options.gate_probability);
   const double centroid_var = options.centroid_noise_px * options.centroid_noise_px;
   std::vector<ProposalGate> gates;
   for (int m = 0; m < session.labels().num_points(); ++m) {
     const MarkerIndex marker(m);
     const Prediction& p = session.prediction(marker, CameraIndex(camera));
+    if (group_of_marker[static_cast<size_t>(m)] > max_group) continue;
     if (!p.shown || session.provenance(marker, CameraIndex(camera))) continue;
     const Eigen::Matrix2d cov =
         HasEllipse(p) ? Eigen::Matrix2d(p.cov_px2 + centroid_var * Eigen::Matrix2d::Identity())
                       : Eigen::Matrix2d(options.reprojection_gate_px * options.reprojection_gate_px / chi2 *
                                         Eigen::Matrix2d::Identity());
-    gates.push_back({marker, p.mean_px, cov});
+    const ProposalGate gate{marker, p.mean_px, cov};
+    if (Moved(gate, searched[static_cast<size_t>(m * session.labels().num_cameras + camera)])) gates.push_back(gate);
   }
   return gates;
 }
 
+struct Round {
+  int number = 1;
+  int max_group = 1;
+};
+
+// work(k) for every k in [0, n), on up to `threads` threads, the caller's one of them.
+void ParallelFor(size_t n, int threads, const std::function<void(size_t)>& work) {
+  std::atomic<size_t> next{0};
+  const auto worker = [&] {
+    for (size_t k = next++; k < n; k = next++) work(k);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads && static_cast<size_t>(t) < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& thread : pool) thread.join();
+}
+
+// Every camera searched on its own thread (the session is only read).
 std::vector<Proposal> SearchAllCameras(const LabellingSession& session, const std::vector<cv::Mat>& images,
-                                       const AutoLabelOptions& options, int round) {
+                                       const AutoLabelOptions& options, const Round& round,
+                                       const std::vector<int>& group_of_marker,
+                                       std::vector<std::optional<ProposalGate>>& searched) {
+  std::vector<std::vector<Proposal>> per_camera(images.size());
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  ParallelFor(images.size(), std::max(1, threads), [&](size_t k) {
+    if (images[k].empty()) return;
+    const std::vector<ProposalGate> gates =
+        CameraGates(session, static_cast<int>(k), options, group_of_marker, round.max_group, searched);
+    for (const ProposalGate& gate : gates) searched[static_cast<size_t>(gate.marker.value) * images.size() + k] = gate;
+    if (gates.empty()) return;
+    per_camera[k] = ProposeInCamera(images[k], CameraIndex(static_cast<int>(k)), gates,
+                                    MarkersInView(session, static_cast<int>(k)), options, round.number);
+  });
   std::vector<Proposal> found;
-  for (size_t k = 0; k < images.size(); ++k) {
-    if (images[k].empty()) continue;
-    const std::vector<ProposalGate> gates = CameraGates(session, static_cast<int>(k), options);
-    if (gates.empty()) continue;
-    std::vector<Proposal> in_camera = ProposeInCamera(images[k], CameraIndex(static_cast<int>(k)), gates,
-                                                      MarkersInView(session, static_cast<int>(k)), options, round);
-    found.insert(found.end(), in_camera.begin(), in_camera.end());
-  }
+  for (const std::vector<Proposal>& in_camera : per_camera) found.insert(found.end(), in_camera.begin(), in_camera.end());
   return found;
 }
 
@@ -77,6 +117,29 @@ void CheckRound(const LabellingSession& session, std::vector<Proposal>& found, c
   }
 }
 
+std::vector<int> GroupOfMarker(const kinematics::Skeleton& skeleton) {
+  std::vector<int> group(skeleton.markers().size(), skeleton.num_groups());
+  for (int g = skeleton.num_groups(); g >= 1; --g)
+    for (int m : skeleton.GroupMarkers(g)) group[static_cast<size_t>(m)] = g;
+  return group;
+}
+
+// One round: search, check across views, and correct the filter with the confident proposals; false when it
+// labelled nothing.
+bool RunRound(LabellingSession& session, const std::vector<cv::Mat>& images, const AutoLabelOptions& options,
+              const Round& round, const std::vector<int>& group_of_marker,
+              std::vector<std::optional<ProposalGate>>& searched, std::vector<std::optional<Proposal>>& last) {
+  std::vector<Proposal> found = SearchAllCameras(session, images, options, round, group_of_marker, searched);
+  CheckRound(session, found, options);
+  std::vector<FrameLabel> labels;
+  for (const Proposal& p : found) {
+    last[static_cast<size_t>(p.marker.value) * images.size() + static_cast<size_t>(p.camera.value)] = p;
+    if (p.status == ProposalStatus::kLabelled) labels.push_back({p.marker, p.camera, p.px, LabelProvenance::kAuto});
+  }
+  session.PutFrameLabels(labels);
+  return !labels.empty();
+}
+
 }  // namespace
 
 util::Status AutoLabelOptions::Check() const {
@@ -90,7 +153,8 @@ util::Status AutoLabelOptions::Check() const {
        cross_view_noise_px},
       {"cross_view_probability", InOpenUnit(cross_view_probability), "must be in (0, 1)", cross_view_probability},
       {"min_confidence", min_confidence >= 0 && min_confidence <= 1, "must be in [0, 1]", min_confidence},
-      {"max_rounds", max_rounds >= 1, "must be at least 1", max_rounds},
+      {"final_rounds", final_rounds >= 0, "must be at least 0", final_rounds},
+      {"threads", threads >= 0, "must be at least 0", threads},
   });
   if (!own) return own;
   return util::CheckMember("blobs", blobs.Check());
@@ -135,29 +199,28 @@ AutoLabelResult AutoLabelFrame(LabellingSession& session, const std::vector<cv::
   CHIRO_CHECK(session.frame() >= 0, "BeginFrame first");
   const auto start = std::chrono::steady_clock::now();
   const int cameras = static_cast<int>(images.size());
-  std::vector<std::optional<Proposal>> last(static_cast<size_t>(session.labels().num_points() * cameras));
+  const auto slots = static_cast<size_t>(session.labels().num_points() * cameras);
+  std::vector<std::optional<Proposal>> last(slots);
+  std::vector<std::optional<ProposalGate>> searched(slots);
+  const std::vector<int> group_of_marker = GroupOfMarker(session.skeleton());
+  const int groups = session.skeleton().num_groups();
   AutoLabelResult result;
-  for (int round = 1; round <= options.max_rounds; ++round) {
-    std::vector<Proposal> found = SearchAllCameras(session, images, options, round);
-    if (found.empty()) break;
-    CheckRound(session, found, options);
-    std::vector<FrameLabel> labels;
-    for (const Proposal& p : found) {
-      last[static_cast<size_t>(p.marker.value * cameras + p.camera.value)] = p;
-      if (p.status == ProposalStatus::kLabelled) labels.push_back({p.marker, p.camera, p.px, LabelProvenance::kAuto});
-    }
+  const double guidance_ms_before = session.guidance_ms();
+  for (int round = 1; round <= groups + options.final_rounds; ++round) {
+    const bool labelled = RunRound(session, images, options, {round, std::min(round, groups)}, group_of_marker,
+                                   searched, last);
     result.rounds = round;
-    result.guided = true;
-    session.PutFrameLabels(labels);
-    if (labels.empty()) break;
+    if (round >= groups && !labelled) break;
   }
   for (const std::optional<Proposal>& p : last) {
     if (!p) continue;
+    result.guided = true;
     result.proposals.push_back(*p);
     result.labelled += p->status == ProposalStatus::kLabelled;
     result.doubtful += p->status == ProposalStatus::kDoubtful;
     result.dropped += p->status == ProposalStatus::kDropped;
   }
+  result.correction_ms = session.guidance_ms() - guidance_ms_before;
   result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

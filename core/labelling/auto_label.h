@@ -14,7 +14,12 @@
 //      one gate holding two, are doubtful; so is a blob with another marker's label or prediction inside it
 //      (two dots merged into one have a centroid between them, which no gate need contain twice);
 //   6. the filter corrects the frame with the confident proposals (provenance kAuto, one PutFrameLabels), and the
-//      search runs again for the markers still unlabelled, whose predictions have moved, up to max_rounds.
+//      search runs again for the markers still unlabelled whose gates moved (by a quarter of their standard
+//      deviation, or shrunk by a third in area).
+// The rounds go group by group, root to tips, as the ISC filter does: round g searches the markers of groups 1 to
+// g, so the wing's gates are searched after the body's labels have shrunk them (on the default flight at 1.2 m,
+// 30 frames in, the median gate of the outer groups falls from 12 px to 1.3 px: a fifth of the search's time).
+// Then final_rounds more over every group, while they still label something.
 // Doubtful proposals are not labels: the caller shows them apart and a person accepts (Put kAuto) or corrects them.
 #pragma once
 
@@ -36,10 +41,11 @@ struct AutoLabelOptions {
   double cross_view_noise_px = 1.0;       // a centroid's residual against the point the other views see
   double cross_view_probability = 0.999;  // beyond it a camera is an outlier
   double min_confidence = 0.9;            // below it a proposal is doubtful
-  int max_rounds = 3;                     // searches, each after the filter corrected with the last one's labels
+  int final_rounds = 1;                   // searches of every group after the group-by-group rounds
+  int threads = 0;                        // cameras searched at once; 0: one per core
   video::BlobOptions blobs;
 
-  // Probabilities in (0, 1), positive noises and gate, min_confidence in [0, 1], max_rounds >= 1, the blobs' own.
+  // Probabilities in (0, 1), positive noises and gate, min_confidence in [0, 1], final_rounds and threads >= 0, the blobs' own.
   util::Status Check() const;
 };
 
@@ -82,6 +88,7 @@ struct AutoLabelResult {
   int labelled = 0, doubtful = 0, dropped = 0;
   int rounds = 0;
   double ms = 0;
+  double correction_ms = 0;  // of ms: the filter's corrections with the kept proposals
   bool guided = false;  // false: no shown prediction to search from (BeginFrame first; or nothing labelled yet)
 
   // The doubtful proposals, most doubtful (lowest confidence) first: the order N jumps through.
