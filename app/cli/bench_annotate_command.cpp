@@ -10,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/annotate_on_pixels.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/track_support.h"
 #include "core/filter/gpdm_prior.h"
@@ -41,6 +42,7 @@ struct AnnotateOptions {
   bool no_joint_limits = false;
   bool limits_before_prior = false;
   std::string process_noise;
+  bool video = false;
   unsigned seed = 1;
   std::string json;
 };
@@ -222,6 +224,7 @@ void Run(const AnnotateOptions& o) {
   const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
   const camera::PointTracks2d truth = synth::ObserveFlight(bat, flight, cameras, {});
   labelling::LabellingSession session(bat, cameras, truth.num_frames(), options);
+  if (o.video) annotator.frames = RenderedFrames(bat, flight, cameras, {});
   const labelling::AnnotationResult result =
       labelling::SimulateAnnotator(session, bat, truth, annotator, StderrProgress("annotate"));
   fmt::print(stderr, "\n");
@@ -255,8 +258,16 @@ void Run(const AnnotateOptions& o) {
                                 {"missed", result.missed},
                                 {"spurious", result.spurious}}},
                               {"clicks_per_group", groups},
+                              {"video", o.video},
+                              {"auto", o.video ? AutoFigures(result.auto_labels) : nlohmann::json(nullptr)},
                               {"divergence_events", session.events().size()}};
   PrintAnnotation(o, *guidance == labelling::Guidance::kFilter, result, truth.num_frames(), effort, groups);
+  if (o.video) {
+    const labelling::AutoLabelTally& tally = result.auto_labels;
+    fmt::print("auto labels: {} proposals, {} doubtful, {} wrong ({:.2f}%), {} wrong and not flagged; {:.1f} ms a frame\n",
+               tally.proposals, tally.doubtful, tally.wrong, 100 * tally.wrong_share(), tally.wrong_unflagged,
+               tally.ms.empty() ? 0.0 : Median(tally.ms));
+  }
   if (!o.json.empty()) {
     OrThrow(util::WriteTextFile(o.json, out.dump(2) + "\n"));
     fmt::print(stderr, "wrote {}\n", o.json);
@@ -307,6 +318,8 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate->add_flag("--limits-before-prior", o->limits_before_prior,
                      "Apply the joint limits before a prior guides too (by default only while one does)");
   annotate->add_option("--process-noise", o->process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
+  annotate->add_flag("--video", o->video,
+                     "Render every camera's frames and auto-label each frame from them before the annotator looks");
   annotate->add_option("--seed", o->seed, "Random seed (flight and clicks)")->capture_default_str();
   annotate->add_option("--json", o->json, "Write every figure as JSON");
   annotate->callback([o] { Run(*o); });

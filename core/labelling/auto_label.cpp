@@ -39,8 +39,9 @@ bool Moved(const ProposalGate& now, const std::optional<ProposalGate>& before) {
          now.cov_px2.determinant() < (2.0 / 3) * (2.0 / 3) * before->cov_px2.determinant();
 }
 
-// The gates of one camera: every unlabelled marker of the groups up to max_group with a shown prediction whose gate
-// moved since it was last searched (searched: per slot, marker * cameras + camera).
+// The gates of one camera: every unlabelled marker with a shown prediction. Searched are those of the groups up to
+// max_group whose gate moved since it was last searched (searched: per slot, marker * cameras + camera); the
+// others compete for the blobs found.
 std::vector<ProposalGate> CameraGates(const LabellingSession& session, int camera, const AutoLabelOptions& options,
                                       const std::vector<int>& group_of_marker, int max_group,
                                       const std::vector<std::optional<ProposalGate>>& searched) {
@@ -50,14 +51,15 @@ std::vector<ProposalGate> CameraGates(const LabellingSession& session, int camer
   for (int m = 0; m < session.labels().num_points(); ++m) {
     const MarkerIndex marker(m);
     const Prediction& p = session.prediction(marker, CameraIndex(camera));
-    if (group_of_marker[static_cast<size_t>(m)] > max_group) continue;
     if (!p.shown || session.provenance(marker, CameraIndex(camera))) continue;
     const Eigen::Matrix2d cov =
         HasEllipse(p) ? Eigen::Matrix2d(p.cov_px2 + centroid_var * Eigen::Matrix2d::Identity())
                       : Eigen::Matrix2d(options.reprojection_gate_px * options.reprojection_gate_px / chi2 *
                                         Eigen::Matrix2d::Identity());
-    const ProposalGate gate{marker, p.mean_px, cov};
-    if (Moved(gate, searched[static_cast<size_t>(m * session.labels().num_cameras + camera)])) gates.push_back(gate);
+    ProposalGate gate{marker, p.mean_px, cov};
+    gate.searched = group_of_marker[static_cast<size_t>(m)] <= max_group &&
+                    Moved(gate, searched[static_cast<size_t>(m * session.labels().num_cameras + camera)]);
+    gates.push_back(gate);
   }
   return gates;
 }
@@ -90,14 +92,31 @@ std::vector<Proposal> SearchAllCameras(const LabellingSession& session, const st
     if (images[k].empty()) return;
     const std::vector<ProposalGate> gates =
         CameraGates(session, static_cast<int>(k), options, group_of_marker, round.max_group, searched);
-    for (const ProposalGate& gate : gates) searched[static_cast<size_t>(gate.marker.value) * images.size() + k] = gate;
-    if (gates.empty()) return;
+    bool any = false;
+    for (const ProposalGate& gate : gates) {
+      if (!gate.searched) continue;
+      searched[static_cast<size_t>(gate.marker.value) * images.size() + k] = gate;
+      any = true;
+    }
+    if (!any) return;
     per_camera[k] = ProposeInCamera(images[k], CameraIndex(static_cast<int>(k)), gates,
                                     MarkersInView(session, static_cast<int>(k)), options, round.number);
   });
   std::vector<Proposal> found;
   for (const std::vector<Proposal>& in_camera : per_camera) found.insert(found.end(), in_camera.begin(), in_camera.end());
   return found;
+}
+
+// Kept proposals of the frames right after the filter's start are doubtful.
+void DoubtWhileSettling(const LabellingSession& session, std::vector<Proposal>& found, const AutoLabelOptions& options) {
+  const bool settling = session.filter_running() && session.frame() > session.filter_start_frame() &&
+                        session.frame() <= session.filter_start_frame() + options.settle_frames;
+  if (!settling) return;
+  for (Proposal& p : found) {
+    if (p.status != ProposalStatus::kLabelled) continue;
+    p.status = ProposalStatus::kDoubtful;
+    p.reason = ProposalReason::kFilterSettling;
+  }
 }
 
 // Each marker's proposals with a pixel against its labels of the frame.
@@ -131,6 +150,7 @@ bool RunRound(LabellingSession& session, const std::vector<cv::Mat>& images, con
               std::vector<std::optional<ProposalGate>>& searched, std::vector<std::optional<Proposal>>& last) {
   std::vector<Proposal> found = SearchAllCameras(session, images, options, round, group_of_marker, searched);
   CheckRound(session, found, options);
+  DoubtWhileSettling(session, found, options);
   std::vector<FrameLabel> labels;
   for (const Proposal& p : found) {
     last[static_cast<size_t>(p.marker.value) * images.size() + static_cast<size_t>(p.camera.value)] = p;
@@ -155,6 +175,7 @@ util::Status AutoLabelOptions::Check() const {
       {"min_confidence", min_confidence >= 0 && min_confidence <= 1, "must be in [0, 1]", min_confidence},
       {"final_rounds", final_rounds >= 0, "must be at least 0", final_rounds},
       {"threads", threads >= 0, "must be at least 0", threads},
+      {"settle_frames", settle_frames >= 0, "must be at least 0", settle_frames},
   });
   if (!own) return own;
   return util::CheckMember("blobs", blobs.Check());
@@ -174,8 +195,9 @@ const char* ProposalReasonText(ProposalReason reason) {
     case ProposalReason::kClearBlob: return "one clear blob";
     case ProposalReason::kSharedBlob: return "another marker's gate holds the same blob";
     case ProposalReason::kCrowdedGate: return "another blob in the gate is nearly as likely";
-    case ProposalReason::kMergedBlob: return "another marker lies inside the blob: their dots may have merged";
+    case ProposalReason::kMergedBlob: return "the blob is two dots merged: its centre belongs to neither";
     case ProposalReason::kCrossViewOutlier: return "the other cameras see the marker elsewhere";
+    case ProposalReason::kFilterSettling: return "the filter has only just started: check its first proposals";
     case ProposalReason::kNoBlob: return "no blob in the gate";
     case ProposalReason::kBlobRejected: return "the blobs in the gate failed the blob checks";
     case ProposalReason::kBlobTaken: return "the blobs in the gate went to other markers";

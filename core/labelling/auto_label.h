@@ -11,8 +11,10 @@
 //      chi-square on cross_view_noise_px, is dropped, again until the rest agree;
 //   5. the confidence of a kept proposal: its likelihood against every other explanation of the same evidence
 //      (another blob in its gate, another marker's gate holding its blob), so two markers sharing one blob, or
-//      one gate holding two, are doubtful; so is a blob with another marker's label or prediction inside it
-//      (two dots merged into one have a centroid between them, which no gate need contain twice);
+//      one gate holding two, are doubtful. The markers not searched in a round compete for the blobs found, so an
+//      inner marker does not take a wing marker's blob unopposed. A blob with another marker's label or
+//      prediction inside it, or much more elongated than one dot, is two dots merged, with a centroid between
+//      them: no proposal (kMergedBlob), the prediction stands;
 //   6. the filter corrects the frame with the confident proposals (provenance kAuto, one PutFrameLabels), and the
 //      search runs again for the markers still unlabelled whose gates moved (by a quarter of their standard
 //      deviation, or shrunk by a third in area).
@@ -43,9 +45,13 @@ struct AutoLabelOptions {
   double min_confidence = 0.9;            // below it a proposal is doubtful
   int final_rounds = 1;                   // searches of every group after the group-by-group rounds
   int threads = 0;                        // cameras searched at once; 0: one per core
+  // Frames after the filter's start whose proposals are all doubtful: its first predictions come from one pose
+  // without a velocity, and a wing marker may take a neighbour's blob in every camera alike, which no check sees
+  // (on the default flight, 42 of 43 wrong kept proposals of 36 frames were on the first frame after the start).
+  int settle_frames = 2;
   video::BlobOptions blobs;
 
-  // Probabilities in (0, 1), positive noises and gate, min_confidence in [0, 1], final_rounds and threads >= 0, the blobs' own.
+  // Probabilities in (0, 1), positive noises and gate, min_confidence in [0, 1], final_rounds, threads and settle_frames >= 0, the blobs' own.
   util::Status Check() const;
 };
 
@@ -60,8 +66,9 @@ enum class ProposalReason {
   kClearBlob,        // one blob, nothing else explains it
   kSharedBlob,       // another marker's gate holds the same blob
   kCrowdedGate,      // another blob in the gate is nearly as likely
-  kMergedBlob,       // another marker lies inside the blob: their dots may have merged
+  kMergedBlob,       // the blob is two dots merged (dropped: its centroid is neither's)
   kCrossViewOutlier, // the other views put the marker elsewhere
+  kFilterSettling,   // a clear blob, but the filter has only just started (settle_frames)
   kNoBlob,           // no blob in the gate
   kBlobRejected,     // the gate's blobs all failed a check (blob_verdict says which)
   kBlobTaken,        // the gate's blobs went to other markers

@@ -17,6 +17,12 @@ constexpr double kMissPenalty = 4.6;
 
 // Of the pixels of a marker to count as inside a blob, beyond the blob's own radius.
 constexpr double kMergeMarginPx = 1.0;
+// Two dots closer than about 3 sigma make one blob of about one dot's area (the threshold follows the higher peak)
+// but elongated: 2.6 at 2 sigma, 4.4 at 2.3 sigma, against 1.0 for a still dot and 1.4 at 1.5 sigma (where the
+// centroid is within a pixel of either). A blob more elongated than kMergedElongation and than twice the camera's
+// median blob (motion blur stretches every fast dot alike) is two dots; the median needs kMinBlobsForMedian blobs.
+constexpr double kMergedElongation = 2.0;
+constexpr size_t kMinBlobsForMedian = 5;
 
 struct Hit {
   int blob = 0;
@@ -26,6 +32,7 @@ struct Hit {
 struct Blob {
   Eigen::Vector2d px;
   int area_px = 0;
+  double elongation = 1;
 };
 
 struct CameraEvidence {
@@ -38,7 +45,7 @@ struct CameraEvidence {
 int BlobIndex(std::vector<Blob>& blobs, const video::BlobCandidate& candidate) {
   for (size_t i = 0; i < blobs.size(); ++i)
     if ((blobs[i].px - candidate.centroid_px).norm() <= kSameBlobPx) return static_cast<int>(i);
-  blobs.push_back({candidate.centroid_px, candidate.area_px});
+  blobs.push_back({candidate.centroid_px, candidate.area_px, candidate.elongation});
   return static_cast<int>(blobs.size()) - 1;
 }
 
@@ -49,6 +56,7 @@ CameraEvidence Search(const cv::Mat& bgr, const std::vector<ProposalGate>& gates
   evidence.nearest_refused.assign(gates.size(), video::BlobVerdict::kAccepted);
   evidence.saw_candidate.assign(gates.size(), false);
   for (size_t g = 0; g < gates.size(); ++g) {
+    if (!gates[g].searched) continue;
     for (const video::BlobCandidate& c : video::FindBlobs(bgr, gates[g].centre_px, gates[g].cov_px2, chi2, blob_options)) {
       if (c.verdict != video::BlobVerdict::kAccepted) {
         if (!evidence.saw_candidate[g]) evidence.nearest_refused[g] = c.verdict;
@@ -58,7 +66,25 @@ CameraEvidence Search(const cv::Mat& bgr, const std::vector<ProposalGate>& gates
       evidence.hits[g].push_back({BlobIndex(evidence.blobs, c), c.mahalanobis * c.mahalanobis});
     }
   }
+  // Competitors claim the blobs found inside their gates.
+  for (size_t g = 0; g < gates.size(); ++g) {
+    if (gates[g].searched) continue;
+    for (size_t b = 0; b < evidence.blobs.size(); ++b) {
+      const double d2 = math::MahalanobisSquared(evidence.blobs[b].px - gates[g].centre_px, gates[g].cov_px2);
+      if (d2 <= chi2) evidence.hits[g].push_back({static_cast<int>(b), d2});
+    }
+  }
   return evidence;
+}
+
+// The elongation of one dot in this camera: the median blob's; 1 when too few blobs to tell.
+double MedianElongation(const CameraEvidence& evidence) {
+  if (evidence.blobs.size() < kMinBlobsForMedian) return 1;
+  std::vector<double> elongations;
+  for (const Blob& blob : evidence.blobs) elongations.push_back(blob.elongation);
+  std::nth_element(elongations.begin(), elongations.begin() + static_cast<long>(elongations.size() / 2),
+                   elongations.end());
+  return elongations[elongations.size() / 2];
 }
 
 // Gates linked through shared blobs (union-find); the group of every gate.
@@ -84,7 +110,8 @@ std::vector<int> Groups(const CameraEvidence& evidence) {
 
 double Logistic(double x) { return 1 / (1 + std::exp(-x)); }
 
-bool OtherMarkerInside(const Blob& blob, MarkerIndex own, const std::vector<MarkerInView>& markers) {
+bool Merged(const Blob& blob, MarkerIndex own, const std::vector<MarkerInView>& markers, double median_elongation) {
+  if (blob.elongation > std::max(kMergedElongation, 2 * median_elongation)) return true;
   const double radius = std::sqrt(blob.area_px / M_PI) + kMergeMarginPx;
   for (const MarkerInView& m : markers)
     if (m.marker.value != own.value && (m.px - blob.px).norm() <= radius) return true;
@@ -107,7 +134,8 @@ double PenaltyOfLosing(const Eigen::MatrixXd& cost, const math::Assignment& best
 }
 // One group's gates (rows) against its blobs (columns): assign, then score every kept pair.
 void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, double chi2,
-                 const std::vector<MarkerInView>& markers, const AutoLabelOptions& options, std::vector<Proposal>& out) {
+                 const std::vector<MarkerInView>& markers, double median_elongation, const AutoLabelOptions& options,
+                 std::vector<Proposal>& out) {
   std::vector<int> columns;
   for (int g : rows)
     for (const Hit& hit : evidence.hits[static_cast<size_t>(g)])
@@ -129,17 +157,19 @@ void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, d
       continue;
     }
     const Blob& blob = evidence.blobs[static_cast<size_t>(columns[static_cast<size_t>(c)])];
+    p.mahalanobis = std::sqrt(std::max(0.0, 2 * cost(static_cast<Eigen::Index>(r), c) + chi2));
+    if (Merged(blob, p.marker, markers, median_elongation)) {
+      p.reason = ProposalReason::kMergedBlob;
+      continue;
+    }
     bool blob_taken_by_other = false;
     p.px = blob.px;
-    p.mahalanobis = std::sqrt(std::max(0.0, 2 * cost(static_cast<Eigen::Index>(r), c) + chi2));
     p.confidence = Logistic(PenaltyOfLosing(cost, best, r, c, blob_taken_by_other));
-    const bool merged = OtherMarkerInside(blob, p.marker, markers);
-    const bool confident = p.confidence >= options.min_confidence && !merged;
+    const bool confident = p.confidence >= options.min_confidence;
     p.status = confident ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
-    p.reason = confident                                        ? ProposalReason::kClearBlob
-               : p.confidence >= options.min_confidence && merged ? ProposalReason::kMergedBlob
-               : blob_taken_by_other                              ? ProposalReason::kSharedBlob
-                                                                  : ProposalReason::kCrowdedGate;
+    p.reason = confident             ? ProposalReason::kClearBlob
+               : blob_taken_by_other ? ProposalReason::kSharedBlob
+                                     : ProposalReason::kCrowdedGate;
   }
 }
 
@@ -162,14 +192,18 @@ std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, co
     p.blob_verdict = evidence.nearest_refused[g];
   }
   const std::vector<int> group = Groups(evidence);
+  const double median_elongation = MedianElongation(evidence);
   for (size_t g = 0; g < gates.size(); ++g) {
     if (group[g] != static_cast<int>(g) || evidence.hits[g].empty()) continue;  // each group once, from its root
     std::vector<int> rows;
     for (size_t h = 0; h < gates.size(); ++h)
       if (group[h] == static_cast<int>(g)) rows.push_back(static_cast<int>(h));
-    SettleGroup(rows, evidence, chi2, markers, options, out);
+    SettleGroup(rows, evidence, chi2, markers, median_elongation, options, out);
   }
-  return out;
+  std::vector<Proposal> searched;
+  for (size_t g = 0; g < gates.size(); ++g)
+    if (gates[g].searched) searched.push_back(out[g]);
+  return searched;
 }
 
 }  // namespace chiro::labelling

@@ -6,8 +6,8 @@
 // kMissPenalty. Gates linked by a blob they share form a group; a kept pair's confidence is the logistic of how
 // much worse the group's best assignment without that pair is (another marker taking the blob, the gate taking
 // another blob, or the marker left without one). A lone gate with a lone blob is confident: the miss penalty
-// outweighs any distance inside the gate. A blob is "inside" another marker when that marker's pixel lies within
-// the blob's radius (of a disc of its area) plus kMergeMarginPx of its centroid.
+// outweighs any distance inside the gate. A marker is "inside" a blob when its pixel lies within the blob's radius
+// (of a disc of its area) plus kMergeMarginPx of its centroid.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,6 +22,9 @@ struct ProposalGate {
   MarkerIndex marker;
   Eigen::Vector2d centre_px;
   Eigen::Matrix2d cov_px2;  // the prediction's and the centroid's noise
+  // false: a competitor only (a marker not searched this round); it may claim the blobs the searched gates found,
+  // so a marker does not take another's blob unopposed, but gets no proposal.
+  bool searched = true;
 };
 
 struct MarkerInView {
@@ -29,9 +32,10 @@ struct MarkerInView {
   Eigen::Vector2d px;  // its label, or its prediction
 };
 
-// One proposal per gate, in the gates' order; status kLabelled (kept, confident), kDoubtful or kDropped.
-// markers: every marker of the camera the caller knows a pixel of; one inside a kept blob that is not the gate's
-// own makes the proposal doubtful (kMergedBlob).
+// One proposal per searched gate, in the gates' order; status kLabelled (kept, confident), kDoubtful or kDropped.
+// markers: every marker of the camera the caller knows a pixel of. A kept blob with another of them inside, or
+// much more elongated than a single dot, is two dots merged: its centroid belongs to neither, so the proposal is
+// dropped (kMergedBlob) and the marker's prediction stands.
 std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, const std::vector<ProposalGate>& gates,
                                       const std::vector<MarkerInView>& markers, const AutoLabelOptions& options,
                                       int round);

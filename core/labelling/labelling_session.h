@@ -147,6 +147,7 @@ class LabellingSession {
   const camera::PointTracks2d& labels() const { return labels_; }
   const std::vector<camera::Camera>& cameras() const { return cameras_; }
   bool filter_running() const { return estimator_.initialized(); }
+  int filter_start_frame() const { return start_frame_; }  // -1 before the filter starts
   const std::vector<filter::DivergenceEvent>& events() const { return estimator_.events(); }
   double guidance_ms() const { return guidance_ms_; }  // time spent computing guidance so far
   // The filter's joint vector at this frame after its labels (nullopt when the

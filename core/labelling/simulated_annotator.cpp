@@ -43,8 +43,9 @@ class Annotator {
       case Guidance::kNone: ClickEveryVisible(); break;
       case Guidance::kReproject: ReprojectLoop(); break;
       case Guidance::kFilter:
-        if (session_.filter_running()) FilterLoop();
-        else ReprojectLoop();
+        if (!session_.filter_running()) ReprojectLoop();
+        else if (options_.frames) AutoLabelLoop();
+        else FilterLoop();
         break;
     }
     session_.EndFrame();
@@ -194,6 +195,37 @@ class Annotator {
     if (session_.AcceptAllPredictions() > 0) ++effort_.accept_all;
   }
 
+  // Every proposal looked at: the wrong ones fixed; the doubtful right ones accepted with the rest (the final
+  // action). Returns how many of those.
+  int InspectProposals(const AutoLabelResult& proposed) {
+    AutoLabelTally& tally = result_.auto_labels;
+    std::vector<FrameLabel> right_doubtful;
+    for (const Proposal& p : proposed.proposals) {
+      if (p.status == ProposalStatus::kDropped) continue;
+      const int m = p.marker.value, k = p.camera.value;
+      const bool wrong = !Visible(m, k) || (p.px - Truth(m, k)).norm() > options_.tolerance_px;
+      ++tally.proposals;
+      tally.doubtful += p.status == ProposalStatus::kDoubtful;
+      tally.wrong += wrong;
+      tally.wrong_unflagged += wrong && p.status == ProposalStatus::kLabelled;
+      if (wrong) Correct(m, k);
+      else if (p.status == ProposalStatus::kDoubtful)
+        right_doubtful.push_back({p.marker, p.camera, p.px, LabelProvenance::kAuto});
+    }
+    session_.PutFrameLabels(right_doubtful);
+    return static_cast<int>(right_doubtful.size());
+  }
+
+  void AutoLabelLoop() {
+    RecordFirstLook();
+    const AutoLabelResult proposed = AutoLabelFrame(session_, options_.frames(frame_), options_.auto_label);
+    result_.auto_labels.ms.push_back(proposed.ms);
+    const int accepted_doubtful = InspectProposals(proposed);
+    while (CorrectWorst(0, truth_.num_points())) {
+    }
+    if (session_.AcceptAllPredictions() + accepted_doubtful > 0) ++effort_.accept_all;
+  }
+
   void ScoreLabels() {
     const camera::PointTracks2d& labels = session_.labels();
     double sum = 0;
@@ -247,6 +279,7 @@ util::Status AnnotatorOptions::Check() const {
       !fields)
     return fields;
   if (auto checked = util::CheckMember("policy", policy.Check()); !checked) return checked;
+  if (auto checked = util::CheckMember("auto_label", auto_label.Check()); !checked) return checked;
   return online_prior ? util::CheckMember("online_prior", online_prior->Check()) : util::Status(util::Ok{});
 }
 

@@ -20,12 +20,23 @@
 //              reproject.
 // With an online prior the annotator fits it as the workbench does, in line
 // after each frame when it is due (online_prior.h).
+// On pixels (AnnotatorOptions::frames set), the filter mode auto-labels each
+// frame first (auto_label.h) and inspects every proposal, kept or doubtful,
+// against the truth: a wrong one (beyond the tolerance, or where the marker is
+// not visible) is fixed with a click or an absent mark, one action each; the
+// doubtful ones that are right are accepted with the rest. Then it works as
+// without pixels on what is left (wrong or missing predictions), and one action
+// accepts everything. The kept proposals that were wrong are the loop's
+// unflagged errors: a person trusting the auto labels would have missed them.
 #pragma once
 
+#include <functional>
 #include <optional>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "core/camera/point_tracks.h"
+#include "core/labelling/auto_label.h"
 #include "core/labelling/label_policy.h"
 #include "core/labelling/labelling_session.h"
 #include "core/labelling/online_prior.h"
@@ -39,8 +50,22 @@ struct AnnotatorOptions {
   unsigned seed = 1;
   LabelPolicy policy;  // the workbench's: which clicks it would flag
   std::optional<OnlinePriorOptions> online_prior{};
+  // One decoded image per camera of a frame: set, the filter mode auto-labels from them.
+  std::function<std::vector<cv::Mat>(int frame)> frames{};
+  AutoLabelOptions auto_label{};
 
-  util::Status Check() const;  // a positive tolerance, click noise >= 0, the policy's and the online prior's own
+  // A positive tolerance, click noise >= 0, the policy's, the online prior's and the auto-labelling's own.
+  util::Status Check() const;
+};
+
+// What auto-labelling proposed over the sequence, judged against the truth (the tolerance).
+struct AutoLabelTally {
+  int proposals = 0;        // kept and doubtful, each looked at by the annotator
+  int doubtful = 0;
+  int wrong = 0;            // beyond the tolerance from the truth, or where the marker is not visible
+  int wrong_unflagged = 0;  // of those, kept without doubt: accepted unseen by a trusting person
+  std::vector<double> ms;   // per auto-labelled frame
+  double wrong_share() const { return proposals ? static_cast<double>(wrong) / proposals : 0; }
 };
 
 struct FrameEffort {
@@ -71,6 +96,7 @@ struct AnnotationResult {
   int missed = 0;                          // visible but left unlabelled
   int spurious = 0;                        // labelled where the marker is not visible
   std::vector<OnlinePriorFit> prior_fits;  // with an online prior: every fit, refusals too
+  AutoLabelTally auto_labels;              // on pixels
   bool cancelled = false;
 };
 

@@ -75,6 +75,29 @@ TEST(AutoLabel, LabelsARenderedFrameFromTheFiltersPredictions) {
   }
 }
 
+TEST(AutoLabel, RightAfterTheFilterStartsEveryFoundBlobIsDoubtful) {
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05, .distance_m = 1.2});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
+  LabelFromTruth(session, scene, 0);
+  ASSERT_EQ(session.filter_start_frame(), 0);
+  for (int frame : {1, 2}) {
+    session.BeginFrame(frame);
+    const AutoLabelResult result = AutoLabelFrame(session, Render(scene, frame));
+    EXPECT_EQ(result.labelled, 0) << frame;
+    EXPECT_GT(result.doubtful, 0) << frame;
+    for (const Proposal& p : result.proposals)
+      if (p.status == ProposalStatus::kDoubtful && p.reason != ProposalReason::kFilterSettling)
+        EXPECT_NE(p.reason, ProposalReason::kClearBlob);
+    // The person accepts them (a doubtful proposal that is right is a label like any).
+    std::vector<FrameLabel> accepted;
+    for (const Proposal* p : result.DoubtOrder()) accepted.push_back({p->marker, p->camera, p->px, LabelProvenance::kAuto});
+    session.PutFrameLabels(accepted);
+    session.EndFrame();
+  }
+  session.BeginFrame(3);
+  EXPECT_GT(AutoLabelFrame(session, Render(scene, 3)).labelled, 0);
+}
+
 TEST(AutoLabel, WithoutPredictionsThereIsNothingToSearch) {
   const FlightScene scene = MakeFlightScene({.cameras = 4, .seconds = 0.05});
   LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});

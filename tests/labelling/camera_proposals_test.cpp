@@ -89,15 +89,40 @@ TEST(CameraProposals, NeighboursWithTheirOwnClearBlobsAreBothConfident) {
   EXPECT_LT((out[1].px - Eigen::Vector2d(514, 400)).norm(), 0.05);
 }
 
-TEST(CameraProposals, ABlobWithAnotherMarkerInsideIsDoubtful) {
+TEST(CameraProposals, ABlobWithAnotherMarkerInsideIsMergedAndProposesNothing) {
   // Dots 3 px apart merge into one blob whose centroid lies between them; marker 1 is already labelled at its dot,
   // and marker 0's tight gate holds only the merged centroid.
   const std::vector<Proposal> out = ProposeInCamera(Frame({{500, 400}, {503, 400}}), CameraIndex(0),
                                                     {Gate(0, {500.5, 400}, 1.5)},
                                                     {{MarkerIndex(0), {500.5, 400}}, {MarkerIndex(1), {503, 400}}}, {}, 1);
-  EXPECT_EQ(out[0].status, ProposalStatus::kDoubtful);
+  EXPECT_EQ(out[0].status, ProposalStatus::kDropped);
   EXPECT_EQ(out[0].reason, ProposalReason::kMergedBlob);
-  EXPECT_GT((out[0].px - Eigen::Vector2d(500, 400)).norm(), 1);  // the merged centroid is wrong: hence the doubt
+  EXPECT_FALSE(out[0].px.allFinite());
+}
+
+TEST(CameraProposals, ABlobMuchMoreElongatedThanTheOthersIsMerged) {
+  // Five single dots, and a pair 3 px apart (2.3 sigma) whose blob has an elongation of 4.4; the pair's other
+  // marker is unknown.
+  const std::vector<Proposal> out = ProposeInCamera(
+      Frame({{300, 300}, {350, 300}, {400, 300}, {450, 300}, {500, 300}, {600, 300}, {603, 300}}), CameraIndex(0),
+      {Gate(0, {300, 300}, 2), Gate(1, {350, 300}, 2), Gate(2, {400, 300}, 2), Gate(3, {450, 300}, 2),
+       Gate(4, {500, 300}, 2), Gate(5, {601.5, 300}, 2)},
+      {}, {}, 1);
+  for (int g = 0; g < 5; ++g) EXPECT_EQ(out[static_cast<size_t>(g)].status, ProposalStatus::kLabelled) << g;
+  EXPECT_EQ(out[5].status, ProposalStatus::kDropped);
+  EXPECT_EQ(out[5].reason, ProposalReason::kMergedBlob);
+}
+
+TEST(CameraProposals, ACompetitorClaimsTheBlobItFitsBetterAndGetsNoProposal) {
+  // Marker 0 is searched; marker 1 (not searched this round) is predicted right on the one blob.
+  ProposalGate competitor = Gate(1, {500, 400}, 2);
+  competitor.searched = false;
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame({{500, 400}}), CameraIndex(0), {Gate(0, {506, 400}, 3), competitor}, {}, {}, 1);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].marker.value, 0);
+  EXPECT_EQ(out[0].status, ProposalStatus::kDropped);
+  EXPECT_EQ(out[0].reason, ProposalReason::kBlobTaken);
 }
 
 }  // namespace

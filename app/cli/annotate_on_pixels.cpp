@@ -1,0 +1,42 @@
+#include "app/cli/annotate_on_pixels.h"
+
+#include <algorithm>
+#include <thread>
+
+#include "app/cli/cli_support.h"
+
+namespace chiro::cli {
+
+std::function<std::vector<cv::Mat>(int frame)> RenderedFrames(const kinematics::Skeleton& bat,
+                                                               const synth::Flight& flight,
+                                                               const std::vector<camera::Camera>& cameras,
+                                                               const synth::VideoRenderOptions& render) {
+  return [&bat, &flight, &cameras, render](int frame) {
+    std::vector<cv::Mat> images(cameras.size());
+    const Eigen::VectorXd q = flight.q.row(frame).transpose();
+    const auto render_camera = [&](size_t k) {
+      images[k] = synth::RenderFlightFrame(bat, q, cameras[k], render,
+                                           static_cast<unsigned>(frame) * 1000 + static_cast<unsigned>(k));
+    };
+    const size_t threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (size_t t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        for (size_t k = t; k < cameras.size(); k += threads) render_camera(k);
+      });
+    for (std::thread& thread : pool) thread.join();
+    return images;
+  };
+}
+
+nlohmann::json AutoFigures(const labelling::AutoLabelTally& tally) {
+  return {{"proposals", tally.proposals},
+          {"doubtful", tally.doubtful},
+          {"wrong", tally.wrong},
+          {"wrong_share", tally.wrong_share()},
+          {"wrong_unflagged", tally.wrong_unflagged},
+          {"ms_per_frame_median", tally.ms.empty() ? 0.0 : Median(tally.ms)},
+          {"ms_per_frame", tally.ms}};
+}
+
+}  // namespace chiro::cli
