@@ -1,6 +1,7 @@
 // Google Benchmark: auto-labelling one frame of 21 cameras (the budget: 50 ms with the frames decoded),
 // on the renderer's frames of the default flight and rig, after five frames labelled from the truth.
 //   build/bin/chiro_bench --benchmark_filter=BM_AutoLabelFrame --benchmark_repetitions=5
+// Time is wall-clock; CPU is the whole process's (the cameras are searched on every core).
 #include <benchmark/benchmark.h>
 
 #include "core/kinematics/skeleton_file.h"
@@ -59,7 +60,14 @@ void BM_AutoLabelFrame(benchmark::State& state) {
   state.counters["rounds"] = rounds / n;
   state.counters["correction_ms"] = correction_ms / n;
 }
-BENCHMARK(BM_AutoLabelFrame)->Args({250, 5})->Args({250, 30})->Args({120, 5})->Args({120, 30})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AutoLabelFrame)
+    ->Args({250, 5})
+    ->Args({250, 30})
+    ->Args({120, 5})
+    ->Args({120, 30})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace chiro
