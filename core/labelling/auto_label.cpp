@@ -6,6 +6,8 @@
 #include <functional>
 #include <thread>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/labelling/camera_proposals.h"
 #include "core/labelling/cross_view_check.h"
 #include "core/labelling/label_policy.h"
@@ -17,6 +19,9 @@ namespace chiro::labelling {
 namespace {
 
 bool InOpenUnit(double p) { return p > 0 && p < 1; }
+
+// A group whose predictions' median standard deviation is at most this is searched with the groups before it.
+constexpr double kNarrowPredictionPx = 2;
 
 // Where every marker is in one camera, as far as the session knows: its label, or else its shown prediction.
 std::vector<MarkerInView> MarkersInView(const LabellingSession& session, int camera) {
@@ -136,6 +141,32 @@ void CheckRound(const LabellingSession& session, std::vector<Proposal>& found, c
   }
 }
 
+// The median standard deviation of a group's unlabelled shown predictions (the larger axis, px); 0 when none.
+double MedianPredictionSd(const LabellingSession& session, const std::vector<int>& group_of_marker, int group) {
+  std::vector<double> sd;
+  for (int m = 0; m < session.labels().num_points(); ++m) {
+    if (group_of_marker[static_cast<size_t>(m)] != group) continue;
+    for (int k = 0; k < session.labels().num_cameras; ++k) {
+      const Prediction& p = session.prediction(MarkerIndex(m), CameraIndex(k));
+      if (!p.shown || session.provenance(MarkerIndex(m), CameraIndex(k)) || !HasEllipse(p)) continue;
+      sd.push_back(std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(p.cov_px2).eigenvalues().maxCoeff()));
+    }
+  }
+  if (sd.empty()) return 0;
+  std::nth_element(sd.begin(), sd.begin() + static_cast<long>(sd.size() / 2), sd.end());
+  return sd[sd.size() / 2];
+}
+
+// The last group the next round searches: the one after `previous`, and those after it whose predictions are
+// already narrow: another correction first would hardly shrink their gates, and costs a filter update.
+int NextMaxGroup(const LabellingSession& session, const std::vector<int>& group_of_marker, int previous) {
+  int max_group = previous + 1;
+  while (max_group < session.skeleton().num_groups() &&
+         MedianPredictionSd(session, group_of_marker, max_group + 1) <= kNarrowPredictionPx)
+    ++max_group;
+  return max_group;
+}
+
 std::vector<int> GroupOfMarker(const kinematics::Skeleton& skeleton) {
   std::vector<int> group(skeleton.markers().size(), skeleton.num_groups());
   for (int g = skeleton.num_groups(); g >= 1; --g)
@@ -228,12 +259,13 @@ AutoLabelResult AutoLabelFrame(LabellingSession& session, const std::vector<cv::
   const int groups = session.skeleton().num_groups();
   AutoLabelResult result;
   const double guidance_ms_before = session.guidance_ms();
-  for (int round = 1; round <= groups + options.final_rounds; ++round) {
-    const bool labelled = RunRound(session, images, options, {round, std::min(round, groups)}, group_of_marker,
-                                   searched, last);
-    result.rounds = round;
-    if (round >= groups && !labelled) break;
+  bool labelled = false;
+  for (int max_group = 0; max_group < groups;) {
+    max_group = NextMaxGroup(session, group_of_marker, max_group);
+    labelled = RunRound(session, images, options, {++result.rounds, max_group}, group_of_marker, searched, last);
   }
+  for (int extra = 0; labelled && extra < options.final_rounds; ++extra)
+    labelled = RunRound(session, images, options, {++result.rounds, groups}, group_of_marker, searched, last);
   for (const std::optional<Proposal>& p : last) {
     if (!p) continue;
     result.guided = true;

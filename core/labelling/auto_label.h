@@ -21,7 +21,8 @@
 // The rounds go group by group, root to tips, as the ISC filter does: round g searches the markers of groups 1 to
 // g, so the wing's gates are searched after the body's labels have shrunk them (on the default flight at 1.2 m,
 // 30 frames in, the median gate of the outer groups falls from 12 px to 1.3 px: a fifth of the search's time).
-// Then final_rounds more over every group, while they still label something.
+// Groups whose predictions are already narrow (median standard deviation 2 px) join the round before them. Then
+// final_rounds more over every group, while the last one labelled something.
 // Doubtful proposals are not labels: the caller shows them apart and a person accepts (Put kAuto) or corrects them.
 #pragma once
 
