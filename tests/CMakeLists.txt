@@ -53,6 +53,7 @@ add_executable(chiro_tests
   video/blob_search_test.cpp
   synth/flight_video_test.cpp
   synth/flight_video_realism_off_test.cpp
+  synth/flight_video_realism_test.cpp
   synth/h264_writer_test.cpp
   cli/cli_run.cpp
   cli/chiro_cli_test.cpp

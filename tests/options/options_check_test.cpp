@@ -98,6 +98,18 @@ TEST(OptionsCheck, VideoRender) {
   EXPECT_EQ(Refused(synth::VideoRenderOptions{.noise_grey = -1}.Check()), "noise_grey");
   EXPECT_EQ(Refused(synth::VideoRenderOptions{.marker_radius_px = 0}.Check()), "marker_radius_px");
   EXPECT_EQ(Refused(synth::VideoRenderOptions{.keyframe_interval = 0}.Check()), "keyframe_interval");
+  EXPECT_EQ(Refused(synth::VideoRenderOptions::RealismOff().Check()), "passed");
+  using Video = synth::VideoRenderOptions;
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.reference_depth_m = -1; }), "realism.reference_depth_m");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.dot_light_grey = 0; }), "realism.dot_light_grey");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.psf_sigma_px = 0; }), "realism.psf_sigma_px");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.exposure_s = kNan; }), "realism.exposure_s");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.additive_dots = false; }), "realism.exposure_s");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.shot_noise_gain = -0.1; }), "realism.shot_noise_gain");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.static_distractors = -1; }), "realism.static_distractors");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.moving_distractors = 1001; }), "realism.moving_distractors");
+  EXPECT_EQ(RefusedWith<Video>([](Video& o) { o.realism.distractor_speed_px_per_s = kInf; }),
+            "realism.distractor_speed_px_per_s");
 }
 
 TEST(OptionsCheck, H264) {

@@ -29,7 +29,7 @@ struct Golden {
 
 constexpr Golden kGolden[] = {
     {0, 0, 9228286791312081489ull}, {0, 11, 17769220202701872569ull}, {0, 23, 1331833771174632554ull},
-    {9, 0, 9962170105853637259ull}, {9, 11, 4114366893068471924ull}, {9, 23, 6019238898755152852ull},
+    {9, 0, 9962170105853637259ull}, {9, 11, 4114366893068471924ull},  {9, 23, 6019238898755152852ull},
 };
 
 TEST(FlightVideoRealismOff, ReproducesThePixelsOfTheRendererBeforeRealism) {
@@ -38,9 +38,12 @@ TEST(FlightVideoRealismOff, ReproducesThePixelsOfTheRendererBeforeRealism) {
   const Flight flight = SynthesiseFlight(bat, {.seconds = 0.2});
   for (const Golden& g : kGolden) {
     const camera::Camera& camera = cameras[static_cast<size_t>(g.camera)];
-    const cv::Mat image = RenderFlightFrame(bat, flight.q.row(g.frame).transpose(), camera, {},
-                                            static_cast<unsigned>(g.frame));
-    EXPECT_EQ(Checksum(image), g.checksum) << camera.name() << " frame " << g.frame;
+    const VideoRenderOptions off = VideoRenderOptions::RealismOff();
+    const unsigned seed = static_cast<unsigned>(g.frame);
+    EXPECT_EQ(Checksum(RenderFlightFrame(bat, flight.q.row(g.frame).transpose(), camera, off, seed)), g.checksum)
+        << camera.name() << " frame " << g.frame << ", one pose";
+    EXPECT_EQ(Checksum(RenderFlightFrame(bat, flight, g.frame, 120, camera, off, seed)), g.checksum)
+        << camera.name() << " frame " << g.frame << " of the flight";
   }
 }
 

@@ -11,7 +11,7 @@
 namespace chiro::synth {
 namespace {
 
-TEST(FlightVideo, MarkersAreBrightDotsAtTheirDistortedPixelsOnADarkBackground) {
+TEST(FlightVideo, SeenMarkersAreBrightDotsAtTheirDistortedPixelsOnADarkBackground) {
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
   RigOptions rig;
   rig.num_cameras = 4;
@@ -22,10 +22,12 @@ TEST(FlightVideo, MarkersAreBrightDotsAtTheirDistortedPixelsOnADarkBackground) {
   const Eigen::VectorXd q = flight.q.row(3).transpose();
   const Eigen::Matrix3Xd markers = kinematics::MarkerPositions(bat, q);
   for (const camera::Camera& camera : cameras) {
-    const cv::Mat image = RenderFlightFrame(bat, q, camera, {}, 3);
+    const cv::Mat image = RenderFlightFrame(bat, q, camera, {}, 3);  // one pose, no motion blur
     ASSERT_EQ(image.cols, 1280);
     ASSERT_EQ(image.rows, 720);
+    const std::vector<bool> seen = MarkersSeen(bat, flight, 3, camera, {});
     for (Eigen::Index m = 0; m < markers.cols(); ++m) {
+      if (!seen[static_cast<size_t>(m)]) continue;
       const Eigen::Vector2d px = camera.Project(markers.col(m));
       const cv::Vec3b value =
           image.at<cv::Vec3b>(static_cast<int>(std::lround(px.y())), static_cast<int>(std::lround(px.x())));
