@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/cli/cli_support.h"
+#include "app/cli/render_flags.h"
 #include "core/io/dltdv_points.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/synth/camera_rig.h"
@@ -28,6 +29,7 @@ struct SynthOptions {
   double wingbeat = 8;
   unsigned seed = 1;
   bool video = false;
+  RenderFlags render;
 };
 
 // frame, time, then every DOF with its unit in the column name.
@@ -54,6 +56,8 @@ void Run(const SynthOptions& o) {
       {{"fps", "--fps"}, {"seconds", "--seconds"}, {"speed_m_per_s", "--speed"}, {"wingbeat_hz", "--wingbeat-hz"}});
   const synth::ObservationOptions observe{.noise_px = o.noise_px, .dropout = o.dropout, .seed = o.seed};
   OrThrowFlags(observe.Check(), {{"noise_px", "--noise-px"}, {"dropout", "--dropout"}});
+  synth::VideoRenderOptions render = RenderOptionsFromFlags(o.render);
+  render.seed = o.seed;  // the videos' noise and distractors
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
   const std::vector<camera::Camera> cameras = MakeCheckedRig({.num_cameras = o.cameras});
   const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
@@ -69,7 +73,8 @@ void Run(const SynthOptions& o) {
     std::filesystem::create_directories(o.out + "/videos");
     for (size_t k = 0; k < cameras.size(); ++k) {
       fmt::print(stderr, "\rrendering videos: {} ({}/{})   ", cameras[k].name(), k + 1, cameras.size());
-      OrThrow(synth::WriteFlightVideo(bat, flight, cameras[k], o.fps, o.out + "/videos/" + cameras[k].name() + ".mp4"));
+      const std::string video = o.out + "/videos/" + cameras[k].name() + ".mp4";
+      OrThrow(synth::WriteFlightVideo(bat, flight, cameras[k], o.fps, video, render));
     }
     fmt::print(stderr, "\n");
   }
@@ -96,7 +101,9 @@ void AddSynthCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   synth->add_option("--seed", o->seed, "Random seed")->capture_default_str();
-  synth->add_flag("--video", o->video, "Also render one H.264 video per camera to OUT/videos/<camera>.mp4");
+  CLI::Option* video =
+      synth->add_flag("--video", o->video, "Also render one H.264 video per camera to OUT/videos/<camera>.mp4");
+  AddRenderFlags(*synth, o->render, video);
   synth->callback([o] { Run(*o); });
 }
 

@@ -9,6 +9,7 @@
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/util/text.h"
+#include "core/video/frame_source.h"
 #include "tests/cli/cli_run.h"
 #include "tests/io/c3d_reader.h"
 #include "tests/support/label_key.h"
@@ -356,6 +357,21 @@ TEST(ChiroCli, BenchAnnotateLearnsThePriorWhileLabelling) {
 
 namespace chiro {
 namespace {
+
+TEST(ChiroCli, SynthRendersVideosWithTheRealismFlags) {
+  const std::string dir = test::MakeTempDir();
+  for (const std::string flags : {"", "--realism off",
+                                  "--blur-scale 2 --distractors 8 --moving-distractors 0 "
+                                  "--dot-radius 2.5 --noise-grey 8 --no-occlusion"}) {
+    const CliRun run = Chiro("synth --out " + dir + "/f --cameras 2 --seconds 0.05 --video " + flags, dir);
+    ASSERT_EQ(run.exit_code, 0) << flags << ": " << run.err;
+    for (const char* camera : {"cam1", "cam2"}) {
+      auto video = video::VideoFileSource::Open(dir + "/f/videos/" + camera + ".mp4");
+      ASSERT_TRUE(video) << flags << ": " << video.error().message;
+      EXPECT_EQ((*video)->frame_count(), 6) << flags;
+    }
+  }
+}
 
 TEST(ChiroCli, SynthThenTrack) {
   const std::string dir = test::MakeTempDir();

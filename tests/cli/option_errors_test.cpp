@@ -30,6 +30,21 @@ TEST(ChiroCliOptions, SynthRefusesObservationAndFlightOptionsByFlag) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/a")) << "nothing is written before the options are checked";
 }
 
+TEST(ChiroCliOptions, SynthRefusesRenderingRealismByFlag) {
+  const std::string dir = test::MakeTempDir();
+  const std::string synth = "synth --out " + dir + "/a --video ";
+  ExpectRefused(Chiro(synth + "--realism fancy", dir), "--realism must be gopro or off (is fancy)");
+  ExpectRefused(Chiro(synth + "--blur-scale -1", dir), "--blur-scale must be finite and not negative (is -1)");
+  ExpectRefused(Chiro(synth + "--dot-radius 0", dir), "--dot-radius must be finite and positive (is 0)");
+  ExpectRefused(Chiro(synth + "--noise-grey 300", dir), "--noise-grey must be in [0, 255] (is 300)");
+  ExpectRefused(Chiro(synth + "--distractors -2", dir), "--distractors must be in [0, 1000] (is -2)");
+  ExpectRefused(Chiro(synth + "--moving-distractors 2000", dir), "--moving-distractors must be in [0, 1000] (is 2000)");
+  const CliRun without_video = Chiro("synth --out " + dir + "/a --dot-radius 2", dir);
+  EXPECT_NE(without_video.exit_code, 0);
+  EXPECT_NE(without_video.err.find("--dot-radius requires --video"), std::string::npos) << without_video.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a")) << "nothing is written before the options are checked";
+}
+
 TEST(ChiroCliOptions, GpdmSampleRefusesHmcOptionsBeforeReadingTheModel) {
   const std::string dir = test::MakeTempDir();
   const std::string sample = "gpdm sample --model " + dir + "/missing.json --out " + dir + "/s.csv";
