@@ -55,6 +55,7 @@ add_executable(chiro_tests
   synth/flight_video_realism_off_test.cpp
   synth/flight_video_realism_test.cpp
   synth/h264_writer_test.cpp
+  synth/sensor_noise_test.cpp
   cli/cli_run.cpp
   cli/chiro_cli_test.cpp
   cli/input_traps_test.cpp

@@ -10,21 +10,20 @@
 namespace chiro::synth {
 namespace {
 
-// FNV-1a: the same value on every platform, unlike std::hash.
-uint32_t NameHash(const std::string& name) {
-  uint32_t hash = 2166136261u;
-  for (const char c : name) hash = (hash ^ static_cast<uint8_t>(c)) * 16777619u;
-  return hash;
-}
-
 double Wrap(double x, double period) { return x - period * std::floor(x / period); }
 
 }  // namespace
 
+unsigned CameraSeed(unsigned seed, const camera::Camera& camera) {
+  uint32_t hash = 2166136261u;
+  for (const char c : camera.name()) hash = (hash ^ static_cast<uint8_t>(c)) * 16777619u;
+  return seed ^ hash;
+}
+
 std::vector<Distractor> MakeDistractors(const RenderRealism& realism, const camera::Camera& camera,
                                         double marker_radius_px, unsigned seed) {
   const camera::ImageSize size = camera.image_size();
-  std::mt19937 random(seed ^ NameHash(camera.name()));
+  std::mt19937 random(CameraSeed(seed, camera));
   std::uniform_real_distribution<double> unit(0, 1);
   std::vector<Distractor> distractors;
   const int count = realism.static_distractors + realism.moving_distractors;

@@ -20,6 +20,10 @@ struct Distractor {
   double light_grey = 0;
 };
 
+// A seed of the camera's own (FNV-1a of its name, the same on every platform, mixed into seed), so cameras that
+// share a seed still see different spots and noise.
+unsigned CameraSeed(unsigned seed, const camera::Camera& camera);
+
 // Sizes between 0.7 and 1.3 times marker_radius_px, lights between 0.6 and 1 times the markers'; static first.
 std::vector<Distractor> MakeDistractors(const RenderRealism& realism, const camera::Camera& camera,
                                         double marker_radius_px, unsigned seed);

@@ -140,6 +140,7 @@ struct Motion {
 Motion FlightMotion(const kinematics::Skeleton& skeleton, const Flight& flight, int frame, double fps,
                     const VideoRenderOptions& options) {
   CHIRO_CHECK(frame >= 0 && frame < flight.num_frames(), "frame " + std::to_string(frame) + " is not in the flight");
+  CHIRO_CHECK(fps > 0 && std::isfinite(fps), "the frame rate must be positive");
   const auto at = [&](int f) { return kinematics::MarkerPositions(skeleton, flight.q.row(f).transpose()); };
   Motion motion{.exposure_s = options.realism.exposure_s,
                 .exposure_frames = options.realism.exposure_s * fps,
@@ -255,7 +256,7 @@ cv::Mat Render(const kinematics::Skeleton& skeleton, const Motion& motion, const
   PaintBat(image, bat);
   PaintMarkers(image, bat, motion, options);
   if (options.realism.sensor_noise) {
-    AddSensorNoise(image, options.noise_grey, options.realism.shot_noise_gain, noise_seed);
+    AddSensorNoise(image, options.noise_grey, options.realism.shot_noise_gain, CameraSeed(noise_seed, camera));
   }
   return image;
 }
