@@ -2,132 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <map>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "core/kinematics/forward_kinematics.h"
+#include "core/synth/bat_view.h"
 #include "core/synth/distractors.h"
 #include "core/synth/dot_light.h"
 #include "core/synth/h264_writer.h"
-#include "core/synth/membrane_occlusion.h"
 #include "core/synth/sensor_noise.h"
 #include "core/util/field_check.h"
 
 namespace chiro::synth {
 namespace {
 
-constexpr int kShift = 4;  // sub-pixel drawing: 1/16 px
-constexpr int kSamplesPerSegment = 8;
 constexpr int kMaxPathSamples = 256;
-const char* const kSides[] = {"R", "L"};
-
-std::string Sided(const std::string& name, const std::string& side) { return name + "_" + side; }
-
-std::vector<std::string> MembraneOutline(const std::string& side) {
-  std::vector<std::string> names;
-  for (const char* name :
-       {"shoulder", "elbow", "wrist", "D3_mcp", "D3_ip", "D3_tip", "D4_tip", "D5_tip", "foot", "hip"})
-    names.push_back(Sided(name, side));
-  return names;
-}
-
-// Pixel centres at integers (docs/conventions.md), as OpenCV draws.
-cv::Point ToPoint(const Eigen::Vector2d& px) {
-  return {static_cast<int>(std::lround(px.x() * (1 << kShift))), static_cast<int>(std::lround(px.y() * (1 << kShift)))};
-}
-
-bool InImage(const Eigen::Vector2d& px, camera::ImageSize size) {
-  return px.x() >= -0.5 && px.y() >= -0.5 && px.x() <= size.width - 0.5 && px.y() <= size.height - 0.5;
-}
-
-// The bat at one instant as one camera sees it: its markers, and its chains of named markers projected.
-class BatView {
- public:
-  BatView(const kinematics::Skeleton& skeleton, Eigen::Matrix3Xd positions, const camera::Camera& camera)
-      : skeleton_(skeleton), camera_(camera), positions_(std::move(positions)) {
-    for (size_t m = 0; m < skeleton.markers().size(); ++m) index_[skeleton.markers()[m].name] = static_cast<int>(m);
-    for (const char* side : kSides) membranes_.push_back(MakeMembrane(side));
-  }
-
-  // A chain of named markers, sampled in 3D and projected; empty if a name is missing or a sample is behind the
-  // camera.
-  std::vector<cv::Point> Chain(const std::vector<std::string>& names, bool closed) const {
-    std::vector<Eigen::Vector3d> points;
-    if (!Find(names, points)) return {};
-    std::vector<cv::Point> pixels;
-    const size_t segments = closed ? points.size() : points.size() - 1;
-    for (size_t i = 0; i < segments; ++i) {
-      const Eigen::Vector3d& a = points[i];
-      const Eigen::Vector3d& b = points[(i + 1) % points.size()];
-      for (int s = 0; s < kSamplesPerSegment; ++s) {
-        const Eigen::Vector3d x = a + (b - a) * (static_cast<double>(s) / kSamplesPerSegment);
-        if (camera_.Depth(x) <= 0) return {};
-        pixels.push_back(ToPoint(camera_.Project(x)));
-      }
-    }
-    if (!closed) {
-      if (camera_.Depth(points.back()) <= 0) return {};
-      pixels.push_back(ToPoint(camera_.Project(points.back())));
-    }
-    return pixels;
-  }
-
-  const std::vector<MembraneView>& membranes() const { return membranes_; }  // in kSides' order
-  const Eigen::Matrix3Xd& positions() const { return positions_; }
-  const camera::Camera& camera() const { return camera_; }
-  bool OnSide(Eigen::Index marker, const std::string& side) const {
-    const std::string& name = skeleton_.markers()[static_cast<size_t>(marker)].name;
-    return name.size() > side.size() && name.compare(name.size() - side.size() - 1, std::string::npos, "_" + side) == 0;
-  }
-
- private:
-  bool Find(const std::vector<std::string>& names, std::vector<Eigen::Vector3d>& points) const {
-    for (const std::string& name : names) {
-      const auto it = index_.find(name);
-      if (it == index_.end()) return false;
-      points.push_back(positions_.col(it->second));
-    }
-    return true;
-  }
-
-  MembraneView MakeMembrane(const std::string& side) const {
-    MembraneView membrane{.shift = kShift};
-    const std::vector<std::string> outline = MembraneOutline(side);
-    if (Find(outline, membrane.outline_m)) membrane.drawn = Chain(outline, true);
-    return membrane;
-  }
-
-  const kinematics::Skeleton& skeleton_;
-  const camera::Camera& camera_;
-  Eigen::Matrix3Xd positions_;
-  std::map<std::string, int> index_;
-  std::vector<MembraneView> membranes_;
-};
-
-struct MarkerView {
-  Eigen::Vector2d pixel = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
-  bool drawn = false;  // in front of the camera and not hidden (its centre may lie just outside the image)
-  bool seen = false;   // drawn, its centre in the image
-};
-
-std::vector<MarkerView> ViewMarkers(const BatView& bat, const VideoRenderOptions& options) {
-  std::vector<MarkerView> views(static_cast<size_t>(bat.positions().cols()));
-  for (Eigen::Index m = 0; m < bat.positions().cols(); ++m) {
-    const Eigen::Vector3d x = bat.positions().col(m);
-    if (bat.camera().Depth(x) <= 0) continue;
-    MarkerView& view = views[static_cast<size_t>(m)];
-    view.pixel = bat.camera().Project(x);
-    bool hidden = false;
-    for (size_t s = 0; options.realism.occlusion && s < bat.membranes().size() && !hidden; ++s) {
-      hidden = !bat.OnSide(m, kSides[s]) && HiddenByMembrane(bat.membranes()[s], bat.camera(), x, view.pixel);
-    }
-    view.drawn = !hidden;
-    view.seen = view.drawn && InImage(view.pixel, bat.camera().image_size());
-  }
-  return views;
-}
 
 // Where the bat's markers are over one exposure: at the frame, and at the frames before and after it.
 struct Motion {
@@ -182,26 +71,26 @@ void PaintMembrane(cv::Mat& image, const MembraneView& membrane) {
   if (membrane.drawn.empty()) return;
   const cv::Rect bounds = cv::boundingRect(membrane.drawn);  // in 1/16 px
   constexpr int kMargin = 3;                                 // px: the anti-aliased edge reaches 1.5 px out
-  const cv::Point low((bounds.x >> kShift) - kMargin, (bounds.y >> kShift) - kMargin);
-  const cv::Point high(((bounds.x + bounds.width) >> kShift) + kMargin,
-                       ((bounds.y + bounds.height) >> kShift) + kMargin);
+  const cv::Point low((bounds.x >> kDrawShift) - kMargin, (bounds.y >> kDrawShift) - kMargin);
+  const cv::Point high(((bounds.x + bounds.width) >> kDrawShift) + kMargin,
+                       ((bounds.y + bounds.height) >> kDrawShift) + kMargin);
   const cv::Rect roi = cv::Rect(low, high) & cv::Rect(0, 0, image.cols, image.rows);
   if (roi.empty()) return;
   std::vector<cv::Point> local;
-  for (const cv::Point& p : membrane.drawn) local.push_back(p - cv::Point(roi.x << kShift, roi.y << kShift));
+  for (const cv::Point& p : membrane.drawn) local.push_back(p - cv::Point(roi.x << kDrawShift, roi.y << kDrawShift));
   cv::Mat window = image(roi);
   cv::Mat layer = window.clone();
-  cv::fillPoly(layer, std::vector<std::vector<cv::Point>>{local}, cv::Scalar(95, 105, 120), cv::LINE_AA, kShift);
+  cv::fillPoly(layer, std::vector<std::vector<cv::Point>>{local}, cv::Scalar(95, 105, 120), cv::LINE_AA, kDrawShift);
   cv::addWeighted(layer, 0.7, window, 0.3, 0, window);
 }
 
 void PaintBat(cv::Mat& image, const BatView& bat) {
   const auto bone = [&](const std::vector<std::string>& names, int thickness, const cv::Scalar& colour) {
     const std::vector<cv::Point> line = bat.Chain(names, false);
-    if (!line.empty()) cv::polylines(image, line, false, colour, thickness, cv::LINE_AA, kShift);
+    if (!line.empty()) cv::polylines(image, line, false, colour, thickness, cv::LINE_AA, kDrawShift);
   };
   for (size_t i = 0; i < bat.membranes().size(); ++i) {
-    const std::string side = kSides[i];
+    const std::string side = kWingSides[i];
     const auto n = [&](const std::string& name) { return Sided(name, side); };
     PaintMembrane(image, bat.membranes()[i]);
     const cv::Scalar colour(150, 160, 170);
@@ -215,7 +104,7 @@ void PaintBat(cv::Mat& image, const BatView& bat) {
 }
 
 void PaintMarkers(cv::Mat& image, const BatView& bat, const Motion& motion, const VideoRenderOptions& options) {
-  const std::vector<MarkerView> views = ViewMarkers(bat, options);
+  const std::vector<MarkerView> views = ViewMarkers(bat, options.realism.occlusion);
   const RenderRealism& realism = options.realism;
   for (Eigen::Index m = 0; m < bat.positions().cols(); ++m) {
     const MarkerView& view = views[static_cast<size_t>(m)];
@@ -225,8 +114,8 @@ void PaintMarkers(cv::Mat& image, const BatView& bat, const Motion& motion, cons
       AddDotLight(image, MarkerPath(motion, m, bat.camera(), view.pixel), radius, realism.psf_sigma_px,
                   realism.dot_light_grey);
     } else {
-      cv::circle(image, ToPoint(view.pixel), static_cast<int>(radius * (1 << kShift)), cv::Scalar(245, 250, 255),
-                 cv::FILLED, cv::LINE_AA, kShift);
+      cv::circle(image, ToDrawPoint(view.pixel), static_cast<int>(radius * (1 << kDrawShift)),
+                 cv::Scalar(245, 250, 255), cv::FILLED, cv::LINE_AA, kDrawShift);
     }
   }
 }
@@ -299,7 +188,7 @@ std::vector<bool> MarkersSeen(const kinematics::Skeleton& skeleton, const Flight
   CHIRO_CHECK(frame >= 0 && frame < flight.num_frames(), "frame " + std::to_string(frame) + " is not in the flight");
   const BatView bat(skeleton, kinematics::MarkerPositions(skeleton, flight.q.row(frame).transpose()), camera);
   std::vector<bool> seen;
-  for (const MarkerView& view : ViewMarkers(bat, options)) seen.push_back(view.seen);
+  for (const MarkerView& view : ViewMarkers(bat, options.realism.occlusion)) seen.push_back(view.seen);
   return seen;
 }
 
@@ -313,7 +202,7 @@ camera::PointTracks2d SeenMarkerPixels(const kinematics::Skeleton& skeleton, con
     const Eigen::Matrix3Xd positions = kinematics::MarkerPositions(skeleton, flight.q.row(f).transpose());
     for (int k = 0; k < static_cast<int>(cameras.size()); ++k) {
       const BatView bat(skeleton, positions, cameras[static_cast<size_t>(k)]);
-      const std::vector<MarkerView> views = ViewMarkers(bat, options);
+      const std::vector<MarkerView> views = ViewMarkers(bat, options.realism.occlusion);
       for (int m = 0; m < static_cast<int>(views.size()); ++m) {
         const MarkerView& view = views[static_cast<size_t>(m)];
         if (view.seen) tracks.Set(camera::FrameIndex(f), camera::MarkerIndex(m), camera::CameraIndex(k), view.pixel);
