@@ -46,6 +46,7 @@ add_executable(chiro_tests
   labelling/labelling_session_test.cpp
   labelling/online_prior_test.cpp
   labelling/label_policy_test.cpp
+  labelling/next_best_click_test.cpp
   session/project_test.cpp
   demo/demo_project_test.cpp
   video/frame_source_test.cpp

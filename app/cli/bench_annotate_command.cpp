@@ -41,6 +41,7 @@ struct AnnotateOptions {
   bool no_joint_limits = false;
   bool limits_before_prior = false;
   std::string process_noise;
+  std::string click = "worst";
   unsigned seed = 1;
   std::string json;
 };
@@ -123,7 +124,8 @@ nlohmann::json WithPrior(const labelling::AnnotationResult& result) {
 
 void PrintAnnotation(const AnnotateOptions& o, bool filter_guidance, const labelling::AnnotationResult& result,
                      int frames, const nlohmann::json& effort, const nlohmann::json& groups) {
-  fmt::print("guidance {} ({}), {} cameras, {} fps, {} frames\n", o.guidance, o.method, o.cameras, o.fps, frames);
+  fmt::print("guidance {} ({}), {} cameras, {} fps, {} frames, click order {}\n", o.guidance, o.method, o.cameras,
+             o.fps, frames, o.click);
   fmt::print("actions per frame: median {}, after the first five: median {} mean {:.2f} max {}\n",
              effort["median_actions_per_frame"].get<double>(), effort["rest_median_actions_per_frame"].get<double>(),
              effort["rest_mean_actions_per_frame"].get<double>(), effort["rest_max_actions_per_frame"].get<double>());
@@ -211,6 +213,7 @@ void Run(const AnnotateOptions& o) {
   annotator.tolerance_px = o.tolerance_px;
   annotator.click_noise_px = o.click_noise_px;
   annotator.seed = o.seed;
+  annotator.click_order = *labelling::ParseClickOrder(o.click);  // the flag's IsMember check
   const kinematics::Skeleton& bat = kinematics::BuiltinBat();
   SetRotationModel(o, bat, options, annotator);
   OrThrowFlags(annotator.Check(), {{"tolerance_px", "--tolerance-px"},
@@ -246,6 +249,7 @@ void Run(const AnnotateOptions& o) {
                               {"prior_fits", PriorFits(result)},
                               {"with_prior", WithPrior(result)},
                               {"process_noise", o.process_noise},
+                              {"click", o.click},
                               {"seed", o.seed},
                               {"effort", effort},
                               {"accuracy",
@@ -307,6 +311,11 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate->add_flag("--limits-before-prior", o->limits_before_prior,
                      "Apply the joint limits before a prior guides too (by default only while one does)");
   annotate->add_option("--process-noise", o->process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
+  annotate
+      ->add_option("--click", o->click,
+                   "In filter guidance, correct the worst prediction first, or follow the next-best click suggestion")
+      ->check(CLI::IsMember({"worst", "next-best"}))
+      ->capture_default_str();
   annotate->add_option("--seed", o->seed, "Random seed (flight and clicks)")->capture_default_str();
   annotate->add_option("--json", o->json, "Write every figure as JSON");
   annotate->callback([o] { Run(*o); });

@@ -1,3 +1,3 @@
 chiro_add_module(labelling
-  SOURCES labelling_session.cpp label_policy.cpp online_prior.cpp simulated_annotator.cpp
+  SOURCES labelling_session.cpp label_policy.cpp online_prior.cpp simulated_annotator.cpp next_best_click.cpp
   DEPS chiro::filter chiro::gpdm chiro::camera chiro::kinematics chiro::math chiro::util Eigen3::Eigen)

@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 
+#include "core/labelling/next_best_click.h"
 #include "core/util/check.h"
 #include "core/util/field_check.h"
 
@@ -187,8 +188,26 @@ class Annotator {
     }
   }
 
+  // The next-best click while some shown prediction is wrong: the suggestion cannot reach a marker with no
+  // prediction, which worst-first corrects after.
+  bool CorrectSuggested() {
+    bool shown_wrong = false;
+    for (int m = 0; m < truth_.num_points() && !shown_wrong; ++m)
+      for (int k = 0; k < truth_.num_cameras && !shown_wrong; ++k)
+        shown_wrong = !Labelled(m, k) && PredictionOf(m, k).shown && Wrongness(m, k) > 0;
+    const std::optional<ClickSuggestion> suggestion =
+        shown_wrong ? SuggestNextClick(session_) : std::optional<ClickSuggestion>();
+    if (!suggestion) return false;
+    Correct(suggestion->marker.value, suggestion->camera.value);
+    return true;
+  }
+
   void FilterLoop() {
     RecordFirstLook();
+    if (options_.click_order == ClickOrder::kNextBest) {
+      while (CorrectSuggested()) {
+      }
+    }
     while (CorrectWorst(0, truth_.num_points())) {
     }
     if (session_.AcceptAllPredictions() > 0) ++effort_.accept_all;
@@ -236,6 +255,14 @@ class Annotator {
 };
 
 }  // namespace
+
+std::optional<ClickOrder> ParseClickOrder(const std::string& text) {
+  if (text == "worst") return ClickOrder::kWorstFirst;
+  if (text == "next-best") return ClickOrder::kNextBest;
+  return std::nullopt;
+}
+
+const char* ClickOrderName(ClickOrder order) { return order == ClickOrder::kNextBest ? "next-best" : "worst"; }
 
 util::Status AnnotatorOptions::Check() const {
   if (auto fields = util::CheckFields({

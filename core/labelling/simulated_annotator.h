@@ -17,12 +17,17 @@
 //              correct the worst one; the filter re-corrects the frame and the
 //              annotator looks again; then one action accepts every shown
 //              prediction. Until the filter starts (first frame) it works as
-//              reproject.
+//              reproject. With ClickOrder::kNextBest it corrects, while some
+//              shown prediction is wrong, the slot that SuggestNextClick
+//              (next_best_click.h) suggests instead: a click, or "not visible"
+//              where the marker is not, and a click even where the prediction
+//              is right, as a person who follows the suggestion does.
 // With an online prior the annotator fits it as the workbench does, in line
 // after each frame when it is due (online_prior.h).
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/camera/point_tracks.h"
@@ -33,12 +38,19 @@
 
 namespace chiro::labelling {
 
+// Which wrong prediction the filter mode corrects next: the one furthest from the truth, or the workbench's
+// suggestion (next_best_click.h).
+enum class ClickOrder { kWorstFirst, kNextBest };
+std::optional<ClickOrder> ParseClickOrder(const std::string& text);  // "worst" | "next-best"
+const char* ClickOrderName(ClickOrder order);
+
 struct AnnotatorOptions {
   double tolerance_px = 2;
   double click_noise_px = 0.5;  // standard deviation per coordinate
   unsigned seed = 1;
   LabelPolicy policy;  // the workbench's: which clicks it would flag
   std::optional<OnlinePriorOptions> online_prior{};
+  ClickOrder click_order = ClickOrder::kWorstFirst;
 
   util::Status Check() const;  // a positive tolerance, click noise >= 0, the policy's and the online prior's own
 };
