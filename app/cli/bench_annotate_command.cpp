@@ -313,8 +313,9 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate->add_option("--process-noise", o->process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
   annotate
       ->add_option("--click", o->click,
-                   "In filter guidance, correct the worst prediction first, or follow the next-best click suggestion")
-      ->check(CLI::IsMember({"worst", "next-best"}))
+                   "In filter guidance, correct the worst prediction first, follow the next-best click suggestion, "
+                   "or follow it past the suggestions already right (next-best-wrong)")
+      ->check(CLI::IsMember({"worst", "next-best", "next-best-wrong"}))
       ->capture_default_str();
   annotate->add_option("--seed", o->seed, "Random seed (flight and clicks)")->capture_default_str();
   annotate->add_option("--json", o->json, "Write every figure as JSON");

@@ -195,16 +195,19 @@ class Annotator {
     for (int m = 0; m < truth_.num_points() && !shown_wrong; ++m)
       for (int k = 0; k < truth_.num_cameras && !shown_wrong; ++k)
         shown_wrong = !Labelled(m, k) && PredictionOf(m, k).shown && Wrongness(m, k) > 0;
-    const std::optional<ClickSuggestion> suggestion =
-        shown_wrong ? SuggestNextClick(session_) : std::optional<ClickSuggestion>();
-    if (!suggestion) return false;
-    Correct(suggestion->marker.value, suggestion->camera.value);
-    return true;
+    if (!shown_wrong) return false;
+    for (const ClickSuggestion& s : RankClicks(session_)) {
+      if (options_.click_order == ClickOrder::kNextBestWrong && Wrongness(s.marker.value, s.camera.value) == 0)
+        continue;
+      Correct(s.marker.value, s.camera.value);
+      return true;
+    }
+    return false;
   }
 
   void FilterLoop() {
     RecordFirstLook();
-    if (options_.click_order == ClickOrder::kNextBest) {
+    if (options_.click_order != ClickOrder::kWorstFirst) {
       while (CorrectSuggested()) {
       }
     }
@@ -259,10 +262,18 @@ class Annotator {
 std::optional<ClickOrder> ParseClickOrder(const std::string& text) {
   if (text == "worst") return ClickOrder::kWorstFirst;
   if (text == "next-best") return ClickOrder::kNextBest;
+  if (text == "next-best-wrong") return ClickOrder::kNextBestWrong;
   return std::nullopt;
 }
 
-const char* ClickOrderName(ClickOrder order) { return order == ClickOrder::kNextBest ? "next-best" : "worst"; }
+const char* ClickOrderName(ClickOrder order) {
+  switch (order) {
+    case ClickOrder::kWorstFirst: return "worst";
+    case ClickOrder::kNextBest: return "next-best";
+    case ClickOrder::kNextBestWrong: return "next-best-wrong";
+  }
+  return "?";
+}
 
 util::Status AnnotatorOptions::Check() const {
   if (auto fields = util::CheckFields({

@@ -21,7 +21,9 @@
 //              shown prediction is wrong, the slot that SuggestNextClick
 //              (next_best_click.h) suggests instead: a click, or "not visible"
 //              where the marker is not, and a click even where the prediction
-//              is right, as a person who follows the suggestion does.
+//              is right, as a person who follows the suggestion does; with
+//              kNextBestWrong it passes over suggestions whose prediction is
+//              right (looking costs no action) and corrects the first wrong one.
 // With an online prior the annotator fits it as the workbench does, in line
 // after each frame when it is due (online_prior.h).
 #pragma once
@@ -38,10 +40,10 @@
 
 namespace chiro::labelling {
 
-// Which wrong prediction the filter mode corrects next: the one furthest from the truth, or the workbench's
-// suggestion (next_best_click.h).
-enum class ClickOrder { kWorstFirst, kNextBest };
-std::optional<ClickOrder> ParseClickOrder(const std::string& text);  // "worst" | "next-best"
+// Which slot the filter mode corrects next: the wrong prediction furthest from the truth, the workbench's
+// suggestion (next_best_click.h), or its best-ranked suggestion whose prediction is wrong.
+enum class ClickOrder { kWorstFirst, kNextBest, kNextBestWrong };
+std::optional<ClickOrder> ParseClickOrder(const std::string& text);  // "worst" | "next-best" | "next-best-wrong"
 const char* ClickOrderName(ClickOrder order);
 
 struct AnnotatorOptions {

@@ -321,6 +321,20 @@ TEST(ChiroCli, BenchAnnotateCountsActionsPerMode) {
   EXPECT_NE(bad.err.find("--guidance 'magic'"), std::string::npos) << bad.err;
 }
 
+TEST(ChiroCli, BenchAnnotateFollowsTheNextBestClick) {
+  const std::string dir = test::MakeTempDir();
+  const CliRun run =
+      Chiro("bench annotate --cameras 6 --seconds 0.03 --click next-best --json " + dir + "/nb.json", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(test::ReadFile(dir + "/nb.json"));
+  EXPECT_EQ(out["click"], "next-best");
+  EXPECT_EQ(out["accuracy"]["missed"], 0);
+  EXPECT_NE(run.out.find("click order next-best"), std::string::npos) << run.out;
+  const CliRun bad = Chiro("bench annotate --click best", dir);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--click"), std::string::npos) << bad.err;
+}
+
 TEST(ChiroCli, BenchAnnotateLearnsThePriorWhileLabelling) {
   const std::string dir = test::MakeTempDir();
   const CliRun run = Chiro(

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "core/filter/sigma_points.h"
 #include "core/labelling/simulated_annotator.h"
 #include "tests/support/labelling.h"
 #include "tests/support/scene.h"
@@ -18,26 +18,24 @@ using test::FlightScene;
 using test::LabelFrameFromTruth;
 using test::MakeFlightScene;
 
-// The sigma-point pixels of slots y_i = H_i x + offset_i with x ~ N(mean, P): a linear map, whose unscented
-// transform is exact, so the gains must be the Gaussian closed form.
-struct LinearSlots {
-  Eigen::MatrixXd h;  // 2N x n
-  Eigen::MatrixXd pixels;
-  Eigen::VectorXd wm, wc;
-};
-
-LinearSlots Project(const Eigen::MatrixXd& h, const Eigen::MatrixXd& cov, const filter::SigmaPointOptions& options) {
-  const Eigen::VectorXd mean = Eigen::VectorXd::LinSpaced(cov.rows(), -1, 2);
-  const filter::SigmaPoints s = filter::MakeSigmaPoints(mean, cov, options);
-  const Eigen::VectorXd offset = Eigen::VectorXd::LinSpaced(h.rows(), 300, 900);
-  return {h, (h * s.points).colwise() + offset, s.wm, s.wc};
+// Markers at positions p ~ N(0, marker_cov) seen by affine cameras (a slot's pixel J_i p_m(i)): the linearised
+// projection is exact, so the gains must be the Gaussian closed form of the stacked H = blocks of J.
+Eigen::MatrixXd StackedJacobians(const CandidateSlots& c) {
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(2 * static_cast<Eigen::Index>(c.slots.size()), c.marker_cov.rows());
+  for (size_t i = 0; i < c.slots.size(); ++i)
+    h.block<2, 3>(2 * static_cast<Eigen::Index>(i), 3 * c.slots[i].first.value) = c.jacobians[i];
+  return h;
 }
 
-double LogDet(const Eigen::MatrixXd& a) { return 2 * Eigen::MatrixXd(a.llt().matrixL()).diagonal().array().log().sum(); }
+double LogDet(const Eigen::MatrixXd& a) {
+  return 2 * Eigen::MatrixXd(a.llt().matrixL()).diagonal().array().log().sum();
+}
 
 // sum over r != s of I(z_r; z_s) = 0.5 (log det C_rr + log det C_ss - log det C_{rs}), the 4 x 4 joint determinant.
-Eigen::VectorXd ClosedFormGains(const Eigen::MatrixXd& h, const Eigen::MatrixXd& cov, double noise_px2) {
-  const Eigen::MatrixXd c = h * cov * h.transpose() + noise_px2 * Eigen::MatrixXd::Identity(h.rows(), h.rows());
+Eigen::VectorXd ClosedFormGains(const CandidateSlots& candidates, double noise_px2) {
+  const Eigen::MatrixXd h = StackedJacobians(candidates);
+  const Eigen::MatrixXd c =
+      h * candidates.marker_cov * h.transpose() + noise_px2 * Eigen::MatrixXd::Identity(h.rows(), h.rows());
   const Eigen::Index n = h.rows() / 2;
   Eigen::VectorXd gains = Eigen::VectorXd::Zero(n);
   for (Eigen::Index s = 0; s < n; ++s) {
@@ -52,36 +50,39 @@ Eigen::VectorXd ClosedFormGains(const Eigen::MatrixXd& h, const Eigen::MatrixXd&
   return gains;
 }
 
+// cameras[i] views marker[i]; camera k looks from its own side at 100 px a metre.
+CandidateSlots AffineViews(const std::vector<std::pair<int, int>>& slots, const Eigen::MatrixXd& marker_cov) {
+  CandidateSlots c;
+  c.marker_cov = marker_cov;
+  for (const auto& [m, k] : slots) {
+    const double angle = 0.7 * k;
+    camera::Matrix23d view;
+    view << std::cos(angle), std::sin(angle), 0, 0, 0, 1;
+    c.slots.emplace_back(MarkerIndex(m), CameraIndex(k));
+    c.jacobians.push_back(100 * view);
+  }
+  return c;
+}
+
 TEST(NextBestClick, GainsAreTheClosedFormMutualInformationOfALinearGaussianCase) {
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
-  const int state = 5, slots = 70;  // more slots than a block, so pairs across blocks count too
-  const Eigen::MatrixXd root = Eigen::MatrixXd::NullaryExpr(state, state, [&] { return normal(rng); });
-  const Eigen::MatrixXd cov = root * root.transpose() + 0.1 * Eigen::MatrixXd::Identity(state, state);
-  const Eigen::MatrixXd h = Eigen::MatrixXd::NullaryExpr(2 * slots, state, [&] { return 3 * normal(rng); });
+  const int markers = 6;
+  const Eigen::MatrixXd root = Eigen::MatrixXd::NullaryExpr(3 * markers, 3 * markers, [&] { return normal(rng); });
+  CandidateSlots c;
+  c.marker_cov = 0.01 * (root * root.transpose() + Eigen::MatrixXd::Identity(3 * markers, 3 * markers));
+  for (int m = 0; m < markers; ++m) {
+    for (int k = 0; k < 2 + m; ++k) {  // markers seen by 2 to 7 cameras
+      c.slots.emplace_back(MarkerIndex(m), CameraIndex(k));
+      c.jacobians.push_back(camera::Matrix23d::NullaryExpr([&] { return 50 * normal(rng); }));
+    }
+  }
   const double noise_px2 = 2.5;
-  const Eigen::VectorXd expected = ClosedFormGains(h, cov, noise_px2);
-  filter::SigmaPointOptions merwe;
-  merwe.weights = filter::SigmaWeights::kMerwe;  // a negative centre weight
-  for (const filter::SigmaPointOptions& options : {filter::SigmaPointOptions{}, merwe}) {
-    const LinearSlots linear = Project(h, cov, options);
-    const Eigen::VectorXd gains = ClickGains(linear.pixels, linear.wm, linear.wc, noise_px2);
-    ASSERT_EQ(gains.size(), slots);
-    for (Eigen::Index i = 0; i < slots; ++i) EXPECT_NEAR(gains(i), expected(i), 1e-8 * expected(i)) << "slot " << i;
-    EXPECT_GT(expected.minCoeff(), 0);
-  }
-}
-
-// Two markers a, b (3-D points, one state) seen by affine cameras: rows 2 per (marker, camera).
-Eigen::MatrixXd AffineViews(const std::vector<std::pair<int, int>>& slots, int markers) {
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(2 * static_cast<Eigen::Index>(slots.size()), 3 * markers);
-  for (size_t i = 0; i < slots.size(); ++i) {
-    const double angle = 0.7 * slots[i].second;  // camera k looks from its own side
-    Eigen::Matrix<double, 2, 3> view;
-    view << std::cos(angle), std::sin(angle), 0, 0, 0, 1;
-    h.block<2, 3>(2 * static_cast<Eigen::Index>(i), 3 * slots[i].first) = 100 * view;  // 100 px a metre
-  }
-  return h;
+  const Eigen::VectorXd expected = ClosedFormGains(c, noise_px2);
+  const Eigen::VectorXd gains = ClickGains(c, noise_px2);
+  ASSERT_EQ(gains.size(), static_cast<Eigen::Index>(c.slots.size()));
+  for (Eigen::Index i = 0; i < gains.size(); ++i) EXPECT_NEAR(gains(i), expected(i), 1e-9 * expected(i)) << i;
+  EXPECT_GT(expected.minCoeff(), 0);
 }
 
 TEST(NextBestClick, AMarkerSeenByManyCamerasWithWideEllipsesBeatsTightOrFewViews) {
@@ -92,9 +93,7 @@ TEST(NextBestClick, AMarkerSeenByManyCamerasWithWideEllipsesBeatsTightOrFewViews
   for (int k = 0; k < 2; ++k) slots.emplace_back(2, k);
   Eigen::VectorXd sd(9);
   sd << 0.1, 0.1, 0.1, 0.01, 0.01, 0.01, 0.1, 0.1, 0.1;  // metres: 10 px and 1 px ellipses
-  const Eigen::MatrixXd cov = sd.array().square().matrix().asDiagonal();
-  const LinearSlots linear = Project(AffineViews(slots, 3), cov, {});
-  const Eigen::VectorXd gains = ClickGains(linear.pixels, linear.wm, linear.wc, 1);
+  const Eigen::VectorXd gains = ClickGains(AffineViews(slots, sd.array().square().matrix().asDiagonal()), 1);
   const double wide_many = gains.head(6).minCoeff();
   EXPECT_GT(wide_many, gains.segment(6, 6).maxCoeff()) << "a tight marker's click tells little";
   EXPECT_GT(wide_many, gains.tail(2).maxCoeff()) << "a marker seen by two cameras has one other slot to inform";
@@ -103,8 +102,7 @@ TEST(NextBestClick, AMarkerSeenByManyCamerasWithWideEllipsesBeatsTightOrFewViews
 
 TEST(NextBestClick, AnIndependentSlotGainsNothing) {
   const std::vector<std::pair<int, int>> slots = {{0, 0}, {0, 1}, {1, 0}};
-  const LinearSlots linear = Project(AffineViews(slots, 2), 0.01 * Eigen::MatrixXd::Identity(6, 6), {});
-  const Eigen::VectorXd gains = ClickGains(linear.pixels, linear.wm, linear.wc, 1);
+  const Eigen::VectorXd gains = ClickGains(AffineViews(slots, 0.01 * Eigen::MatrixXd::Identity(6, 6)), 1);
   EXPECT_NEAR(gains(2), 0, 1e-12) << "marker 1 shares nothing with marker 0";
   EXPECT_GT(gains(0), 0.5);
   EXPECT_NEAR(gains(0), gains(1), 1e-12) << "I(z_0; z_1) counts for both";
@@ -128,6 +126,11 @@ TEST(NextBestClick, SuggestsOnlyUnlabelledShownSlotsAndNoneOnceAllAreLabelled) {
   for (int click = 0; click < 4; ++click) {
     const std::optional<ClickSuggestion> s = SuggestNextClick(session);
     ASSERT_TRUE(s);
+    const std::vector<ClickSuggestion> ranked = RankClicks(session);
+    ASSERT_GT(ranked.size(), 100u);
+    EXPECT_EQ(ranked.front().marker, s->marker);
+    EXPECT_EQ(ranked.front().camera, s->camera);
+    for (size_t i = 1; i < ranked.size(); ++i) EXPECT_GE(ranked[i - 1].gain_nats, ranked[i].gain_nats);
     EXPECT_FALSE(session.provenance(s->marker, s->camera)) << "click " << click;
     EXPECT_TRUE(session.prediction(s->marker, s->camera).shown);
     EXPECT_GT(s->gain_nats, 0);
@@ -139,6 +142,28 @@ TEST(NextBestClick, SuggestsOnlyUnlabelledShownSlotsAndNoneOnceAllAreLabelled) {
   EXPECT_FALSE(SuggestNextClick(session)) << "no unlabelled slot is left";
 }
 
+TEST(NextBestClick, TheLinearisedSlotCovariancesAreTheGuidanceEllipses) {
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Filtered());
+  LabelFrameFromTruth(session, scene, 0);
+  session.BeginFrame(1);
+  const std::optional<CandidateSlots> c = PredictCandidates(session);
+  ASSERT_TRUE(c);
+  ASSERT_GT(c->slots.size(), 150u);
+  std::vector<double> errors;
+  for (size_t i = 0; i < c->slots.size(); ++i) {
+    const auto [marker, camera] = c->slots[i];
+    const Eigen::Matrix2d linearised =
+        c->jacobians[i] * c->marker_cov.block<3, 3>(3 * marker.value, 3 * marker.value) * c->jacobians[i].transpose();
+    const Eigen::Matrix2d& ellipse = session.prediction(marker, camera).cov_px2;  // the full camera model's
+    errors.push_back((linearised - ellipse).norm() / ellipse.norm());
+  }
+  // The widest ellipses (16 px, a marker spread over 5 cm at 3 m) differ by up to 9%, the median by 1.6%.
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.03) << "the projection is nearly linear over a marker's spread";
+  EXPECT_LT(errors.back(), 0.1);
+}
+
 TEST(NextBestClick, ReprojectionGuidanceSuggestsNothing) {
   const FlightScene scene = MakeFlightScene({.cameras = 4, .seconds = 0.05, .distance_m = 6});
   LabellingOptions options;
@@ -146,29 +171,33 @@ TEST(NextBestClick, ReprojectionGuidanceSuggestsNothing) {
   LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), options);
   LabelFrameFromTruth(session, scene, 0);
   session.BeginFrame(1);
-  session.Click(MarkerIndex(0), CameraIndex(0), scene.tracks.Get(camera::FrameIndex(1), MarkerIndex(0), CameraIndex(0)));
-  session.Click(MarkerIndex(0), CameraIndex(1), scene.tracks.Get(camera::FrameIndex(1), MarkerIndex(0), CameraIndex(1)));
+  session.Click(MarkerIndex(0), CameraIndex(0),
+                scene.tracks.Get(camera::FrameIndex(1), MarkerIndex(0), CameraIndex(0)));
+  session.Click(MarkerIndex(0), CameraIndex(1),
+                scene.tracks.Get(camera::FrameIndex(1), MarkerIndex(0), CameraIndex(1)));
   ASSERT_TRUE(session.prediction(MarkerIndex(0), CameraIndex(2)).shown) << "a reprojection to suggest from";
   EXPECT_FALSE(SuggestNextClick(session));
 }
 
 TEST(NextBestClick, TheAnnotatorFollowingTheSuggestionLeavesNoLabelWrong) {
-  const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.1});
-  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Filtered());
-  AnnotatorOptions careful;
-  careful.click_noise_px = 0.3;  // no click lands beyond the tolerance by chance
-  careful.click_order = ClickOrder::kNextBest;
-  const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.tracks, careful);
-  EXPECT_EQ(result.missed, 0);
-  EXPECT_EQ(result.spurious, 0);
-  EXPECT_EQ(result.share_beyond_tolerance, 0);
-  int actions = 0;
-  for (size_t f = 1; f < result.frames.size(); ++f) actions += result.frames[f].actions();
-  EXPECT_LT(actions, 34 * 8 * static_cast<int>(result.frames.size() - 1)) << "fewer than a click per visible slot";
+  const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.06});
+  for (ClickOrder order : {ClickOrder::kNextBest, ClickOrder::kNextBestWrong}) {
+    LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Filtered());
+    AnnotatorOptions careful;
+    careful.click_noise_px = 0.3;  // no click lands beyond the tolerance by chance
+    careful.click_order = order;
+    const AnnotationResult result = SimulateAnnotator(session, scene.bat, scene.tracks, careful);
+    EXPECT_EQ(result.missed, 0) << ClickOrderName(order);
+    EXPECT_EQ(result.spurious, 0);
+    EXPECT_EQ(result.share_beyond_tolerance, 0);
+    int actions = 0;
+    for (size_t f = 1; f < result.frames.size(); ++f) actions += result.frames[f].actions();
+    EXPECT_LT(actions, 34 * 8 * static_cast<int>(result.frames.size() - 1)) << "fewer than a click per visible slot";
+  }
 }
 
 TEST(NextBestClick, ClickOrderNamesRoundTrip) {
-  for (ClickOrder order : {ClickOrder::kWorstFirst, ClickOrder::kNextBest})
+  for (ClickOrder order : {ClickOrder::kWorstFirst, ClickOrder::kNextBest, ClickOrder::kNextBestWrong})
     EXPECT_EQ(ParseClickOrder(ClickOrderName(order)), order);
   EXPECT_FALSE(ParseClickOrder("best"));
 }
