@@ -49,6 +49,7 @@ add_executable(chiro_tests
   labelling/cross_view_check_test.cpp
   labelling/auto_label_test.cpp
   labelling/label_policy_test.cpp
+  labelling/next_best_click_test.cpp
   session/project_test.cpp
   demo/demo_project_test.cpp
   video/frame_source_test.cpp

@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 
+#include "core/labelling/next_best_click.h"
 #include "core/util/check.h"
 #include "core/util/field_check.h"
 
@@ -188,8 +189,29 @@ class Annotator {
     }
   }
 
+  // The next-best click while some shown prediction is wrong: the suggestion cannot reach a marker with no
+  // prediction, which worst-first corrects after.
+  bool CorrectSuggested() {
+    bool shown_wrong = false;
+    for (int m = 0; m < truth_.num_points() && !shown_wrong; ++m)
+      for (int k = 0; k < truth_.num_cameras && !shown_wrong; ++k)
+        shown_wrong = !Labelled(m, k) && PredictionOf(m, k).shown && Wrongness(m, k) > 0;
+    if (!shown_wrong) return false;
+    for (const ClickSuggestion& s : RankClicks(session_)) {
+      if (options_.click_order == ClickOrder::kNextBestWrong && Wrongness(s.marker.value, s.camera.value) == 0)
+        continue;
+      Correct(s.marker.value, s.camera.value);
+      return true;
+    }
+    return false;
+  }
+
   void FilterLoop() {
     RecordFirstLook();
+    if (options_.click_order != ClickOrder::kWorstFirst) {
+      while (CorrectSuggested()) {
+      }
+    }
     while (CorrectWorst(0, truth_.num_points())) {
     }
     if (session_.AcceptAllPredictions() > 0) ++effort_.accept_all;
@@ -268,6 +290,22 @@ class Annotator {
 };
 
 }  // namespace
+
+std::optional<ClickOrder> ParseClickOrder(const std::string& text) {
+  if (text == "worst") return ClickOrder::kWorstFirst;
+  if (text == "next-best") return ClickOrder::kNextBest;
+  if (text == "next-best-wrong") return ClickOrder::kNextBestWrong;
+  return std::nullopt;
+}
+
+const char* ClickOrderName(ClickOrder order) {
+  switch (order) {
+    case ClickOrder::kWorstFirst: return "worst";
+    case ClickOrder::kNextBest: return "next-best";
+    case ClickOrder::kNextBestWrong: return "next-best-wrong";
+  }
+  return "?";
+}
 
 util::Status AnnotatorOptions::Check() const {
   if (auto fields = util::CheckFields({

@@ -17,7 +17,13 @@
 //              correct the worst one; the filter re-corrects the frame and the
 //              annotator looks again; then one action accepts every shown
 //              prediction. Until the filter starts (first frame) it works as
-//              reproject.
+//              reproject. With ClickOrder::kNextBest it corrects, while some
+//              shown prediction is wrong, the slot that SuggestNextClick
+//              (next_best_click.h) suggests instead: a click, or "not visible"
+//              where the marker is not, and a click even where the prediction
+//              is right, as a person who follows the suggestion does; with
+//              kNextBestWrong it passes over suggestions whose prediction is
+//              right (looking costs no action) and corrects the first wrong one.
 // With an online prior the annotator fits it as the workbench does, in line
 // after each frame when it is due (online_prior.h).
 // On pixels (AnnotatorOptions::frames set), the filter mode auto-labels each
@@ -33,6 +39,7 @@
 #include <functional>
 #include <optional>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "core/camera/point_tracks.h"
@@ -44,12 +51,19 @@
 
 namespace chiro::labelling {
 
+// Which slot the filter mode corrects next: the wrong prediction furthest from the truth, the workbench's
+// suggestion (next_best_click.h), or its best-ranked suggestion whose prediction is wrong.
+enum class ClickOrder { kWorstFirst, kNextBest, kNextBestWrong };
+std::optional<ClickOrder> ParseClickOrder(const std::string& text);  // "worst" | "next-best" | "next-best-wrong"
+const char* ClickOrderName(ClickOrder order);
+
 struct AnnotatorOptions {
   double tolerance_px = 2;
   double click_noise_px = 0.5;  // standard deviation per coordinate
   unsigned seed = 1;
   LabelPolicy policy;  // the workbench's: which clicks it would flag
   std::optional<OnlinePriorOptions> online_prior{};
+  ClickOrder click_order = ClickOrder::kWorstFirst;
   // One decoded image per camera of a frame: set, the filter mode auto-labels from them.
   std::function<std::vector<cv::Mat>(int frame)> frames{};
   AutoLabelOptions auto_label{};
