@@ -147,6 +147,18 @@ void LabellingSession::PutFrameLabels(const std::vector<FrameLabel>& labels) {
   if (!labels.empty()) Refresh();
 }
 
+void LabellingSession::RemoveFrameLabels(const std::vector<std::pair<MarkerIndex, CameraIndex>>& slots) {
+  CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
+  for (const auto& [marker, camera] : slots) {
+    labels_.Set(camera::FrameIndex(frame_), marker, camera,
+                Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    Slot(frame_, marker.value, camera.value).reset();
+  }
+  if (slots.empty()) return;
+  Invalidate(frame_);
+  Refresh();
+}
+
 const Prediction& LabellingSession::prediction(MarkerIndex marker, CameraIndex camera) const {
   return predictions_[Index(marker.value, camera.value)];
 }

@@ -116,6 +116,8 @@ class LabellingSession {
   void Remove(const LabelKey& key);
   // Many labels of the current frame with one refresh of the guidance (auto-labelling puts a frame's blobs at once).
   void PutFrameLabels(const std::vector<FrameLabel>& labels);
+  // Clears many labels of the current frame with one refresh (undoing a frame's auto labels).
+  void RemoveFrameLabels(const std::vector<std::pair<MarkerIndex, CameraIndex>>& slots);
   // After labels were Put: starts the filter at the first frame with enough
   // labelled markers, as finishing that frame would have. Returns that frame or -1.
   int StartFilterFromLabels();

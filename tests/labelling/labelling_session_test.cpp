@@ -136,6 +136,35 @@ TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
   EXPECT_LT((clicked.prediction(m, k).mean_px - loaded.prediction(m, k).mean_px).norm(), 1e-9);
 }
 
+TEST(LabellingSession, AFramesLabelsPutAndRemovedAtOncePredictAsOneByOne) {
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
+  LabelFrameFromTruth(session, scene, 0);
+  LabelFrameFromTruth(session, scene, 1);
+  session.BeginFrame(2);
+  const MarkerIndex watched(20);
+  const CameraIndex here(3);
+  const Prediction before = session.prediction(watched, here);
+  std::vector<FrameLabel> labels;
+  std::vector<std::pair<MarkerIndex, CameraIndex>> slots;
+  for (int m = 0; m < 10; ++m) {
+    for (int k = 0; k < 6; ++k) {
+      labels.push_back({MarkerIndex(m), CameraIndex(k), scene.tracks.Get(Key(2, m, k)), LabelProvenance::kAuto});
+      slots.emplace_back(MarkerIndex(m), CameraIndex(k));
+    }
+  }
+  session.PutFrameLabels(labels);
+  const Prediction put = session.prediction(watched, here);
+  EXPECT_GT((put.mean_px - before.mean_px).norm(), 1e-6) << "the labels corrected the frame";
+  session.RemoveFrameLabels(slots);
+  EXPECT_FALSE(session.provenance(MarkerIndex(0), here));
+  EXPECT_FALSE(session.labels().Get(Key(2, 0, 3)).allFinite());
+  EXPECT_LT((session.prediction(watched, here).mean_px - before.mean_px).norm(), 1e-9);
+  EXPECT_LT((session.prediction(watched, here).cov_px2 - before.cov_px2).norm(), 1e-9);
+  for (const FrameLabel& label : labels) session.Put(Key(2, label.marker.value, label.camera.value), label.px, label.provenance);
+  EXPECT_LT((session.prediction(watched, here).mean_px - put.mean_px).norm(), 1e-9) << "one by one, the same";
+}
+
 TEST(LabellingSession, EditingAnEarlierFrameRefiltersAndUndoingRestores) {
   const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.2});
   LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
