@@ -83,6 +83,7 @@ if(CHIRO_GUI)
     gui/background_job_test.cpp
     gui/document_saves_test.cpp
     gui/process_test.cpp
+    gui/follow_the_bat_test.cpp
     widgets/camera_tile_test.cpp
     widgets/skeleton_view_test.cpp
     support/scene.cpp)

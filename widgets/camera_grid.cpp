@@ -18,6 +18,7 @@ void CameraGrid::SetCameraCount(int count) {
     connect(tile, &CameraTile::clicked, this, &CameraGrid::tileClicked);
     connect(tile, &CameraTile::labelMoved, this, &CameraGrid::labelMoved);
     connect(tile, &CameraTile::hovered, this, &CameraGrid::tileHovered);
+    connect(tile, &CameraTile::viewMovedByHand, this, &CameraGrid::tileViewMovedByHand);
     connect(tile, &CameraTile::doubleClicked, this,
             [this](int camera) { ShowSingle(single_ == camera ? -1 : camera); });
     tiles_.push_back(tile);

@@ -27,6 +27,7 @@ class CameraGrid : public QWidget {
   void tileClicked(int camera, Eigen::Vector2d image_px);
   void labelMoved(camera::MarkerIndex marker, camera::CameraIndex camera, Eigen::Vector2d image_px);
   void tileHovered(int camera);
+  void tileViewMovedByHand(int camera);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;

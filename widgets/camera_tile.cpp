@@ -92,6 +92,12 @@ void CameraTile::ZoomAt(double zoom, const Eigen::Vector2d& centre_px) {
   update();
 }
 
+double CameraTile::ZoomToFit(const Eigen::Vector2d& size_px) const {
+  const double whole = Scale() / zoom_;  // widget pixels per image pixel at zoom 1
+  const double fit = std::min(width() / (whole * size_px.x()), height() / (whole * size_px.y()));
+  return std::clamp(fit, 1.0, kMaxZoom);
+}
+
 Eigen::Vector2d CameraTile::ImageSize() const {
   return image_.empty() ? Eigen::Vector2d(1280, 720)
                         : Eigen::Vector2d(image_.cols, image_.rows);  // 720p until a frame arrives
@@ -317,6 +323,7 @@ void CameraTile::mouseMoveEvent(QMouseEvent* event) {
   if (press_ && (press_button_ == Qt::RightButton || press_button_ == Qt::MiddleButton) && zoom_ > 1) {
     const QPointF moved = event->position() - *press_;
     centre_px_ = press_centre_px_ - Eigen::Vector2d(moved.x(), moved.y()) / Scale();
+    emit viewMovedByHand(camera_);
   } else if (press_ && dragged_marker_ >= 0 && QLineF(*press_, event->position()).length() > kClickSlopPx) {
     for (LabelMark& label : overlay_.labels)
       if (label.marker == dragged_marker_) label.px = ImageFromWidget(event->position());  // feedback only
@@ -357,6 +364,7 @@ void CameraTile::wheelEvent(QWheelEvent* event) {
     centre_px_ = anchor - Eigen::Vector2d(offset.x(), offset.y()) / Scale();
   }
   update();
+  emit viewMovedByHand(camera_);
 }
 
 void CameraTile::leaveEvent(QEvent*) {

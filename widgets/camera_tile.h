@@ -6,7 +6,8 @@
 // Intent goes out through signals in image pixels; the tile changes nothing.
 // Mouse: left click labels, left drag on a label moves it, right or middle
 // drag pans, the wheel zooms about the cursor, a double click on the header
-// (name and frame) enlarges.
+// (name and frame) enlarges. The wheel and a pan say so (viewMovedByHand), so
+// what zooms the tile by itself (following the bat) leaves it alone after.
 #pragma once
 
 #include <QImage>
@@ -36,6 +37,7 @@ class CameraTile : public QWidget {
   void ResetView();
   void ZoomBy(double factor);
   void ZoomAt(double zoom, const Eigen::Vector2d& centre_px);  // zoom 1: the whole image
+  double ZoomToFit(const Eigen::Vector2d& size_px) const;      // the largest zoom that shows this many image pixels
 
   const TileOverlay& overlay() const { return overlay_; }
   bool loading() const { return loading_; }
@@ -49,6 +51,7 @@ class CameraTile : public QWidget {
   void labelMoved(camera::MarkerIndex marker, camera::CameraIndex camera, Eigen::Vector2d image_px);
   void doubleClicked(int camera);
   void hovered(int camera);  // the mouse moved over this tile
+  void viewMovedByHand(int camera);  // the wheel zoomed or a drag panned
 
  protected:
   void paintEvent(QPaintEvent* event) override;

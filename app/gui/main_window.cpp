@@ -43,6 +43,7 @@ MainWindow::MainWindow() {
     if (document_) document_->ClickLabel(camera, px);
   });
   connect(grid_, &widgets::CameraGrid::tileHovered, this, [this](int camera) { last_camera_ = camera; });
+  connect(grid_, &widgets::CameraGrid::tileViewMovedByHand, this, [this](int camera) { follower_.LeaveAlone(camera); });
   connect(grid_, &widgets::CameraGrid::labelMoved, this,
           [this](camera::MarkerIndex marker, camera::CameraIndex camera, Eigen::Vector2d px) {
             last_camera_ = camera.value;
@@ -205,6 +206,7 @@ void MainWindow::RefreshOverlays() {
     grid_->tile(k)->SetOverlay(std::move(overlays[static_cast<size_t>(k)]));
     RefreshTileImage(k);  // the header counts labels
   }
+  follower_.Follow(*grid_);
 }
 
 void MainWindow::RefreshMarkerStatus() {

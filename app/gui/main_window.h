@@ -10,6 +10,7 @@
 #include <memory>
 #include <set>
 
+#include "app/gui/bat_follower.h"
 #include "app/gui/workbench_document.h"
 #include "core/export/project_export.h"
 #include "widgets/tile_overlay.h"
@@ -59,6 +60,7 @@ class MainWindow : public QMainWindow {
   void ShowCameraAlone(int camera);  // -1: the grid
   // Zooms every tile about the mean of its labels and predictions (for screenshots).
   void ZoomOnTheBat(double zoom);
+  const BatFollower& follower() const { return follower_; }
   // Scripted runs (tests, --screenshot) report problems on stderr, not in dialogs.
   void SetScripted(bool on) { scripted_ = on; }
   const QStringList& reported() const { return reported_; }
@@ -102,7 +104,9 @@ class MainWindow : public QMainWindow {
   QAction* undo_action_ = nullptr;
   QAction* redo_action_ = nullptr;
   QAction* play_action_ = nullptr;
+  QAction* follow_action_ = nullptr;
   widgets::OverlayVisibility show_;
+  BatFollower follower_;
   QTimer play_timer_;
   QTimer decoded_timer_;
   std::set<int> decoded_tiles_;  // cameras whose current frame arrived since the last batch

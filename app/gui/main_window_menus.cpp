@@ -123,11 +123,22 @@ void MainWindow::BuildMenus() {
   toggle(tr("&Reprojection"), QKeySequence(Qt::Key_R), &widgets::OverlayVisibility::reprojection);
   toggle(tr("Marker &names"), QKeySequence(Qt::Key_N), &widgets::OverlayVisibility::names);
   view->addSeparator();
-  view->addAction(tr("Zoom &in (this camera)"), QKeySequence(Qt::Key_Plus), this,
-                  [this] { grid_->tile(ActiveCamera())->ZoomBy(1.5); });
+  follow_action_ = view->addAction(tr("Follow the &bat (every camera)"));
+  follow_action_->setShortcut(QKeySequence(Qt::Key_B));
+  follow_action_->setCheckable(true);
+  connect(follow_action_, &QAction::toggled, this, [this](bool on) {
+    follower_.SetOn(on);
+    follower_.Follow(*grid_);
+  });
+  auto zoom_by_hand = [this](double factor) {
+    follower_.LeaveAlone(ActiveCamera());
+    grid_->tile(ActiveCamera())->ZoomBy(factor);
+  };
+  view->addAction(tr("Zoom &in (this camera)"), QKeySequence(Qt::Key_Plus), this, [zoom_by_hand] { zoom_by_hand(1.5); });
   view->addAction(tr("Zoom &out (this camera)"), QKeySequence(Qt::Key_Minus), this,
-                  [this] { grid_->tile(ActiveCamera())->ZoomBy(1 / 1.5); });
+                  [zoom_by_hand] { zoom_by_hand(1 / 1.5); });
   view->addAction(tr("Reset &zoom (all cameras)"), QKeySequence(Qt::Key_0), this, [this] {
+    follow_action_->setChecked(false);  // else the next frame would zoom them again
     for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->ResetView();
   });
   QAction* magnifier = view->addAction(tr("&Magnifier"));
