@@ -20,6 +20,7 @@ constexpr double kMaxZoom = 40;
 constexpr int kMagnifierPx = 160;
 constexpr double kMagnification = 6;                      // image pixels to magnifier pixels
 const double kEllipseChi2 = math::ChiSquareTwoDof(0.95);  // the predictions' 95% ellipses
+const QColor kDoubtColour(255, 150, 0);                   // doubtful proposals: apart from every marker's colour
 
 QImage WrapBgr(const cv::Mat& bgr) {
   return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888);
@@ -237,6 +238,16 @@ void CameraTile::DrawOverlay(QPainter& painter) {
       const double r = current ? 5 : 3;
       painter.drawLine(at + QPointF(-r, 0), at + QPointF(r, 0));
       painter.drawLine(at + QPointF(0, -r), at + QPointF(0, r));
+    }
+  }
+  if (o.show.predictions) {
+    for (const DoubtMark& doubt : o.doubtful) {
+      const QPointF at = WidgetFromImage(doubt.px);
+      const bool current = doubt.marker == o.current_marker;
+      painter.setPen(QPen(kDoubtColour, current ? 3 : 2, Qt::DashLine));
+      painter.setBrush(Qt::NoBrush);
+      painter.drawEllipse(at, 10, 10);
+      painter.drawText(at + QPointF(11, -9), "?");
     }
   }
   if (o.show.reprojection && o.reprojection) {

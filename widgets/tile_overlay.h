@@ -28,6 +28,14 @@ struct PredictionMark {
   QColor color;
 };
 
+// A blob auto-labelling found but does not trust (a shared blob, a crowded gate, a cross-view outlier): drawn
+// apart, as an orange dashed ring with "?", for a person to accept or correct.
+struct DoubtMark {
+  int marker = 0;
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();
+  QString reason;  // the status bar's words
+};
+
 struct Reprojection {
   Eigen::Vector2d px = Eigen::Vector2d::Zero();  // the triangulated current marker, projected
   std::optional<Eigen::Vector2d> label_px;       // its label here, for the residual
@@ -41,6 +49,7 @@ struct TileOverlay {
   int current_marker = -1;
   std::vector<LabelMark> labels;
   std::vector<PredictionMark> predictions;             // unlabelled markers only
+  std::vector<DoubtMark> doubtful;                     // unlabelled markers only, with the predictions
   std::vector<std::vector<Eigen::Vector2d>> epipolar;  // curves of the current marker
   std::optional<Reprojection> reprojection;
   std::vector<QString> marker_names;  // for OverlayVisibility::names

@@ -52,6 +52,41 @@ nlohmann::json Summary(const std::vector<double>& ms) {
   return {{"median_ms", util::Median(ms)}, {"max_ms", *std::max_element(ms.begin(), ms.end())}, {"count", ms.size()}};
 }
 
+// Track forward from frame 1 (the demo's last labelled frame) for `frames` frames, as the person starts it
+// (again after each stop at doubtful proposals, leaving them), then undone.
+nlohmann::json TrackForwardFigures(MainWindow& window, int frames) {
+  WorkbenchDocument& doc = *window.document();
+  TrackForward& track = *window.track_forward();
+  const int undo_index = doc.undo_stack()->index();
+  doc.SetFrame(std::min(1, doc.num_frames() - 1));
+  UntilShownAndPainted(window);
+  std::vector<double> frame_ms, auto_label_ms;
+  int stops = 0;
+  double wall_ms = 0;
+  while (static_cast<int>(frame_ms.size()) < frames) {
+    const auto start = Clock::now();
+    track.Start(&doc, frames - static_cast<int>(frame_ms.size()));
+    TrackForward::End end = TrackForward::End::kStopped;
+    QMetaObject::Connection done =
+        QObject::connect(&track, &TrackForward::finished, [&end](TrackForward::End e, const QString&) { end = e; });
+    while (track.running()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+    QObject::disconnect(done);
+    window.grid()->repaint();  // its last frame shown too
+    wall_ms += MsSince(start);
+    frame_ms.insert(frame_ms.end(), track.frame_ms().begin(), track.frame_ms().end());
+    auto_label_ms.insert(auto_label_ms.end(), track.auto_label_ms().begin(), track.auto_label_ms().end());
+    if (end != TrackForward::End::kDoubtful) break;
+    ++stops;  // and on from there, as the person presses T again
+  }
+  doc.undo_stack()->setIndex(undo_index);
+  if (frame_ms.empty()) return {{"frames", 0}};
+  return {{"frames", frame_ms.size()},
+          {"fps", 1000.0 * static_cast<double>(frame_ms.size()) / wall_ms},
+          {"frame_median_ms", util::Median(frame_ms)},
+          {"auto_label_median_ms", util::Median(auto_label_ms)},
+          {"stops_at_doubtful", stops}};
+}
+
 }  // namespace
 
 nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& options) {
@@ -130,6 +165,7 @@ nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& op
     doc.undo_stack()->undo();
   }
   if (!click.empty()) out["click"] = Summary(click);
+  out["track_forward"] = TrackForwardFigures(window, options.tracked_frames);
   return out;
 }
 

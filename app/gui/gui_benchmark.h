@@ -5,7 +5,11 @@
 //   play    frames per second of uninterrupted stepping (the 20 fps target);
 //   jump    a random frame until every tile shows it (the 1 s target);
 //   click   a label click until every tile's predictions are rebuilt and
-//           repainted (the 30 ms target); each click is undone afterwards.
+//           repainted (the 30 ms target); each click is undone afterwards;
+//   track_forward  Track forward from the last labelled frame, every frame
+//           stepped to, auto-labelled and shown (the 10 frames/s target); where
+//           it stops at doubtful proposals the benchmark starts it again (they
+//           stay unlabelled); undone afterwards.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -18,6 +22,7 @@ struct GuiBenchmarkOptions {
   int steps = 40;
   int jumps = 10;
   int clicks = 20;
+  int tracked_frames = 20;
   unsigned seed = 1;
 };
 

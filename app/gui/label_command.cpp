@@ -21,4 +21,18 @@ void LabelCommand::undo() {
   document_->ApplyLabel(key_, before_.label, before_.flagged);
 }
 
+FrameLabelsCommand::FrameLabelsCommand(WorkbenchDocument* document, int frame, Edits before, Edits after,
+                                       const QString& text)
+    : QUndoCommand(text), document_(document), frame_(frame), before_(std::move(before)), after_(std::move(after)) {}
+
+void FrameLabelsCommand::redo() {
+  document_->SetFrame(frame_);
+  document_->ApplyFrameLabels(after_);
+}
+
+void FrameLabelsCommand::undo() {
+  document_->SetFrame(frame_);
+  document_->ApplyFrameLabels(before_);
+}
+
 }  // namespace chiro::gui

@@ -1,6 +1,8 @@
 // One label edit as an undo command: the label before and after (nullopt: none),
 // each with its Mahalanobis-gate flag, so that redo brings the flag back too.
-// A drag is one command (the tile reports it on release).
+// A drag is one command (the tile reports it on release). FrameLabelsCommand
+// is many labels of one frame as one step (an auto-labelled frame), applied
+// with one refresh of the guidance.
 #pragma once
 
 #include <QUndoCommand>
@@ -25,6 +27,19 @@ class LabelCommand : public QUndoCommand {
   WorkbenchDocument* document_;
   LabelKey key_;
   State before_, after_;
+};
+
+class FrameLabelsCommand : public QUndoCommand {
+ public:
+  using Edits = std::vector<WorkbenchDocument::FrameEdit>;
+  FrameLabelsCommand(WorkbenchDocument* document, int frame, Edits before, Edits after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  WorkbenchDocument* document_;
+  int frame_;
+  Edits before_, after_;
 };
 
 }  // namespace chiro::gui

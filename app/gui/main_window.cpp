@@ -36,6 +36,7 @@ MainWindow::MainWindow() {
   status_ = new QLabel(this);
   statusBar()->addWidget(status_, 1);
   BuildFrameBar();
+  BuildTrackingBar();
   BuildDocks();
   BuildMenus();
   connect(grid_, &widgets::CameraGrid::tileClicked, this, [this](int camera, Eigen::Vector2d px) {
@@ -70,6 +71,7 @@ MainWindow::MainWindow() {
 // The docks are destroyed after the document (as children of the window): their
 // jobs are abandoned first, so no finishing step reaches a document that has gone.
 MainWindow::~MainWindow() {
+  track_->Stop();
   tuning_dock_->SetDocument(nullptr);
   gpdm_dock_->SetDocument(nullptr, nullptr);
 }
@@ -88,6 +90,7 @@ bool MainWindow::OpenProject(const QString& path) {
     return false;
   }
   play_timer_.stop();
+  track_->Stop();                      // it steps the old document
   tuning_dock_->SetDocument(nullptr);  // its run's finishing step writes to the old document
   gpdm_dock_->SetDocument(nullptr, nullptr);
   document_ = std::move(*opened);
@@ -168,6 +171,7 @@ void MainWindow::ShowFrame(int frame) {
   frame_box_->setValue(frame);
   timeline_->SetCurrentFrame(frame);
   decoded_tiles_.clear();
+  doubt_cursor_ = -1;
   RefreshOverlays();  // and every tile's image
   RefreshMarkerStatus();
 }

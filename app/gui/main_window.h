@@ -1,7 +1,8 @@
 // The workbench window: the camera grid, the frame controls and completeness
 // timeline, the marker list, image and labelling options, menus and shortcuts.
 // It shows one WorkbenchDocument and turns what the person does into its calls.
-// The menus and their dialogs are in main_window_menus.cpp.
+// The menus and their dialogs are in main_window_menus.cpp; auto-labelling
+// (a frame, the doubtful proposals, Track forward) in main_window_auto_label.cpp.
 #pragma once
 
 #include <QMainWindow>
@@ -11,11 +12,14 @@
 #include <set>
 
 #include "app/gui/bat_follower.h"
+#include "app/gui/track_forward.h"
 #include "app/gui/workbench_document.h"
 #include "core/export/project_export.h"
 #include "widgets/tile_overlay.h"
 
 class QLabel;
+class QProgressBar;
+class QPushButton;
 class QSlider;
 class QSpinBox;
 class QAction;
@@ -61,6 +65,8 @@ class MainWindow : public QMainWindow {
   // Zooms every tile about the mean of its labels and predictions (for screenshots).
   void ZoomOnTheBat(double zoom);
   const BatFollower& follower() const { return follower_; }
+  TrackForward* track_forward() const { return track_; }
+  QString status_text() const;  // the status bar's message
   // Scripted runs (tests, --screenshot) report problems on stderr, not in dialogs.
   void SetScripted(bool on) { scripted_ = on; }
   const QStringList& reported() const { return reported_; }
@@ -87,6 +93,10 @@ class MainWindow : public QMainWindow {
   void OpenDemo();
   void StepFrame(int delta);
   void TogglePlay();
+  void BuildTrackingBar();
+  void AutoLabelFrame();
+  void NextDoubtful();
+  void StartTracking();
 
   std::unique_ptr<WorkbenchDocument> document_;
   widgets::CameraGrid* grid_ = nullptr;
@@ -105,6 +115,10 @@ class MainWindow : public QMainWindow {
   QAction* redo_action_ = nullptr;
   QAction* play_action_ = nullptr;
   QAction* follow_action_ = nullptr;
+  TrackForward* track_ = nullptr;
+  QProgressBar* track_bar_ = nullptr;  // and Cancel: shown while Track forward runs
+  QPushButton* track_cancel_ = nullptr;
+  int doubt_cursor_ = -1;  // into this frame's DoubtOrder(), of the proposal N selected last
   widgets::OverlayVisibility show_;
   BatFollower follower_;
   QTimer play_timer_;

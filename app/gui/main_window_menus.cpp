@@ -85,6 +85,10 @@ void MainWindow::BuildMenus() {
   edit->addAction(tr("Mark &untrackable (this camera)"), QKeySequence(Qt::Key_U), this, [this] {
     if (document_) document_->MarkUntrackable(MarkerIndex(document_->current_marker()), CameraIndex(ActiveCamera()));
   });
+  edit->addSeparator();
+  edit->addAction(tr("Auto-&label frame"), QKeySequence(Qt::CTRL | Qt::Key_L), this, &MainWindow::AutoLabelFrame);
+  edit->addAction(tr("&Track forward"), QKeySequence(Qt::Key_T), this, &MainWindow::StartTracking);
+  edit->addAction(tr("&Stop tracking"), QKeySequence(Qt::Key_Escape), track_, &TrackForward::Stop);
 
   QMenu* go = menuBar()->addMenu(tr("&Go"));
   go->addAction(tr("&Next frame"), QKeySequence(Qt::Key_Right), this, [this] { StepFrame(1); });
@@ -103,6 +107,7 @@ void MainWindow::BuildMenus() {
     if (next >= 0) document_->SetFrame(next);
     else status_->setText(tr("Every frame is complete."));
   });
+  go->addAction(tr("Next &doubtful proposal"), QKeySequence(Qt::Key_N), this, &MainWindow::NextDoubtful);
   play_action_ = go->addAction(tr("&Play / pause"), QKeySequence(Qt::Key_Space), this, &MainWindow::TogglePlay);
   play_action_->setCheckable(true);
 
@@ -121,7 +126,7 @@ void MainWindow::BuildMenus() {
   toggle(tr("&Predictions and ellipses"), QKeySequence(Qt::Key_P), &widgets::OverlayVisibility::predictions);
   toggle(tr("&Epipolar curves"), QKeySequence(Qt::Key_E), &widgets::OverlayVisibility::epipolar);
   toggle(tr("&Reprojection"), QKeySequence(Qt::Key_R), &widgets::OverlayVisibility::reprojection);
-  toggle(tr("Marker &names"), QKeySequence(Qt::Key_N), &widgets::OverlayVisibility::names);
+  toggle(tr("Marker &names"), QKeySequence(Qt::SHIFT | Qt::Key_N), &widgets::OverlayVisibility::names);
   view->addSeparator();
   follow_action_ = view->addAction(tr("Follow the &bat (every camera)"));
   follow_action_->setShortcut(QKeySequence(Qt::Key_B));

@@ -47,6 +47,10 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
         overlay.predictions.push_back({m, p.mean_px, p.cov_px2, colour});
       }
     }
+    for (const labelling::Proposal& p : document.proposals().proposals) {
+      if (p.camera.value != camera || !document.DoubtfulAt(p.marker, p.camera)) continue;
+      overlay.doubtful.push_back({p.marker.value, p.px, QString::fromUtf8(labelling::ProposalReasonText(p.reason))});
+    }
     const camera::Camera& here = cameras[static_cast<size_t>(camera)];
     std::optional<Eigen::Vector2d> label_here;
     for (const camera::PixelObservation& observation : seen) {

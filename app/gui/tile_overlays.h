@@ -1,5 +1,6 @@
 // What each camera tile shows of the document: its labels, the guidance's
-// predictions for the unlabelled markers, and for the current marker the
+// predictions for the unlabelled markers (and auto-labelling's doubtful
+// proposals among them), and for the current marker the
 // epipolar curves from its labels in other cameras and its triangulated
 // reprojection.
 #pragma once

@@ -8,6 +8,7 @@
 #include "core/export/flight_gpdm.h"
 #include "core/export/project_export.h"
 #include "core/labelling/label_policy.h"
+#include "core/util/check_op.h"
 #include "core/session/project_setup.h"
 #include "core/video/blob_centroid.h"
 #include "core/video/frame_source.h"
@@ -157,6 +158,7 @@ void WorkbenchDocument::SetFrame(int frame) {
   }
   frame_ = frame;
   shown_frame_ = frame;
+  proposals_ = {};
   loader_->SetCurrentFrame(frame);
   guidance_->BeginFrame(frame);
   ScheduleReplay();
@@ -290,6 +292,11 @@ void WorkbenchDocument::MarkUntrackable(MarkerIndex marker, CameraIndex camera) 
 
 bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera) {
   const LabelKey key = Here(marker, camera);
+  if (const labelling::Proposal* doubtful = DoubtfulAt(marker, camera)) {
+    PushEdit(key, session::Label{key, doubtful->px, camera::LabelProvenance::kAuto, {}},
+             tr("Accept the proposal for %1").arg(MarkerName(marker.value)));
+    return true;
+  }
   const labelling::Prediction prediction = PredictionAt(marker, camera);
   if (!labelling::Acceptable(prediction, guidance_->provenance(marker, camera))) return false;
   PushEdit(key, NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction),
@@ -315,6 +322,81 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   }
   undo_.push(all);
   return static_cast<int>(shown.size());
+}
+
+const labelling::AutoLabelResult& WorkbenchDocument::AutoLabel() {
+  std::vector<cv::Mat> images(static_cast<size_t>(num_cameras()));
+  for (int k = 0; k < num_cameras(); ++k)
+    if (const auto image = loader_->Get(k, frame_)) images[static_cast<size_t>(k)] = *image;
+  proposals_ = labelling::AutoLabelFrame(*guidance_, images);  // its labels are in the guidance now, not yet in the file
+  std::vector<FrameEdit> before, after;
+  for (const labelling::Proposal& p : proposals_.proposals) {
+    if (p.status != labelling::ProposalStatus::kLabelled) continue;
+    const LabelKey key = Here(p.marker, p.camera);
+    before.push_back({key, LabelAt(key)});
+    after.push_back({key, session::Label{key, p.px, camera::LabelProvenance::kAuto, {}}});
+  }
+  if (after.empty()) {
+    emit labelsChanged(frame_);  // the doubtful proposals to show
+  } else {
+    undo_.push(new FrameLabelsCommand(this, frame_, std::move(before), std::move(after),
+                                      tr("Auto-label frame %1 (%2 labels)").arg(frame_).arg(proposals_.labelled)));
+  }
+  return proposals_;
+}
+
+const labelling::Proposal* WorkbenchDocument::DoubtfulAt(MarkerIndex marker, CameraIndex camera) const {
+  if (LabelAt(Here(marker, camera))) return nullptr;
+  for (const labelling::Proposal& p : proposals_.proposals)
+    if (p.status == labelling::ProposalStatus::kDoubtful && p.marker == marker && p.camera == camera) return &p;
+  return nullptr;
+}
+
+bool WorkbenchDocument::FrameReady() const {
+  for (int k = 0; k < num_cameras(); ++k)
+    if (!loader_->IsSettled(k, frame_)) return false;
+  return !guidance_->replay_pending();
+}
+
+bool WorkbenchDocument::ApplyFrameLabels(const std::vector<FrameEdit>& edits) {
+  std::vector<labelling::FrameLabel> put;
+  std::vector<std::pair<MarkerIndex, CameraIndex>> cleared;
+  size_t applied = 0;
+  for (; applied < edits.size(); ++applied) {
+    const FrameEdit& edit = edits[applied];
+    CHIRO_CHECK_EQ(edit.key.frame.value, frame_, "a frame's labels are applied at that frame");
+    const util::Status written = edit.label ? project_.SetLabel(*edit.label) : project_.RemoveLabel(edit.key);
+    if (!written) {
+      emit problem(QString::fromStdString(written.error().message));
+      break;
+    }
+    const std::int64_t index = Index(edit.key);
+    slots_done_[static_cast<size_t>(frame_)] += (edit.label ? 1 : 0) - (labels_.count(index) > 0 ? 1 : 0);
+    flagged_.erase(index);
+    const std::optional<camera::LabelProvenance> in_guidance = guidance_->provenance(edit.key.marker, edit.key.camera);
+    if (edit.label) {
+      labels_[index] = *edit.label;
+      // Auto-labelling put its labels in the guidance already: those need no second refresh.
+      const bool known = in_guidance == edit.label->provenance &&
+                         (guidance_->labels().Get(edit.key) - edit.label->px).norm() == 0;
+      if (!known) put.push_back({edit.key.marker, edit.key.camera, edit.label->px, edit.label->provenance});
+    } else {
+      labels_.erase(index);
+      if (in_guidance) cleared.emplace_back(edit.key.marker, edit.key.camera);
+    }
+  }
+  guidance_->RemoveFrameLabels(cleared);
+  guidance_->PutFrameLabels(put);
+  for (size_t i = applied; i < edits.size(); ++i) SyncGuidance(edits[i].key);
+  ScheduleReplay();
+  emit labelsChanged(frame_);
+  return applied == edits.size();
+}
+
+void WorkbenchDocument::SyncGuidance(const LabelKey& key) {
+  const std::optional<session::Label> label = LabelAt(key);
+  if (label) guidance_->Put(key, label->px, label->provenance);
+  else if (guidance_->provenance(key.marker, key.camera)) guidance_->Remove(key);
 }
 
 util::Expected<std::int64_t> WorkbenchDocument::SaveRun(const session::SavedRun& run) { return project_.SaveRun(run); }

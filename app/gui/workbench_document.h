@@ -29,6 +29,7 @@
 #include "app/gui/guidance_prior.h"
 #include "core/camera/label_key.h"
 #include "core/camera/triangulation.h"
+#include "core/labelling/auto_label.h"
 #include "core/labelling/labelling_session.h"
 #include "core/session/project.h"
 #include "core/util/expected.h"
@@ -99,11 +100,28 @@ class WorkbenchDocument : public QObject {
   void MoveLabel(MarkerIndex marker, CameraIndex camera, const Eigen::Vector2d& px);
   void DeleteLabel(MarkerIndex marker, CameraIndex camera);
   void MarkUntrackable(MarkerIndex marker, CameraIndex camera);
+  // A doubtful proposal of this slot is taken as its kAuto label; else the shown prediction (kAcceptedPrediction).
   bool AcceptPrediction(MarkerIndex marker, CameraIndex camera);
   int AcceptPredictionEverywhere(int marker);
 
+  // Auto-label frame: every unlabelled marker searched for in the current frame's decoded images
+  // (core/labelling/auto_label.h); the labelled proposals become kAuto labels as one undo step. The outcome,
+  // doubtful proposals included, stays to be shown (proposals()) until the frame changes.
+  const labelling::AutoLabelResult& AutoLabel();
+  const labelling::AutoLabelResult& proposals() const { return proposals_; }
+  // This frame's doubtful proposal of a slot still without a label, or null.
+  const labelling::Proposal* DoubtfulAt(MarkerIndex marker, CameraIndex camera) const;
+  // The current frame can be auto-labelled now: every camera's image decoded (or known missing), the filter caught up.
+  bool FrameReady() const;
+
   // The one write path, for LabelCommand. Returns false (and reports) when the file refused it.
   bool ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label, bool flagged = false);
+  // The same for many labels of the current frame (FrameLabelsCommand), with one refresh of the guidance.
+  struct FrameEdit {
+    LabelKey key;
+    std::optional<session::Label> label;  // nullopt: none
+  };
+  bool ApplyFrameLabels(const std::vector<FrameEdit>& edits);
 
   // A run into the project file (its id), and the project's GPDM (replacing the one before).
   util::Expected<std::int64_t> SaveRun(const session::SavedRun& run);
@@ -129,6 +147,8 @@ class WorkbenchDocument : public QObject {
   QString MarkerName(int marker) const;
   void Advance();
   void ScheduleReplay();  // continues a pending filter replay between events
+  // The guidance's label of a slot of the current frame made to agree with memory's (after a refused write).
+  void SyncGuidance(const LabelKey& key);
 
   session::Project project_;
   int num_frames_ = 0;
@@ -141,6 +161,7 @@ class WorkbenchDocument : public QObject {
   std::unordered_set<std::int64_t> flagged_;
   std::vector<int> slots_done_;  // per frame: labelled or untrackable slots
   std::vector<QString> source_problems_, camera_problems_;
+  labelling::AutoLabelResult proposals_;  // of the current frame
   QUndoStack undo_;
   QTimer replay_timer_;
   std::unique_ptr<labelling::LabellingSession> guidance_;
