@@ -33,8 +33,7 @@ void TrackForward::Tick() {
     if (doc.frame() + 1 >= doc.num_frames()) return Finish(End::kLastFrame, tr("Tracked to the last frame"));
     step_next_ = false;
     frame_start_ = std::chrono::steady_clock::now();
-    doc.SetFrame(doc.frame() + 1);
-    return;
+    doc.SetFrame(doc.frame() + 1);  // a prefetched frame is ready at once: labelled before the grid repaints
   }
   // Decoding, or the filter catching up: look again shortly, leaving the cores to them meanwhile.
   timer_.setInterval(doc.FrameReady() ? 0 : kWaitMs);
