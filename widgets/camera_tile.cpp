@@ -20,6 +20,7 @@ constexpr double kMaxZoom = 40;
 constexpr int kMagnifierPx = 160;
 constexpr double kMagnification = 6;                      // image pixels to magnifier pixels
 const double kEllipseChi2 = math::ChiSquareTwoDof(0.95);  // the predictions' 95% ellipses
+const QColor kDoubtColour(255, 150, 0);                   // doubtful proposals: apart from every marker's colour
 
 QImage WrapBgr(const cv::Mat& bgr) {
   return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888);
@@ -90,6 +91,12 @@ void CameraTile::ZoomAt(double zoom, const Eigen::Vector2d& centre_px) {
   zoom_ = std::clamp(zoom, 1.0, kMaxZoom);
   centre_px_ = zoom_ == 1 ? Eigen::Vector2d::Constant(-1) : centre_px;
   update();
+}
+
+double CameraTile::ZoomToFit(const Eigen::Vector2d& size_px) const {
+  const double whole = Scale() / zoom_;  // widget pixels per image pixel at zoom 1
+  const double fit = std::min(width() / (whole * size_px.x()), height() / (whole * size_px.y()));
+  return std::clamp(fit, 1.0, kMaxZoom);
 }
 
 Eigen::Vector2d CameraTile::ImageSize() const {
@@ -233,6 +240,16 @@ void CameraTile::DrawOverlay(QPainter& painter) {
       painter.drawLine(at + QPointF(0, -r), at + QPointF(0, r));
     }
   }
+  if (o.show.predictions) {
+    for (const DoubtMark& doubt : o.doubtful) {
+      const QPointF at = WidgetFromImage(doubt.px);
+      const bool current = doubt.marker == o.current_marker;
+      painter.setPen(QPen(kDoubtColour, current ? 3 : 2, Qt::DashLine));
+      painter.setBrush(Qt::NoBrush);
+      painter.drawEllipse(at, 10, 10);
+      painter.drawText(at + QPointF(11, -9), "?");
+    }
+  }
   if (o.show.reprojection && o.reprojection) {
     const QPointF at = WidgetFromImage(o.reprojection->px);
     painter.setPen(QPen(QColor(255, 0, 255), 2));
@@ -317,6 +334,7 @@ void CameraTile::mouseMoveEvent(QMouseEvent* event) {
   if (press_ && (press_button_ == Qt::RightButton || press_button_ == Qt::MiddleButton) && zoom_ > 1) {
     const QPointF moved = event->position() - *press_;
     centre_px_ = press_centre_px_ - Eigen::Vector2d(moved.x(), moved.y()) / Scale();
+    emit viewMovedByHand(camera_);
   } else if (press_ && dragged_marker_ >= 0 && QLineF(*press_, event->position()).length() > kClickSlopPx) {
     for (LabelMark& label : overlay_.labels)
       if (label.marker == dragged_marker_) label.px = ImageFromWidget(event->position());  // feedback only
@@ -357,6 +375,7 @@ void CameraTile::wheelEvent(QWheelEvent* event) {
     centre_px_ = anchor - Eigen::Vector2d(offset.x(), offset.y()) / Scale();
   }
   update();
+  emit viewMovedByHand(camera_);
 }
 
 void CameraTile::leaveEvent(QEvent*) {
