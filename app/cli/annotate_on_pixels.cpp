@@ -8,14 +8,13 @@
 namespace chiro::cli {
 
 std::function<std::vector<cv::Mat>(int frame)> RenderedFrames(const kinematics::Skeleton& bat,
-                                                               const synth::Flight& flight,
+                                                               const synth::Flight& flight, double fps,
                                                                const std::vector<camera::Camera>& cameras,
                                                                const synth::VideoRenderOptions& render) {
-  return [&bat, &flight, &cameras, render](int frame) {
+  return [&bat, &flight, fps, &cameras, render](int frame) {
     std::vector<cv::Mat> images(cameras.size());
-    const Eigen::VectorXd q = flight.q.row(frame).transpose();
     const auto render_camera = [&](size_t k) {
-      images[k] = synth::RenderFlightFrame(bat, q, cameras[k], render,
+      images[k] = synth::RenderFlightFrame(bat, flight, frame, fps, cameras[k], render,
                                            static_cast<unsigned>(frame) * 1000 + static_cast<unsigned>(k));
     };
     const size_t threads = std::max(1u, std::thread::hardware_concurrency());

@@ -18,7 +18,7 @@ namespace chiro::cli {
 // Renders frame f of every camera on demand (the cameras in parallel), as the workbench's cache would hold them
 // decoded. Keeps references: the arguments must outlive the function.
 std::function<std::vector<cv::Mat>(int frame)> RenderedFrames(const kinematics::Skeleton& bat,
-                                                               const synth::Flight& flight,
+                                                               const synth::Flight& flight, double fps,
                                                                const std::vector<camera::Camera>& cameras,
                                                                const synth::VideoRenderOptions& render);
 

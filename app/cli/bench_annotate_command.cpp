@@ -12,6 +12,7 @@
 
 #include "app/cli/annotate_on_pixels.h"
 #include "app/cli/cli_support.h"
+#include "app/cli/render_flags.h"
 #include "app/cli/track_support.h"
 #include "core/filter/gpdm_prior.h"
 #include "core/gpdm/model_file.h"
@@ -43,6 +44,7 @@ struct AnnotateOptions {
   bool limits_before_prior = false;
   std::string process_noise;
   bool video = false;
+  RenderFlags render;
   std::string click = "worst";
   unsigned seed = 1;
   std::string json;
@@ -225,9 +227,12 @@ void Run(const AnnotateOptions& o) {
 
   const std::vector<camera::Camera> cameras = MakeCheckedRig({.num_cameras = o.cameras});
   const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
-  const camera::PointTracks2d truth = synth::ObserveFlight(bat, flight, cameras, {});
+  // On pixels, the truth is what the frames show: markers hidden by a membrane are not there to label.
+  const synth::VideoRenderOptions render = RenderOptionsFromFlags(o.render);
+  const camera::PointTracks2d truth = o.video ? synth::SeenMarkerPixels(bat, flight, cameras, render)
+                                              : synth::ObserveFlight(bat, flight, cameras, {});
   labelling::LabellingSession session(bat, cameras, truth.num_frames(), options);
-  if (o.video) annotator.frames = RenderedFrames(bat, flight, cameras, {});
+  if (o.video) annotator.frames = RenderedFrames(bat, flight, o.fps, cameras, render);
   const labelling::AnnotationResult result =
       labelling::SimulateAnnotator(session, bat, truth, annotator, StderrProgress("annotate"));
   fmt::print(stderr, "\n");
@@ -263,6 +268,12 @@ void Run(const AnnotateOptions& o) {
                                 {"spurious", result.spurious}}},
                               {"clicks_per_group", groups},
                               {"video", o.video},
+                              {"render",
+                               {{"realism", o.render.realism},
+                                {"blur_scale", o.render.blur_scale},
+                                {"distractors", render.realism.static_distractors},
+                                {"moving_distractors", render.realism.moving_distractors},
+                                {"occlusion", render.realism.occlusion}}},
                               {"auto", o.video ? AutoFigures(result.auto_labels) : nlohmann::json(nullptr)},
                               {"divergence_events", session.events().size()}};
   PrintAnnotation(o, *guidance == labelling::Guidance::kFilter, result, truth.num_frames(), effort, groups);
@@ -322,8 +333,9 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate->add_flag("--limits-before-prior", o->limits_before_prior,
                      "Apply the joint limits before a prior guides too (by default only while one does)");
   annotate->add_option("--process-noise", o->process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
-  annotate->add_flag("--video", o->video,
-                     "Render every camera's frames and auto-label each frame from them before the annotator looks");
+  CLI::Option* video = annotate->add_flag(
+      "--video", o->video, "Render every camera's frames and auto-label each frame from them before the annotator looks");
+  AddRenderFlags(*annotate, o->render, video);
   annotate
       ->add_option("--click", o->click,
                    "In filter guidance, correct the worst prediction first, follow the next-best click suggestion, "

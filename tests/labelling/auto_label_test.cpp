@@ -27,10 +27,13 @@ void LabelFromTruth(LabellingSession& session, const FlightScene& scene, int fra
   session.EndFrame();
 }
 
+// The clean drawing (no blur, noise or distractors; dots of 2.2 px): these tests check the loop's logic, and
+// chiro bench annotate --video measures it on realistic frames (docs/labelling.md).
 std::vector<cv::Mat> Render(const FlightScene& scene, int frame) {
   std::vector<cv::Mat> images;
   for (size_t k = 0; k < scene.cameras.size(); ++k)
-    images.push_back(synth::RenderFlightFrame(scene.bat, scene.flight.q.row(frame).transpose(), scene.cameras[k], {},
+    images.push_back(synth::RenderFlightFrame(scene.bat, scene.flight, frame, synth::FlightOptions{}.fps, scene.cameras[k],
+                                              synth::VideoRenderOptions::RealismOff(),
                                               static_cast<unsigned>(frame * 100 + k)));
   return images;
 }
