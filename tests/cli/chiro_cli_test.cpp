@@ -366,6 +366,28 @@ TEST(ChiroCli, BenchAnnotateLearnsThePriorWhileLabelling) {
   EXPECT_NE(early.err.find("--prior-after-frames must be at least 2"), std::string::npos) << early.err;
 }
 
+TEST(ChiroCli, BenchAnnotateOnPixelsReportsWhatAutoLabellingProposed) {
+  const std::string dir = test::MakeTempDir();
+  const CliRun run = Chiro("bench annotate --video --cameras 6 --seconds 0.1 --json " + dir + "/pixels.json", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(test::ReadFile(dir + "/pixels.json"));
+  EXPECT_TRUE(out["video"].get<bool>());
+  EXPECT_EQ(out["render"]["realism"], "gopro");
+  const nlohmann::json& proposed = out["auto"];
+  ASSERT_TRUE(proposed.is_object());
+  EXPECT_GT(proposed["proposals"].get<int>(), 0);
+  EXPECT_LE(proposed["wrong"].get<int>(), proposed["proposals"].get<int>());
+  EXPECT_NEAR(proposed["wrong_share"].get<double>(),
+              proposed["wrong"].get<double>() / proposed["proposals"].get<double>(), 1e-12);
+  EXPECT_LE(proposed["wrong_unflagged"].get<int>(), proposed["wrong"].get<int>());
+  EXPECT_EQ(out["accuracy"]["missed"], 0) << "the annotator labels every marker the frames show";
+  EXPECT_NE(run.out.find("auto labels: "), std::string::npos) << run.out;
+
+  const CliRun without_video = Chiro("bench annotate --blur-scale 2", dir);
+  EXPECT_NE(without_video.exit_code, 0);
+  EXPECT_NE(without_video.err.find("--video"), std::string::npos) << without_video.err;
+}
+
 }  // namespace
 }  // namespace chiro
 
