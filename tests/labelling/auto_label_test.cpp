@@ -88,12 +88,15 @@ TEST(AutoLabel, RightAfterTheFilterStartsEveryFoundBlobIsDoubtful) {
     const AutoLabelResult result = AutoLabelFrame(session, Render(scene, frame));
     EXPECT_EQ(result.labelled, 0) << frame;
     EXPECT_GT(result.doubtful, 0) << frame;
-    for (const Proposal& p : result.proposals)
-      if (p.status == ProposalStatus::kDoubtful && p.reason != ProposalReason::kFilterSettling)
+    for (const Proposal& p : result.proposals) {
+      if (p.status == ProposalStatus::kDoubtful && p.reason != ProposalReason::kFilterSettling) {
         EXPECT_NE(p.reason, ProposalReason::kClearBlob);
+      }
+    }
     // The person accepts them (a doubtful proposal that is right is a label like any).
     std::vector<FrameLabel> accepted;
-    for (const Proposal* p : result.DoubtOrder()) accepted.push_back({p->marker, p->camera, p->px, LabelProvenance::kAuto});
+    for (const Proposal* p : result.DoubtOrder())
+      accepted.push_back({p->marker, p->camera, p->px, LabelProvenance::kAuto});
     session.PutFrameLabels(accepted);
     session.EndFrame();
   }
