@@ -8,9 +8,9 @@
 namespace chiro::cli {
 
 std::function<std::vector<cv::Mat>(int frame)> RenderedFrames(const kinematics::Skeleton& bat,
-                                                               const synth::Flight& flight, double fps,
-                                                               const std::vector<camera::Camera>& cameras,
-                                                               const synth::VideoRenderOptions& render) {
+                                                              const synth::Flight& flight, double fps,
+                                                              const std::vector<camera::Camera>& cameras,
+                                                              const synth::VideoRenderOptions& render) {
   return [&bat, &flight, fps, &cameras, render](int frame) {
     std::vector<cv::Mat> images(cameras.size());
     const auto render_camera = [&](size_t k) {

@@ -2,9 +2,9 @@
 // auto-labelling, and the figures of what it proposed.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <functional>
 #include <vector>
 
 #include "core/camera/camera.h"
@@ -18,9 +18,9 @@ namespace chiro::cli {
 // Renders frame f of every camera on demand (the cameras in parallel), as the workbench's cache would hold them
 // decoded. Keeps references: the arguments must outlive the function.
 std::function<std::vector<cv::Mat>(int frame)> RenderedFrames(const kinematics::Skeleton& bat,
-                                                               const synth::Flight& flight, double fps,
-                                                               const std::vector<camera::Camera>& cameras,
-                                                               const synth::VideoRenderOptions& render);
+                                                              const synth::Flight& flight, double fps,
+                                                              const std::vector<camera::Camera>& cameras,
+                                                              const synth::VideoRenderOptions& render);
 
 // The JSON "auto" object: proposals, doubtful, wrong, wrong_share, wrong_unflagged, and the auto-labelling time.
 nlohmann::json AutoFigures(const labelling::AutoLabelTally& tally);

@@ -229,8 +229,8 @@ void Run(const AnnotateOptions& o) {
   const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
   // On pixels, the truth is what the frames show: markers hidden by a membrane are not there to label.
   const synth::VideoRenderOptions render = RenderOptionsFromFlags(o.render);
-  const camera::PointTracks2d truth = o.video ? synth::SeenMarkerPixels(bat, flight, cameras, render)
-                                              : synth::ObserveFlight(bat, flight, cameras, {});
+  const camera::PointTracks2d truth =
+      o.video ? synth::SeenMarkerPixels(bat, flight, cameras, render) : synth::ObserveFlight(bat, flight, cameras, {});
   labelling::LabellingSession session(bat, cameras, truth.num_frames(), options);
   if (o.video) annotator.frames = RenderedFrames(bat, flight, o.fps, cameras, render);
   const labelling::AnnotationResult result =
@@ -279,9 +279,10 @@ void Run(const AnnotateOptions& o) {
   PrintAnnotation(o, *guidance == labelling::Guidance::kFilter, result, truth.num_frames(), effort, groups);
   if (o.video) {
     const labelling::AutoLabelTally& tally = result.auto_labels;
-    fmt::print("auto labels: {} proposals, {} doubtful, {} wrong ({:.2f}%), {} wrong and not flagged; {:.1f} ms a frame\n",
-               tally.proposals, tally.doubtful, tally.wrong, 100 * tally.wrong_share(), tally.wrong_unflagged,
-               tally.ms.empty() ? 0.0 : Median(tally.ms));
+    fmt::print(
+        "auto labels: {} proposals, {} doubtful, {} wrong ({:.2f}%), {} wrong and not flagged; {:.1f} ms a frame\n",
+        tally.proposals, tally.doubtful, tally.wrong, 100 * tally.wrong_share(), tally.wrong_unflagged,
+        tally.ms.empty() ? 0.0 : Median(tally.ms));
   }
   if (!o.json.empty()) {
     OrThrow(util::WriteTextFile(o.json, out.dump(2) + "\n"));
@@ -333,8 +334,9 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate->add_flag("--limits-before-prior", o->limits_before_prior,
                      "Apply the joint limits before a prior guides too (by default only while one does)");
   annotate->add_option("--process-noise", o->process_noise, "Overrides, e.g. 2=8,5=4,translation=10 (degrees; mm)");
-  CLI::Option* video = annotate->add_flag(
-      "--video", o->video, "Render every camera's frames and auto-label each frame from them before the annotator looks");
+  CLI::Option* video =
+      annotate->add_flag("--video", o->video,
+                         "Render every camera's frames and auto-label each frame from them before the annotator looks");
   AddRenderFlags(*annotate, o->render, video);
   annotate
       ->add_option("--click", o->click,

@@ -1,12 +1,11 @@
 #include "core/labelling/auto_label.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <thread>
-
-#include <Eigen/Eigenvalues>
 
 #include "core/labelling/camera_proposals.h"
 #include "core/labelling/cross_view_check.h"
@@ -28,7 +27,8 @@ std::vector<MarkerInView> MarkersInView(const LabellingSession& session, int cam
   std::vector<MarkerInView> markers;
   for (int m = 0; m < session.labels().num_points(); ++m) {
     const MarkerIndex marker(m);
-    const Eigen::Vector2d label = session.labels().Get(camera::FrameIndex(session.frame()), marker, CameraIndex(camera));
+    const Eigen::Vector2d label =
+        session.labels().Get(camera::FrameIndex(session.frame()), marker, CameraIndex(camera));
     const Prediction& p = session.prediction(marker, CameraIndex(camera));
     if (label.allFinite()) markers.push_back({marker, label});
     else if (p.shown && !session.provenance(marker, CameraIndex(camera))) markers.push_back({marker, p.mean_px});
@@ -57,10 +57,10 @@ std::vector<ProposalGate> CameraGates(const LabellingSession& session, int camer
     const MarkerIndex marker(m);
     const Prediction& p = session.prediction(marker, CameraIndex(camera));
     if (!p.shown || session.provenance(marker, CameraIndex(camera))) continue;
-    const Eigen::Matrix2d cov =
-        HasEllipse(p) ? Eigen::Matrix2d(p.cov_px2 + centroid_var * Eigen::Matrix2d::Identity())
-                      : Eigen::Matrix2d(options.reprojection_gate_px * options.reprojection_gate_px / chi2 *
-                                        Eigen::Matrix2d::Identity());
+    const Eigen::Matrix2d cov = HasEllipse(p)
+                                    ? Eigen::Matrix2d(p.cov_px2 + centroid_var * Eigen::Matrix2d::Identity())
+                                    : Eigen::Matrix2d(options.reprojection_gate_px * options.reprojection_gate_px /
+                                                      chi2 * Eigen::Matrix2d::Identity());
     ProposalGate gate{marker, p.mean_px, cov};
     gate.searched = group_of_marker[static_cast<size_t>(m)] <= max_group &&
                     Moved(gate, searched[static_cast<size_t>(m * session.labels().num_cameras + camera)]);
@@ -108,12 +108,14 @@ std::vector<Proposal> SearchAllCameras(const LabellingSession& session, const st
                                     MarkersInView(session, static_cast<int>(k)), options, round.number);
   });
   std::vector<Proposal> found;
-  for (const std::vector<Proposal>& in_camera : per_camera) found.insert(found.end(), in_camera.begin(), in_camera.end());
+  for (const std::vector<Proposal>& in_camera : per_camera)
+    found.insert(found.end(), in_camera.begin(), in_camera.end());
   return found;
 }
 
 // Kept proposals of the frames right after the filter's start are doubtful.
-void DoubtWhileSettling(const LabellingSession& session, std::vector<Proposal>& found, const AutoLabelOptions& options) {
+void DoubtWhileSettling(const LabellingSession& session, std::vector<Proposal>& found,
+                        const AutoLabelOptions& options) {
   const bool settling = session.filter_running() && session.frame() > session.filter_start_frame() &&
                         session.frame() <= session.filter_start_frame() + options.settle_frames;
   if (!settling) return;

@@ -52,7 +52,8 @@ struct AutoLabelOptions {
   int settle_frames = 2;
   video::BlobOptions blobs;
 
-  // Probabilities in (0, 1), positive noises and gate, min_confidence in [0, 1], final_rounds, threads and settle_frames >= 0, the blobs' own.
+  // Probabilities in (0, 1), positive noises and gate, min_confidence in [0, 1], final_rounds, threads and
+  // settle_frames >= 0, the blobs' own.
   util::Status Check() const;
 };
 
@@ -64,15 +65,15 @@ enum class ProposalStatus {
 const char* ProposalStatusName(ProposalStatus status);  // "labelled", "doubtful", "dropped"
 
 enum class ProposalReason {
-  kClearBlob,        // one blob, nothing else explains it
-  kSharedBlob,       // another marker's gate holds the same blob
-  kCrowdedGate,      // another blob in the gate is nearly as likely
-  kMergedBlob,       // the blob is two dots merged (dropped: its centroid is neither's)
-  kCrossViewOutlier, // the other views put the marker elsewhere
-  kFilterSettling,   // a clear blob, but the filter has only just started (settle_frames)
-  kNoBlob,           // no blob in the gate
-  kBlobRejected,     // the gate's blobs all failed a check (blob_verdict says which)
-  kBlobTaken,        // the gate's blobs went to other markers
+  kClearBlob,         // one blob, nothing else explains it
+  kSharedBlob,        // another marker's gate holds the same blob
+  kCrowdedGate,       // another blob in the gate is nearly as likely
+  kMergedBlob,        // the blob is two dots merged (dropped: its centroid is neither's)
+  kCrossViewOutlier,  // the other views put the marker elsewhere
+  kFilterSettling,    // a clear blob, but the filter has only just started (settle_frames)
+  kNoBlob,            // no blob in the gate
+  kBlobRejected,      // the gate's blobs all failed a check (blob_verdict says which)
+  kBlobTaken,         // the gate's blobs went to other markers
 };
 const char* ProposalReasonText(ProposalReason reason);  // a phrase for the status bar: "another marker's gate ..."
 
@@ -81,13 +82,13 @@ struct Proposal {
   CameraIndex camera;
   Eigen::Vector2d px = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN when dropped
   Eigen::Vector2d predicted_px = Eigen::Vector2d::Zero();
-  double confidence = 0;   // in [0, 1]; 0 when dropped
-  double mahalanobis = 0;  // of the centroid in the prediction's gate
+  double confidence = 0;     // in [0, 1]; 0 when dropped
+  double mahalanobis = 0;    // of the centroid in the prediction's gate
   double cross_view_px = 0;  // residual against the point the other views see (0: fewer than 3 views)
   ProposalStatus status = ProposalStatus::kDropped;
   ProposalReason reason = ProposalReason::kNoBlob;
   video::BlobVerdict blob_verdict = video::BlobVerdict::kAccepted;  // with kBlobRejected: the nearest blob's
-  int round = 1;  // the search that made it
+  int round = 1;                                                    // the search that made it
 };
 
 struct AutoLabelResult {
@@ -97,7 +98,7 @@ struct AutoLabelResult {
   int rounds = 0;
   double ms = 0;
   double correction_ms = 0;  // of ms: the filter's corrections with the kept proposals
-  bool guided = false;  // false: no shown prediction to search from (BeginFrame first; or nothing labelled yet)
+  bool guided = false;       // false: no shown prediction to search from (BeginFrame first; or nothing labelled yet)
 
   // The doubtful proposals, most doubtful (lowest confidence) first: the order N jumps through.
   std::vector<const Proposal*> DoubtOrder() const;

@@ -37,7 +37,7 @@ struct Blob {
 
 struct CameraEvidence {
   std::vector<Blob> blobs;
-  std::vector<std::vector<Hit>> hits;             // per gate: the accepted blobs inside it
+  std::vector<std::vector<Hit>> hits;               // per gate: the accepted blobs inside it
   std::vector<video::BlobVerdict> nearest_refused;  // per gate without hits: the nearest candidate's verdict
   std::vector<bool> saw_candidate;
 };
@@ -57,7 +57,8 @@ CameraEvidence Search(const cv::Mat& bgr, const std::vector<ProposalGate>& gates
   evidence.saw_candidate.assign(gates.size(), false);
   for (size_t g = 0; g < gates.size(); ++g) {
     if (!gates[g].searched) continue;
-    for (const video::BlobCandidate& c : video::FindBlobs(bgr, gates[g].centre_px, gates[g].cov_px2, chi2, blob_options)) {
+    for (const video::BlobCandidate& c :
+         video::FindBlobs(bgr, gates[g].centre_px, gates[g].cov_px2, chi2, blob_options)) {
       if (c.verdict != video::BlobVerdict::kAccepted) {
         if (!evidence.saw_candidate[g]) evidence.nearest_refused[g] = c.verdict;
         evidence.saw_candidate[g] = true;

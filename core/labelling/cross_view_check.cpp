@@ -77,7 +77,8 @@ std::pair<Proposal*, double> WorstOfMany(const std::vector<camera::Camera>& came
 
 void CheckAcrossViews(const std::vector<camera::Camera>& cameras, const std::vector<camera::PixelObservation>& labels,
                       const std::vector<Proposal*>& proposals, const AutoLabelOptions& options) {
-  const double limit_px = std::sqrt(math::ChiSquareTwoDof(options.cross_view_probability)) * options.cross_view_noise_px;
+  const double limit_px =
+      std::sqrt(math::ChiSquareTwoDof(options.cross_view_probability)) * options.cross_view_noise_px;
   std::vector<Proposal*> active = proposals;
   while (!active.empty() && labels.size() + active.size() >= 2) {
     const camera::TriangulatedPoint all = camera::Triangulate(cameras, Views(labels, active, nullptr));

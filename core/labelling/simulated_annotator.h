@@ -37,8 +37,8 @@
 #pragma once
 
 #include <functional>
-#include <optional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,7 +74,7 @@ struct AnnotatorOptions {
 
 // What auto-labelling proposed over the sequence, judged against the truth (the tolerance).
 struct AutoLabelTally {
-  int proposals = 0;        // kept and doubtful, each looked at by the annotator
+  int proposals = 0;  // kept and doubtful, each looked at by the annotator
   int doubtful = 0;
   int wrong = 0;            // beyond the tolerance from the truth, or where the marker is not visible
   int wrong_unflagged = 0;  // of those, kept without doubt: accepted unseen by a trusting person

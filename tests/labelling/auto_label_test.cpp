@@ -32,8 +32,8 @@ void LabelFromTruth(LabellingSession& session, const FlightScene& scene, int fra
 std::vector<cv::Mat> Render(const FlightScene& scene, int frame) {
   std::vector<cv::Mat> images;
   for (size_t k = 0; k < scene.cameras.size(); ++k)
-    images.push_back(synth::RenderFlightFrame(scene.bat, scene.flight, frame, synth::FlightOptions{}.fps, scene.cameras[k],
-                                              synth::VideoRenderOptions::RealismOff(),
+    images.push_back(synth::RenderFlightFrame(scene.bat, scene.flight, frame, synth::FlightOptions{}.fps,
+                                              scene.cameras[k], synth::VideoRenderOptions::RealismOff(),
                                               static_cast<unsigned>(frame * 100 + k)));
   return images;
 }

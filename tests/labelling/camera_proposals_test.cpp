@@ -39,7 +39,8 @@ TEST(CameraProposals, ALoneBlobInItsGateIsLabelledAtItsCentroid) {
 }
 
 TEST(CameraProposals, AnEmptyGateIsDroppedAndSaysSo) {
-  const std::vector<Proposal> out = ProposeInCamera(Frame({{800, 300}}), CameraIndex(0), {Gate(0, {400, 300}, 3)}, {}, {}, 1);
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame({{800, 300}}), CameraIndex(0), {Gate(0, {400, 300}, 3)}, {}, {}, 1);
   EXPECT_EQ(out[0].status, ProposalStatus::kDropped);
   EXPECT_EQ(out[0].reason, ProposalReason::kNoBlob);
   EXPECT_FALSE(out[0].px.allFinite());
@@ -80,9 +81,9 @@ TEST(CameraProposals, TwoGatesOverThreeBlobsAreSettledTogether) {
 
 TEST(CameraProposals, NeighboursWithTheirOwnClearBlobsAreBothConfident) {
   // Gates overlap, but each prediction is on its own blob: the swap costs far more, so neither is in doubt.
-  const std::vector<Proposal> out =
-      ProposeInCamera(Frame({{500, 400}, {514, 400}}), CameraIndex(0), {Gate(0, {500.5, 400}, 3), Gate(1, {513.5, 400}, 3)},
-                      {{MarkerIndex(0), {500.5, 400}}, {MarkerIndex(1), {513.5, 400}}}, {}, 1);
+  const std::vector<Proposal> out = ProposeInCamera(
+      Frame({{500, 400}, {514, 400}}), CameraIndex(0), {Gate(0, {500.5, 400}, 3), Gate(1, {513.5, 400}, 3)},
+      {{MarkerIndex(0), {500.5, 400}}, {MarkerIndex(1), {513.5, 400}}}, {}, 1);
   EXPECT_EQ(out[0].status, ProposalStatus::kLabelled);
   EXPECT_EQ(out[1].status, ProposalStatus::kLabelled);
   EXPECT_LT((out[0].px - Eigen::Vector2d(500, 400)).norm(), 0.05);
@@ -92,9 +93,9 @@ TEST(CameraProposals, NeighboursWithTheirOwnClearBlobsAreBothConfident) {
 TEST(CameraProposals, ABlobWithAnotherMarkerInsideIsMergedAndProposesNothing) {
   // Dots 3 px apart merge into one blob whose centroid lies between them; marker 1 is already labelled at its dot,
   // and marker 0's tight gate holds only the merged centroid.
-  const std::vector<Proposal> out = ProposeInCamera(Frame({{500, 400}, {503, 400}}), CameraIndex(0),
-                                                    {Gate(0, {500.5, 400}, 1.5)},
-                                                    {{MarkerIndex(0), {500.5, 400}}, {MarkerIndex(1), {503, 400}}}, {}, 1);
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame({{500, 400}, {503, 400}}), CameraIndex(0), {Gate(0, {500.5, 400}, 1.5)},
+                      {{MarkerIndex(0), {500.5, 400}}, {MarkerIndex(1), {503, 400}}}, {}, 1);
   EXPECT_EQ(out[0].status, ProposalStatus::kDropped);
   EXPECT_EQ(out[0].reason, ProposalReason::kMergedBlob);
   EXPECT_FALSE(out[0].px.allFinite());
