@@ -12,6 +12,7 @@ add_executable(chiro_tests
   support/test_main.cpp
   support/support_test.cpp
   util/natural_sort_test.cpp
+  util/parallel_for_test.cpp
   math/confidence_ellipse_test.cpp
   math/assignment_test.cpp
   util/check_test.cpp

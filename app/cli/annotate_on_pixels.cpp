@@ -1,9 +1,7 @@
 #include "app/cli/annotate_on_pixels.h"
 
-#include <algorithm>
-#include <thread>
-
 #include "app/cli/cli_support.h"
+#include "core/util/parallel_for.h"
 
 namespace chiro::cli {
 
@@ -13,17 +11,10 @@ std::function<std::vector<cv::Mat>(int frame)> RenderedFrames(const kinematics::
                                                               const synth::VideoRenderOptions& render) {
   return [&bat, &flight, fps, &cameras, render](int frame) {
     std::vector<cv::Mat> images(cameras.size());
-    const auto render_camera = [&](size_t k) {
+    util::ParallelFor(cameras.size(), 0, [&](size_t k) {
       images[k] = synth::RenderFlightFrame(bat, flight, frame, fps, cameras[k], render,
                                            static_cast<unsigned>(frame) * 1000 + static_cast<unsigned>(k));
-    };
-    const size_t threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> pool;
-    for (size_t t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        for (size_t k = t; k < cameras.size(); k += threads) render_camera(k);
-      });
-    for (std::thread& thread : pool) thread.join();
+    });
     return images;
   };
 }

@@ -2,10 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <functional>
-#include <thread>
 
 #include "core/labelling/camera_proposals.h"
 #include "core/labelling/cross_view_check.h"
@@ -13,6 +10,7 @@
 #include "core/math/confidence_ellipse.h"
 #include "core/util/check.h"
 #include "core/util/field_check.h"
+#include "core/util/parallel_for.h"
 
 namespace chiro::labelling {
 namespace {
@@ -74,26 +72,13 @@ struct Round {
   int max_group = 1;
 };
 
-// work(k) for every k in [0, n), on up to `threads` threads, the caller's one of them.
-void ParallelFor(size_t n, int threads, const std::function<void(size_t)>& work) {
-  std::atomic<size_t> next{0};
-  const auto worker = [&] {
-    for (size_t k = next++; k < n; k = next++) work(k);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads && static_cast<size_t>(t) < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& thread : pool) thread.join();
-}
-
 // Every camera searched on its own thread (the session is only read).
 std::vector<Proposal> SearchAllCameras(const LabellingSession& session, const std::vector<cv::Mat>& images,
                                        const AutoLabelOptions& options, const Round& round,
                                        const std::vector<int>& group_of_marker,
                                        std::vector<std::optional<ProposalGate>>& searched) {
   std::vector<std::vector<Proposal>> per_camera(images.size());
-  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  ParallelFor(images.size(), std::max(1, threads), [&](size_t k) {
+  util::ParallelFor(images.size(), options.threads, [&](size_t k) {
     if (images[k].empty()) return;
     const std::vector<ProposalGate> gates =
         CameraGates(session, static_cast<int>(k), options, group_of_marker, round.max_group, searched);
