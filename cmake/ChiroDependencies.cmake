@@ -7,6 +7,8 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# Bundle adjustment of the self-calibration (core/calib).
+find_package(Ceres 2.1 REQUIRED)
 # libavcodec directly only to write videos with a chosen keyframe interval (core/synth/h264_writer.h).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)

@@ -2,6 +2,7 @@
 add_subdirectory(util)
 add_subdirectory(math)
 add_subdirectory(camera)
+add_subdirectory(calib)
 add_subdirectory(kinematics)
 add_subdirectory(gpdm)
 add_subdirectory(filter)

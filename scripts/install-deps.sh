@@ -9,6 +9,7 @@ packages=(
   g++ make cmake ninja-build ccache pkg-config
   # core libraries (see docs/platform.md and docs/architecture.md)
   libeigen3-dev libopencv-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libfmt-dev liblbfgspp-dev libsqlite3-dev
+  libceres-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # the workbench (Qt 6 only: never Qt 5, see docs/platform.md)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev fonts-dejavu-core
