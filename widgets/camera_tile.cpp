@@ -20,7 +20,8 @@ constexpr double kMaxZoom = 40;
 constexpr int kMagnifierPx = 160;
 constexpr double kMagnification = 6;                      // image pixels to magnifier pixels
 const double kEllipseChi2 = math::ChiSquareTwoDof(0.95);  // the predictions' 95% ellipses
-const QColor kDoubtColour(255, 150, 0);                   // doubtful proposals: apart from every marker's colour
+const QColor kDoubtColour(255, 150, 0);
+const QColor kNextClickColour(60, 255, 120);  // the next-best click: apart from the doubt's orange                   // doubtful proposals: apart from every marker's colour
 
 QImage WrapBgr(const cv::Mat& bgr) {
   return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888);
@@ -250,6 +251,7 @@ void CameraTile::DrawOverlay(QPainter& painter) {
       painter.drawText(at + QPointF(11, -9), "?");
     }
   }
+  if (o.show.next_click && o.next_click) DrawNextClick(painter, *o.next_click);
   if (o.show.reprojection && o.reprojection) {
     const QPointF at = WidgetFromImage(o.reprojection->px);
     painter.setPen(QPen(QColor(255, 0, 255), 2));
@@ -285,6 +287,18 @@ void CameraTile::DrawOverlay(QPainter& painter) {
       }
     }
   }
+}
+
+// Where the person's eye should go next in a grid of 21 tiles: the tile's frame, and two rings on the slot.
+void CameraTile::DrawNextClick(QPainter& painter, const ClickHint& hint) {
+  painter.setBrush(Qt::NoBrush);
+  painter.setPen(QPen(kNextClickColour, 3));
+  painter.drawRect(QRectF(rect()).adjusted(1.5, 1.5, -1.5, -1.5));
+  const QPointF at = WidgetFromImage(hint.px);
+  painter.setPen(QPen(kNextClickColour, 2));
+  painter.drawEllipse(at, 13, 13);
+  painter.drawEllipse(at, 17, 17);
+  painter.drawText(at + QPointF(18, 16), tr("next"));
 }
 
 void CameraTile::DrawMagnifier(QPainter& painter) {

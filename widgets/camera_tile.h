@@ -69,6 +69,7 @@ class CameraTile : public QWidget {
   QRectF ImageRect() const;
   const QImage& DisplayImage();  // adjusted, at the scale shown
   void DrawOverlay(QPainter& painter);
+  void DrawNextClick(QPainter& painter, const ClickHint& hint);
   void DrawMagnifier(QPainter& painter);
   int LabelNear(const QPointF& widget_px) const;  // marker index or -1
 

@@ -36,13 +36,21 @@ struct DoubtMark {
   QString reason;  // the status bar's words
 };
 
+// The next-best click (core/labelling/next_best_click.h): the unlabelled slot whose click would tell most about
+// the others, drawn as a green double ring on its prediction, with the tile's frame in the same green.
+struct ClickHint {
+  int marker = 0;
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();
+  double gain_nats = 0;
+};
+
 struct Reprojection {
   Eigen::Vector2d px = Eigen::Vector2d::Zero();  // the triangulated current marker, projected
   std::optional<Eigen::Vector2d> label_px;       // its label here, for the residual
 };
 
 struct OverlayVisibility {
-  bool labels = true, predictions = true, epipolar = true, reprojection = true, names = false;
+  bool labels = true, predictions = true, epipolar = true, reprojection = true, names = false, next_click = true;
 };
 
 struct TileOverlay {
@@ -52,6 +60,7 @@ struct TileOverlay {
   std::vector<DoubtMark> doubtful;                     // unlabelled markers only, with the predictions
   std::vector<std::vector<Eigen::Vector2d>> epipolar;  // curves of the current marker
   std::optional<Reprojection> reprojection;
+  std::optional<ClickHint> next_click;  // in one tile of the grid at most
   std::vector<QString> marker_names;  // for OverlayVisibility::names
   OverlayVisibility show;
 };

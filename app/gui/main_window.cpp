@@ -205,7 +205,8 @@ void MainWindow::RefreshTileImage(int camera) {
 
 void MainWindow::RefreshOverlays() {
   if (!document_) return;
-  std::vector<widgets::TileOverlay> overlays = BuildTileOverlays(*document_, show_);
+  next_click_ = show_.next_click ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
+  std::vector<widgets::TileOverlay> overlays = BuildTileOverlays(*document_, show_, next_click_);
   for (int k = 0; k < grid_->count(); ++k) {
     grid_->tile(k)->SetOverlay(std::move(overlays[static_cast<size_t>(k)]));
     RefreshTileImage(k);  // the header counts labels

@@ -15,6 +15,7 @@
 #include "app/gui/track_forward.h"
 #include "app/gui/workbench_document.h"
 #include "core/export/project_export.h"
+#include "core/labelling/next_best_click.h"
 #include "widgets/tile_overlay.h"
 
 class QLabel;
@@ -66,6 +67,8 @@ class MainWindow : public QMainWindow {
   void ZoomOnTheBat(double zoom);
   const BatFollower& follower() const { return follower_; }
   TrackForward* track_forward() const { return track_; }
+  // The next-best click the tiles show (nullopt: none, or its toggle is off).
+  const std::optional<labelling::ClickSuggestion>& next_click() const { return next_click_; }
   QString status_text() const;  // the status bar's message
   // Scripted runs (tests, --screenshot) report problems on stderr, not in dialogs.
   void SetScripted(bool on) { scripted_ = on; }
@@ -96,6 +99,7 @@ class MainWindow : public QMainWindow {
   void BuildTrackingBar();
   void AutoLabelFrame();
   void NextDoubtful();
+  void GoToNextClick();
   void StartTracking();
 
   std::unique_ptr<WorkbenchDocument> document_;
@@ -119,6 +123,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* track_bar_ = nullptr;  // and Cancel: shown while Track forward runs
   QPushButton* track_cancel_ = nullptr;
   int doubt_cursor_ = -1;  // into this frame's DoubtOrder(), of the proposal N selected last
+  std::optional<labelling::ClickSuggestion> next_click_;  // drawn in its tile; G goes to it
   widgets::OverlayVisibility show_;
   BatFollower follower_;
   QTimer play_timer_;

@@ -1,5 +1,5 @@
 // The main window's auto-labelling: Auto-label frame (Ctrl+L), the doubtful
-// proposals one by one (N), and Track forward (T; Esc or Cancel stops it) with
+// proposals one by one (N), the next-best click (G), and Track forward (T; Esc or Cancel stops it) with
 // its progress bar in the status bar.
 #include <QLabel>
 #include <QProgressBar>
@@ -84,6 +84,28 @@ void MainWindow::NextDoubtful() {
     return;
   }
   status_->setText(tr("No doubtful proposals left in frame %1").arg(document_->frame()));
+}
+
+// The slot the tiles show as the next-best click made current, its camera the active one (and shown alone in
+// single view), so the next click labels it.
+void MainWindow::GoToNextClick() {
+  if (!document_) return;
+  if (!next_click_) {
+    status_->setText(!document_->guidance().guidance_estimate()
+                         ? tr("No next-best click: the filter does not guide frame %1 yet").arg(document_->frame())
+                         : tr("No next-best click: every shown prediction of frame %1 has a label").arg(document_->frame()));
+    return;
+  }
+  const labelling::ClickSuggestion suggestion = *next_click_;
+  last_camera_ = suggestion.camera.value;
+  if (grid_->single() >= 0) grid_->ShowSingle(suggestion.camera.value);
+  document_->SetCurrentMarker(suggestion.marker.value);
+  status_->setText(tr("Next-best click: %1 in %2 (%3 nats about the other slots) · click its dot, or A accepts the "
+                      "prediction")
+                       .arg(QString::fromStdString(
+                                document_->skeleton().markers()[static_cast<size_t>(suggestion.marker.value)].name),
+                            QString::fromStdString(document_->cameras()[static_cast<size_t>(suggestion.camera.value)].name()))
+                       .arg(suggestion.gain_nats, 0, 'f', 1));
 }
 
 void MainWindow::StartTracking() {

@@ -108,6 +108,7 @@ void MainWindow::BuildMenus() {
     else status_->setText(tr("Every frame is complete."));
   });
   go->addAction(tr("Next &doubtful proposal"), QKeySequence(Qt::Key_N), this, &MainWindow::NextDoubtful);
+  go->addAction(tr("Next-best &click"), QKeySequence(Qt::Key_G), this, &MainWindow::GoToNextClick);
   play_action_ = go->addAction(tr("&Play / pause"), QKeySequence(Qt::Key_Space), this, &MainWindow::TogglePlay);
   play_action_->setCheckable(true);
 
@@ -127,6 +128,7 @@ void MainWindow::BuildMenus() {
   toggle(tr("&Epipolar curves"), QKeySequence(Qt::Key_E), &widgets::OverlayVisibility::epipolar);
   toggle(tr("&Reprojection"), QKeySequence(Qt::Key_R), &widgets::OverlayVisibility::reprojection);
   toggle(tr("Marker &names"), QKeySequence(Qt::SHIFT | Qt::Key_N), &widgets::OverlayVisibility::names);
+  toggle(tr("Next-best &click"), QKeySequence(Qt::SHIFT | Qt::Key_G), &widgets::OverlayVisibility::next_click);
   view->addSeparator();
   follow_action_ = view->addAction(tr("Follow the &bat (every camera)"));
   follow_action_->setShortcut(QKeySequence(Qt::Key_B));

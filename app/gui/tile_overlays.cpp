@@ -13,7 +13,8 @@ QColor MarkerColour(const kinematics::Skeleton& skeleton, int marker) {
 }
 
 std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& document,
-                                                    const widgets::OverlayVisibility& show) {
+                                                    const widgets::OverlayVisibility& show,
+                                                    const std::optional<labelling::ClickSuggestion>& next_click) {
   const int frame = document.frame();
   const int marker = document.current_marker();
   const kinematics::Skeleton& skeleton = document.skeleton();
@@ -50,6 +51,10 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
     for (const labelling::Proposal& p : document.proposals().proposals) {
       if (p.camera.value != camera || !document.DoubtfulAt(p.marker, p.camera)) continue;
       overlay.doubtful.push_back({p.marker.value, p.px, QString::fromUtf8(labelling::ProposalReasonText(p.reason))});
+    }
+    if (next_click && next_click->camera.value == camera) {
+      const labelling::Prediction& p = document.PredictionAt(next_click->marker, next_click->camera);
+      overlay.next_click = widgets::ClickHint{next_click->marker.value, p.mean_px, next_click->gain_nats};
     }
     const camera::Camera& here = cameras[static_cast<size_t>(camera)];
     std::optional<Eigen::Vector2d> label_here;

@@ -24,8 +24,8 @@ struct MarkerRun {
 
 std::vector<MarkerRun> MarkerRuns(const CandidateSlots& candidates) {
   std::vector<MarkerRun> runs;
-  for (size_t i = 0; i < candidates.slots.size(); ++i) {
-    const int marker = candidates.slots[i].first.value;
+  for (size_t i = 0; i < candidates.keys.size(); ++i) {
+    const int marker = candidates.keys[i].first.value;
     const auto index = static_cast<Eigen::Index>(i);
     if (runs.empty() || runs.back().marker != marker) runs.push_back({marker, index, index});
     ++runs.back().end;
@@ -36,10 +36,10 @@ std::vector<MarkerRun> MarkerRuns(const CandidateSlots& candidates) {
 // Each slot's Jacobian times the inverse of the Cholesky factor L_i of its C_ii = J_i Sigma_mm J_i^T + R, two
 // rows per slot. Two whitened slots' K_rs = L_r^-1 S_rs L_s^-T then give det C_r|s / det C_rr = det(I - K K^T).
 Eigen::MatrixXd WhitenedJacobians(const CandidateSlots& candidates, double noise_px2) {
-  Eigen::MatrixXd out(2 * static_cast<Eigen::Index>(candidates.slots.size()), 3);
-  for (size_t i = 0; i < candidates.slots.size(); ++i) {
+  Eigen::MatrixXd out(2 * static_cast<Eigen::Index>(candidates.keys.size()), 3);
+  for (size_t i = 0; i < candidates.keys.size(); ++i) {
     const camera::Matrix23d& j = candidates.jacobians[i];
-    const int m = candidates.slots[i].first.value;
+    const int m = candidates.keys[i].first.value;
     const Eigen::Matrix2d c =
         j * candidates.marker_cov.block<3, 3>(3 * m, 3 * m) * j.transpose() + noise_px2 * Eigen::Matrix2d::Identity();
     const Eigen::LLT<Eigen::Matrix2d> llt(c);
@@ -89,10 +89,10 @@ std::optional<CandidateSlots> PredictCandidates(const LabellingSession& session)
       const MarkerIndex marker(m);
       const CameraIndex camera(k);
       if (!session.provenance(marker, camera) && session.prediction(marker, camera).shown)
-        out.slots.emplace_back(marker, camera);
+        out.keys.emplace_back(marker, camera);
     }
   }
-  if (out.slots.empty()) return out;
+  if (out.keys.empty()) return out;
   const filter::SigmaPoints sigma = filter::GuidanceSigmaPoints(
       session.skeleton(), *estimate, session.estimator_options().sigma, session.guidance_joint_limits());
   Eigen::MatrixXd positions(3 * markers, sigma.points.cols());
@@ -101,18 +101,18 @@ std::optional<CandidateSlots> PredictCandidates(const LabellingSession& session)
   const Eigen::VectorXd mean = positions * sigma.wm;
   const Eigen::MatrixXd deviations = positions.colwise() - mean;
   out.marker_cov = deviations * sigma.wc.asDiagonal() * deviations.transpose();
-  for (const auto& [marker, camera] : out.slots)
+  for (const auto& [marker, camera] : out.keys)
     out.jacobians.push_back(
         session.cameras()[static_cast<size_t>(camera.value)].ProjectJacobian(mean.segment<3>(3 * marker.value)));
   return out;
 }
 
 Eigen::VectorXd ClickGains(const CandidateSlots& candidates, double noise_px2) {
-  CHIRO_CHECK(candidates.jacobians.size() == candidates.slots.size(), "one Jacobian per slot");
+  CHIRO_CHECK(candidates.jacobians.size() == candidates.keys.size(), "one Jacobian per slot");
   CHIRO_CHECK(noise_px2 > 0 && std::isfinite(noise_px2), "the click noise must be finite and positive");
   const Eigen::MatrixXd white = WhitenedJacobians(candidates, noise_px2);
   const std::vector<MarkerRun> runs = MarkerRuns(candidates);
-  Eigen::VectorXd gains = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(candidates.slots.size()));
+  Eigen::VectorXd gains = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(candidates.keys.size()));
   // I(z_r; z_s) is symmetric: each pair once, for both slots, one pair of markers' slots at a time.
   for (size_t a = 0; a < runs.size(); ++a) {
     const MarkerRun& ra = runs[a];
@@ -143,8 +143,8 @@ std::vector<ClickSuggestion> RankClicks(const LabellingSession& session) {
   const double noise_px = session.estimator_options().pixel_noise_px;
   const Eigen::VectorXd gains = ClickGains(*candidates, noise_px * noise_px);
   std::vector<ClickSuggestion> ranked;
-  for (size_t i = 0; i < candidates->slots.size(); ++i)
-    ranked.push_back({candidates->slots[i].first, candidates->slots[i].second, gains(static_cast<Eigen::Index>(i))});
+  for (size_t i = 0; i < candidates->keys.size(); ++i)
+    ranked.push_back({candidates->keys[i].first, candidates->keys[i].second, gains(static_cast<Eigen::Index>(i))});
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const ClickSuggestion& a, const ClickSuggestion& b) { return a.gain_nats > b.gain_nats; });
   return ranked;

@@ -1,6 +1,6 @@
 // Google Benchmark: the next-best click (core/labelling/next_best_click.h) on the annotator's scene, 21 cameras
 // x 34 markers, the second frame before any click (every shown prediction a candidate), as the workbench calls
-// it after every click; and its pair scores alone (ClickGains) on as many slots.
+// it after every click; and its pair scores alone (ClickGains) on as many keys.
 //   build/bin/chiro_bench --benchmark_filter='BM_SuggestNextClick|BM_ClickGains' --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
@@ -58,7 +58,7 @@ void BM_ClickGains(benchmark::State& state) {
   candidates.marker_cov = 1e-4 * root * root.transpose();
   for (int m = 0; m < markers; ++m) {
     for (int k = 0; k < cameras; ++k) {
-      candidates.slots.emplace_back(camera::MarkerIndex(m), camera::CameraIndex(k));
+      candidates.keys.emplace_back(camera::MarkerIndex(m), camera::CameraIndex(k));
       candidates.jacobians.push_back(camera::Matrix23d::NullaryExpr([&] { return 300 * normal(rng); }));
     }
   }

@@ -1,5 +1,6 @@
 // Auto-labelling in the real window, driven by keys: Auto-label frame (Ctrl+L) and its one undo step, the
-// doubtful proposals (N, A), and Track forward (T) stopping at the first frame with doubtful proposals.
+// doubtful proposals (N, A), the next-best click (G), and Track forward (T) stopping at the first frame with
+// doubtful proposals.
 // The demo is built with every frame imported from the truth, which the test keeps and then removes from
 // frame 2 on, so the auto labels can be checked against the truth.
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "core/labelling/next_best_click.h"
 #include "core/session/project.h"
 #include "tests/gui/gui_test_support.h"
 #include "tests/support/label_key.h"
@@ -158,6 +160,50 @@ TEST_F(AutoLabelling, TrackForwardLabelsFrameAfterFrameStopsAtTheFirstDoubtAndOn
   ASSERT_TRUE(accepted);
   EXPECT_EQ(accepted->provenance, camera::LabelProvenance::kAuto);
   EXPECT_EQ(accepted->px, px);
+}
+
+// The next-best click (core/labelling/next_best_click.h) in one tile, G to go there, and a click that labels it.
+TEST_F(AutoLabelling, TheNextBestClickIsDrawnInOneTileAndGGoesThere) {
+  ASSERT_TRUE(WaitUntil([&] { return window_.next_click().has_value(); })) << "the filter guides the frame";
+  QTest::keyClick(&window_, Qt::Key_L, Qt::ControlModifier);  // as a person would: the images first
+  ASSERT_TRUE(window_.next_click()) << "auto-labelling leaves slots for hand work on this demo";
+  const labelling::ClickSuggestion suggested = *window_.next_click();
+  const std::optional<labelling::ClickSuggestion> core = labelling::SuggestNextClick(doc_->guidance());
+  ASSERT_TRUE(core);
+  EXPECT_EQ(core->marker, suggested.marker);
+  EXPECT_EQ(core->camera, suggested.camera);
+  EXPECT_FALSE(doc_->LabelAt(Key(kKeptFrames, suggested.marker.value, suggested.camera.value)));
+  int tiles = 0;
+  for (int k = 0; k < kCameras; ++k) {
+    const auto& hint = tile(k)->overlay().next_click;
+    if (!hint) continue;
+    ++tiles;
+    EXPECT_EQ(k, suggested.camera.value);
+    EXPECT_EQ(hint->marker, suggested.marker.value);
+    EXPECT_EQ(hint->px, doc_->PredictionAt(suggested.marker, suggested.camera).mean_px) << "on its prediction";
+  }
+  EXPECT_EQ(tiles, 1);
+
+  QTest::keyClick(&window_, Qt::Key_G);
+  EXPECT_EQ(doc_->current_marker(), suggested.marker.value);
+  EXPECT_EQ(window_.ActiveCamera(), suggested.camera.value);
+  EXPECT_TRUE(window_.status_text().startsWith("Next-best click")) << window_.status_text().toStdString();
+  window_.ShowCameraAlone(suggested.camera.value);
+  ASSERT_TRUE(WaitUntil([&] { return window_.VisibleFramesShown(); }));
+  widgets::CameraTile* here = tile(suggested.camera.value);
+  here->ZoomAt(4, doc_->PredictionAt(suggested.marker, suggested.camera).mean_px);
+  Save("next-click.png", here);
+
+  test::ClickImage(here, truth_.Get(Key(kKeptFrames, suggested.marker.value, suggested.camera.value)));
+  EXPECT_TRUE(doc_->LabelAt(Key(kKeptFrames, suggested.marker.value, suggested.camera.value))) << "the click labels it";
+  ASSERT_TRUE(WaitUntil([&] { return window_.next_click().has_value(); }));
+  EXPECT_FALSE(window_.next_click()->marker == suggested.marker && window_.next_click()->camera == suggested.camera)
+      << "the next suggestion is another slot";
+  window_.ShowCameraAlone(-1);
+
+  QTest::keyClick(&window_, Qt::Key_G, Qt::ShiftModifier);  // View > Next-best click off
+  EXPECT_FALSE(window_.next_click());
+  for (int k = 0; k < kCameras; ++k) EXPECT_FALSE(tile(k)->overlay().next_click) << "tile " << k;
 }
 
 TEST_F(AutoLabelling, EscStopsTrackForward) {

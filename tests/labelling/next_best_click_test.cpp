@@ -21,9 +21,9 @@ using test::MakeFlightScene;
 // Markers at positions p ~ N(0, marker_cov) seen by affine cameras (a slot's pixel J_i p_m(i)): the linearised
 // projection is exact, so the gains must be the Gaussian closed form of the stacked H = blocks of J.
 Eigen::MatrixXd StackedJacobians(const CandidateSlots& c) {
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(2 * static_cast<Eigen::Index>(c.slots.size()), c.marker_cov.rows());
-  for (size_t i = 0; i < c.slots.size(); ++i)
-    h.block<2, 3>(2 * static_cast<Eigen::Index>(i), 3 * c.slots[i].first.value) = c.jacobians[i];
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(2 * static_cast<Eigen::Index>(c.keys.size()), c.marker_cov.rows());
+  for (size_t i = 0; i < c.keys.size(); ++i)
+    h.block<2, 3>(2 * static_cast<Eigen::Index>(i), 3 * c.keys[i].first.value) = c.jacobians[i];
   return h;
 }
 
@@ -58,7 +58,7 @@ CandidateSlots AffineViews(const std::vector<std::pair<int, int>>& slots, const 
     const double angle = 0.7 * k;
     camera::Matrix23d view;
     view << std::cos(angle), std::sin(angle), 0, 0, 0, 1;
-    c.slots.emplace_back(MarkerIndex(m), CameraIndex(k));
+    c.keys.emplace_back(MarkerIndex(m), CameraIndex(k));
     c.jacobians.push_back(100 * view);
   }
   return c;
@@ -73,14 +73,14 @@ TEST(NextBestClick, GainsAreTheClosedFormMutualInformationOfALinearGaussianCase)
   c.marker_cov = 0.01 * (root * root.transpose() + Eigen::MatrixXd::Identity(3 * markers, 3 * markers));
   for (int m = 0; m < markers; ++m) {
     for (int k = 0; k < 2 + m; ++k) {  // markers seen by 2 to 7 cameras
-      c.slots.emplace_back(MarkerIndex(m), CameraIndex(k));
+      c.keys.emplace_back(MarkerIndex(m), CameraIndex(k));
       c.jacobians.push_back(camera::Matrix23d::NullaryExpr([&] { return 50 * normal(rng); }));
     }
   }
   const double noise_px2 = 2.5;
   const Eigen::VectorXd expected = ClosedFormGains(c, noise_px2);
   const Eigen::VectorXd gains = ClickGains(c, noise_px2);
-  ASSERT_EQ(gains.size(), static_cast<Eigen::Index>(c.slots.size()));
+  ASSERT_EQ(gains.size(), static_cast<Eigen::Index>(c.keys.size()));
   for (Eigen::Index i = 0; i < gains.size(); ++i) EXPECT_NEAR(gains(i), expected(i), 1e-9 * expected(i)) << i;
   EXPECT_GT(expected.minCoeff(), 0);
 }
@@ -149,10 +149,10 @@ TEST(NextBestClick, TheLinearisedSlotCovariancesAreTheGuidanceEllipses) {
   session.BeginFrame(1);
   const std::optional<CandidateSlots> c = PredictCandidates(session);
   ASSERT_TRUE(c);
-  ASSERT_GT(c->slots.size(), 150u);
+  ASSERT_GT(c->keys.size(), 150u);
   std::vector<double> errors;
-  for (size_t i = 0; i < c->slots.size(); ++i) {
-    const auto [marker, camera] = c->slots[i];
+  for (size_t i = 0; i < c->keys.size(); ++i) {
+    const auto [marker, camera] = c->keys[i];
     const Eigen::Matrix2d linearised =
         c->jacobians[i] * c->marker_cov.block<3, 3>(3 * marker.value, 3 * marker.value) * c->jacobians[i].transpose();
     const Eigen::Matrix2d& ellipse = session.prediction(marker, camera).cov_px2;  // the full camera model's
