@@ -10,6 +10,7 @@
 #include "core/synth/flight.h"
 #include "core/synth/flight_video.h"
 #include "core/synth/observations.h"
+#include "tests/support/labelling.h"
 
 namespace chiro {
 namespace {
@@ -17,17 +18,6 @@ namespace {
 using camera::CameraIndex;
 using camera::FrameIndex;
 using camera::MarkerIndex;
-
-void LabelFromTruth(labelling::LabellingSession& session, const camera::PointTracks2d& truth, int frame) {
-  session.BeginFrame(frame);
-  std::vector<labelling::FrameLabel> labels;
-  for (int m = 0; m < truth.num_points(); ++m)
-    for (int k = 0; k < truth.num_cameras; ++k)
-      if (const Eigen::Vector2d px = truth.Get(FrameIndex(frame), MarkerIndex(m), CameraIndex(k)); px.allFinite())
-        labels.push_back({MarkerIndex(m), CameraIndex(k), px, camera::LabelProvenance::kManual});
-  session.PutFrameLabels(labels);
-  session.EndFrame();
-}
 
 // Arguments: the rig's distance from the bat in centimetres (250 is the default rig; nearer, the dots merge less),
 // and the frame auto-labelled after all before it were labelled from the truth (the filter's predictions are wide
@@ -40,7 +30,7 @@ void BM_AutoLabelFrame(benchmark::State& state) {
   const camera::PointTracks2d truth = synth::ObserveFlight(bat, flight, cameras, {});
   labelling::LabellingSession prepared(bat, cameras, truth.num_frames(), {});
   const int frame = static_cast<int>(state.range(1));
-  for (int f = 0; f < frame; ++f) LabelFromTruth(prepared, truth, f);
+  for (int f = 0; f < frame; ++f) test::LabelFrameFromTruth(prepared, truth, f);
   prepared.BeginFrame(frame);
   std::vector<cv::Mat> images;
   for (size_t k = 0; k < cameras.size(); ++k)

@@ -6,6 +6,7 @@
 
 #include "core/synth/flight_video.h"
 #include "tests/support/label_key.h"
+#include "tests/support/labelling.h"
 #include "tests/support/scene.h"
 
 namespace chiro::labelling {
@@ -14,18 +15,6 @@ namespace {
 using test::FlightScene;
 using test::Key;
 using test::MakeFlightScene;
-
-// Every visible marker in every camera at its true pixel, as one batch of clicks.
-void LabelFromTruth(LabellingSession& session, const FlightScene& scene, int frame) {
-  session.BeginFrame(frame);
-  std::vector<FrameLabel> labels;
-  for (int m = 0; m < scene.tracks.num_points(); ++m)
-    for (int k = 0; k < scene.tracks.num_cameras; ++k)
-      if (const Eigen::Vector2d px = scene.tracks.Get(Key(frame, m, k)); px.allFinite())
-        labels.push_back({MarkerIndex(m), CameraIndex(k), px, LabelProvenance::kManual});
-  session.PutFrameLabels(labels);
-  session.EndFrame();
-}
 
 // The clean drawing (no blur, noise or distractors; dots of 2.2 px): these tests check the loop's logic, and
 // chiro bench annotate --video measures it on realistic frames (docs/labelling.md).
@@ -57,7 +46,7 @@ Tally Count(const AutoLabelResult& result, const FlightScene& scene, int frame) 
 TEST(AutoLabel, LabelsARenderedFrameFromTheFiltersPredictions) {
   const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.1, .distance_m = 1.2});
   LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
-  for (int f = 0; f < 5; ++f) LabelFromTruth(session, scene, f);
+  for (int f = 0; f < 5; ++f) test::LabelFrameFromTruth(session, scene, f);
   session.BeginFrame(5);
   const std::vector<cv::Mat> images = Render(scene, 5);
   const AutoLabelResult result = AutoLabelFrame(session, images);
@@ -81,7 +70,7 @@ TEST(AutoLabel, LabelsARenderedFrameFromTheFiltersPredictions) {
 TEST(AutoLabel, RightAfterTheFilterStartsEveryFoundBlobIsDoubtful) {
   const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05, .distance_m = 1.2});
   LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
-  LabelFromTruth(session, scene, 0);
+  test::LabelFrameFromTruth(session, scene, 0);
   ASSERT_EQ(session.filter_start_frame(), 0);
   for (int frame : {1, 2}) {
     session.BeginFrame(frame);

@@ -5,12 +5,14 @@
 
 namespace chiro::test {
 
-void LabelFrameFromTruth(labelling::LabellingSession& session, const FlightScene& scene, int frame) {
+void LabelFrameFromTruth(labelling::LabellingSession& session, const camera::PointTracks2d& truth, int frame) {
   session.BeginFrame(frame);
-  for (int m = 0; m < scene.tracks.num_points(); ++m)
-    for (int k = 0; k < scene.tracks.num_cameras; ++k)
-      if (const Eigen::Vector2d px = scene.tracks.Get(Key(frame, m, k)); px.allFinite())
-        session.Click(camera::MarkerIndex(m), camera::CameraIndex(k), px);
+  std::vector<labelling::FrameLabel> labels;
+  for (int m = 0; m < truth.num_points(); ++m)
+    for (int k = 0; k < truth.num_cameras; ++k)
+      if (const Eigen::Vector2d px = truth.Get(Key(frame, m, k)); px.allFinite())
+        labels.push_back({camera::MarkerIndex(m), camera::CameraIndex(k), px, camera::LabelProvenance::kManual});
+  session.PutFrameLabels(labels);
   session.EndFrame();
 }
 
