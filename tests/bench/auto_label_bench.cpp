@@ -15,9 +15,6 @@
 namespace chiro {
 namespace {
 
-using camera::CameraIndex;
-using camera::FrameIndex;
-using camera::MarkerIndex;
 
 // Arguments: the rig's distance from the bat in centimetres (250 is the default rig; nearer, the dots merge less),
 // and the frame auto-labelled after all before it were labelled from the truth (the filter's predictions are wide
