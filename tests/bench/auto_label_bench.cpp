@@ -15,7 +15,6 @@
 namespace chiro {
 namespace {
 
-
 // Arguments: the rig's distance from the bat in centimetres (250 is the default rig; nearer, the dots merge less),
 // and the frame auto-labelled after all before it were labelled from the truth (the filter's predictions are wide
 // on the first frames and settle after a wingbeat or so).
