@@ -129,6 +129,46 @@ util::Status Project::Load() {
   return util::Ok{};
 }
 
+util::Status Project::ReplaceCalibration(const camera::Calibration& calibration) {
+  if (calibration.cameras.size() != sources_.size()) {
+    return Error{path() + ": the new calibration has " + std::to_string(calibration.cameras.size()) +
+                 " cameras but the project has " + std::to_string(sources_.size())};
+  }
+  camera::Calibration renamed = calibration;
+  for (size_t k = 0; k < sources_.size(); ++k)
+    renamed.cameras[k] = calibration.cameras[k].Renamed(calibration_.cameras[k].name());
+  std::vector<std::string> notes;
+  auto toml = camera::FormatAniposeToml(renamed, notes);
+  if (!toml) return toml.error();
+  auto previous = camera::FormatAniposeToml(calibration_, notes);
+  if (!previous) return previous.error();
+  auto stored = camera::ParseAniposeToml(*toml, path() + " (new calibration)");  // as Load will read it
+  if (!stored) return stored.error();
+  Transaction transaction(db_);
+  if (!transaction.begun()) return transaction.begun().error();
+  auto meta = db_.Prepare("INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)");
+  if (!meta) return meta.error();
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"calibration_toml_previous", *previous}, {"calibration_toml", *toml}}) {
+    if (auto status = meta->Bind(1, key).Bind(2, value).Run(); !status) return status.error();
+  }
+  if (auto status = transaction.Commit(); !status) return status.error();
+  calibration_ = std::move(*stored);
+  return util::Ok{};
+}
+
+util::Expected<std::optional<camera::Calibration>> Project::PreviousCalibration() const {
+  auto meta = db_.Prepare("SELECT value FROM meta WHERE key = 'calibration_toml_previous'");
+  if (!meta) return meta.error();
+  if (!meta->Step()) {
+    if (!meta->status()) return meta->status().error();
+    return std::optional<camera::Calibration>{};
+  }
+  auto calibration = camera::ParseAniposeToml(meta->Text(0), path() + " (previous calibration)");
+  if (!calibration) return calibration.error();
+  return std::optional<camera::Calibration>(std::move(*calibration));
+}
+
 std::string Project::ResolvedPath(const CameraSource& source) const {
   const fs::path stored(source.path);
   if (stored.is_absolute()) return stored.string();

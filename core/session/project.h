@@ -74,6 +74,13 @@ class Project {
   // Project frames: the longest camera's frames after its offset.
   int num_frames() const;
 
+  // A new calibration of the same cameras (the self-calibration wizard's): one camera per source, in the
+  // project's order, each taking the project's camera name. The one before is kept in the file (meta
+  // "calibration_toml_previous"), written in the same transaction. Labels are pixels and stay as they are.
+  util::Status ReplaceCalibration(const camera::Calibration& calibration);
+  // The calibration ReplaceCalibration replaced last, if any.
+  util::Expected<std::optional<camera::Calibration>> PreviousCalibration() const;
+
   util::Status SetLabel(const Label& label);
   util::Status RemoveLabel(const camera::LabelKey& key);
   util::Expected<std::vector<Label>> LabelsInFrame(int frame) const;

@@ -75,6 +75,42 @@ TEST(Project, CreateAndReopenKeepsCamerasSourcesAndSkeleton) {
   EXPECT_EQ(project->skeleton().markers().size(), 34u);
 }
 
+TEST(Project, ReplacesItsCalibrationKeepingNamesAndTheOneBefore) {
+  const std::string dir = test::MakeTempDir();
+  const ProjectSetup setup = MakeSetup(dir);
+  ASSERT_TRUE(Project::Create(dir + "/p.chiro", setup));
+  synth::RigOptions rig;
+  rig.num_cameras = 3;
+  rig.distance_m = 3.1;
+  camera::Calibration recalibrated;
+  for (const camera::Camera& camera : synth::MakeCameraRig(rig))
+    recalibrated.cameras.push_back(camera.Renamed("light" + camera.name()));
+  {
+    auto project = Project::Open(dir + "/p.chiro");
+    ASSERT_TRUE(project);
+    EXPECT_FALSE(*project->PreviousCalibration()) << "none replaced yet";
+    camera::Calibration two = recalibrated;
+    two.cameras.pop_back();
+    const util::Status refused = project->ReplaceCalibration(two);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find("2 cameras but the project has 3"), std::string::npos)
+        << refused.error().message;
+    ASSERT_TRUE(project->ReplaceCalibration(recalibrated));
+  }
+  auto project = Project::Open(dir + "/p.chiro");  // as after a restart
+  ASSERT_TRUE(project) << project.error().message;
+  const auto previous = project->PreviousCalibration();
+  ASSERT_TRUE(previous && *previous);
+  const Eigen::Vector3d x(0.1, -0.2, 1.4);
+  for (size_t k = 0; k < 3; ++k) {
+    const camera::Camera& now = project->calibration().cameras[k];
+    EXPECT_EQ(now.name(), setup.calibration.cameras[k].name()) << "the project's camera names stay";
+    EXPECT_LT((now.Project(x) - recalibrated.cameras[k].Project(x)).norm(), 1e-6);
+    EXPECT_GT((now.Project(x) - setup.calibration.cameras[k].Project(x)).norm(), 1) << "it did change";
+    EXPECT_LT(((*previous)->cameras[k].Project(x) - setup.calibration.cameras[k].Project(x)).norm(), 1e-6);
+  }
+}
+
 TEST(Project, LabelsKeepProvenanceAndTimeAndCanBeReplacedOrRemoved) {
   const std::string dir = test::MakeTempDir();
   auto project = Project::Create(dir + "/p.chiro", MakeSetup(dir));
