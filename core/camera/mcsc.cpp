@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "core/camera/calibration_formats.h"
+#include "core/camera/mcsc_rad.h"
 #include "core/util/text.h"
 
 namespace chiro::camera {
@@ -13,12 +14,6 @@ namespace fs = std::filesystem;
 using util::Error;
 using util::Expected;
 
-// GNU Octave heads its matrices with "# Created by Octave ...", "# name: Pmat", "# rows: 3" and so on.
-bool IsComment(const std::string& line) {
-  const std::string trimmed = util::Trim(line);
-  return !trimmed.empty() && trimmed.front() == '#';
-}
-
 Expected<Matrix34d> ReadPmat(const std::string& path) {
   auto text = util::ReadTextFile(path);
   if (!text) return text.error();
@@ -27,7 +22,7 @@ Expected<Matrix34d> ReadPmat(const std::string& path) {
   const auto lines = util::SplitLines(*text);
   for (size_t l = 0; l < lines.size(); ++l) {
     const auto fields = util::SplitBlanks(lines[l]);
-    if (fields.empty() || IsComment(lines[l])) continue;
+    if (fields.empty() || IsOctaveComment(lines[l])) continue;
     const int line_number = static_cast<int>(l + 1);
     if (row == 3) return Error::At(path, line_number, "expected 3 rows of a 3x4 projection matrix, found more");
     if (fields.size() != 4)
@@ -45,42 +40,6 @@ Expected<Matrix34d> ReadPmat(const std::string& path) {
   return P;
 }
 
-// Lines "K11 = 1000.0" .. "K33 = 1", then "kc1 = ..." .. "kc4 = ..." (k1 k2 p1 p2), each
-// with an optional trailing ';' (written by MATLAB scripts).
-Expected<LensDistortion> ReadRad(const std::string& path) {
-  auto text = util::ReadTextFile(path);
-  if (!text) return text.error();
-  std::map<std::string, double> values;
-  const auto lines = util::SplitLines(*text);
-  for (size_t l = 0; l < lines.size(); ++l) {
-    const std::string line = util::Trim(lines[l]);
-    if (line.empty() || IsComment(line)) continue;
-    const size_t equals = line.find('=');
-    const int line_number = static_cast<int>(l + 1);
-    if (equals == std::string::npos) return Error::At(path, line_number, "expected 'NAME = VALUE'");
-    std::string value_text = util::Trim(line.substr(equals + 1));
-    if (!value_text.empty() && value_text.back() == ';') value_text.pop_back();
-    const auto value = util::ParseDouble(value_text);
-    if (!value) return Error::At(path, line_number, "'" + value_text + "' is not a number");
-    values[util::Trim(line.substr(0, equals))] = *value;
-  }
-  Eigen::Matrix3d K;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      const std::string key = "K" + std::to_string(r + 1) + std::to_string(c + 1);
-      if (!values.count(key)) return Error::InField(path, key, "missing (expected K11 .. K33 and kc1 .. kc4)");
-      K(r, c) = values[key];
-    }
-  }
-  double kc[4];
-  for (int i = 0; i < 4; ++i) {
-    const std::string key = "kc" + std::to_string(i + 1);
-    if (!values.count(key)) return Error::InField(path, key, "missing (expected kc1 .. kc4)");
-    kc[i] = values[key];
-  }
-  return LensDistortion(K, {kc[0], kc[1], kc[2], kc[3], 0.0});
-}
-
 // Res.dat: one "width height" line per camera, in camera order.
 std::vector<ImageSize> ReadResolutions(const fs::path& folder) {
   std::vector<ImageSize> sizes;
@@ -88,7 +47,7 @@ std::vector<ImageSize> ReadResolutions(const fs::path& folder) {
   if (!text) return sizes;
   for (const std::string& line : util::SplitLines(*text)) {
     const auto fields = util::SplitBlanks(line);
-    if (fields.size() < 2 || IsComment(line)) continue;
+    if (fields.size() < 2 || IsOctaveComment(line)) continue;
     const auto w = util::ParseDouble(fields[0]), h = util::ParseDouble(fields[1]);
     sizes.push_back(w && h ? ImageSize{static_cast<int>(*w), static_cast<int>(*h)} : ImageSize{});
   }
@@ -124,7 +83,7 @@ util::Expected<Calibration> ReadMcsc(const std::string& path) {
     for (const std::string& rad_name : {std::to_string(index) + ".rad", "camera" + std::to_string(index) + ".rad"}) {
       const fs::path rad_path = folder / rad_name;
       if (!fs::exists(rad_path)) continue;
-      auto rad = ReadRad(rad_path.string());
+      auto rad = ReadMcscRad(rad_path.string());
       if (!rad) return rad.error();
       if (!rad->coefficients().IsZero()) lens = *rad;
       break;
