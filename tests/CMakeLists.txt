@@ -24,6 +24,7 @@ add_executable(chiro_tests
   camera/epipolar_test.cpp
   camera/calibration_formats_test.cpp
   calib/mcsc_points_test.cpp
+  calib/light_detection_test.cpp
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
   io/mocap_amc_test.cpp

@@ -1,0 +1,122 @@
+// The light in every camera's video: per-camera background, the frames decoded in parallel (light_detection.h).
+#include "core/calib/light_detection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <opencv2/imgproc.hpp>
+
+#include "core/util/field_check.h"
+#include "core/util/parallel_for.h"
+#include "core/util/thread_progress.h"
+#include "core/video/frame_source.h"
+
+namespace chiro::calib {
+namespace {
+
+using util::Error;
+
+// Per-pixel median of `samples` frames spread evenly over the video.
+util::Expected<cv::Mat> MedianBackground(video::FrameSource& source, int samples) {
+  const int n = source.frame_count();
+  const int k = std::min(samples, n);
+  std::vector<cv::Mat> greys;
+  cv::Mat bgr;
+  for (int i = 0; i < k; ++i) {
+    const int frame = k == 1 ? 0 : static_cast<int>(std::lround(static_cast<double>(i) * (n - 1) / (k - 1)));
+    if (auto read = source.ReadInto(frame, bgr); !read) return read.error();
+    cv::Mat grey;
+    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    greys.push_back(grey);
+  }
+  cv::Mat median(greys.front().size(), CV_8UC1);
+  std::vector<uchar> values(static_cast<size_t>(k));
+  for (int y = 0; y < median.rows; ++y) {
+    for (int x = 0; x < median.cols; ++x) {
+      for (int i = 0; i < k; ++i) values[static_cast<size_t>(i)] = greys[static_cast<size_t>(i)].at<uchar>(y, x);
+      std::nth_element(values.begin(), values.begin() + k / 2, values.end());
+      median.at<uchar>(y, x) = values[static_cast<size_t>(k / 2)];
+    }
+  }
+  return median;
+}
+
+void Count(LightVerdict verdict, LightRejections& r) {
+  switch (verdict) {
+    case LightVerdict::kFound: break;
+    case LightVerdict::kNoLight: ++r.no_light; break;
+    case LightVerdict::kSeveralLights: ++r.several_lights; break;
+    case LightVerdict::kTouchesBorder: ++r.touches_border; break;
+    case LightVerdict::kSaturated: ++r.saturated; break;
+    case LightVerdict::kStreaked: ++r.streaked; break;
+    case LightVerdict::kTooLarge: ++r.too_large; break;
+  }
+}
+
+// One camera's row of points and its rejections.
+util::Status DetectInCamera(video::FrameSource& source, int offset, int camera, const LightDetectionOptions& o,
+                            util::ThreadProgress& run, LightDetection& result) {
+  auto background = MedianBackground(source, o.background_samples);
+  if (!background) return background.error();
+  result.points.sizes[static_cast<size_t>(camera)] = {background->cols, background->rows};
+  LightRejections& rejected = result.rejections[static_cast<size_t>(camera)];
+  cv::Mat bgr, grey;
+  for (int f = 0; f < result.points.frame_count(); ++f) {
+    if (run.Stop()) return util::Ok{};
+    const int video_frame = f + offset;
+    if (video_frame < 0 || video_frame >= source.frame_count()) {
+      ++rejected.outside_video;
+    } else {
+      if (auto read = source.ReadInto(video_frame, bgr); !read) return read;
+      cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+      const FrameLight light = FindLightInFrame(grey, *background, o);
+      Count(light.verdict, rejected);
+      if (light.verdict == LightVerdict::kFound) {
+        result.points.u(camera, f) = light.centroid_px.x();
+        result.points.v(camera, f) = light.centroid_px.y();
+      }
+    }
+    run.StepDone();
+  }
+  return util::Ok{};
+}
+
+}  // namespace
+
+util::Expected<LightDetection> DetectLight(const std::vector<std::string>& videos, const std::vector<int>& offsets,
+                                           const LightDetectionOptions& options,
+                                           const util::ProgressCallback& progress, const util::CancelToken* cancel) {
+  CHIRO_CHECK_OPTIONS(options);
+  if (videos.empty()) return Error{"light detection: expected at least one video"};
+  if (!offsets.empty() && offsets.size() != videos.size()) {
+    return Error{"light detection: expected one frame offset per video (" + std::to_string(videos.size()) +
+                 "), given " + std::to_string(offsets.size())};
+  }
+  std::vector<std::unique_ptr<video::VideoFileSource>> sources;
+  int frames = 0;
+  for (size_t c = 0; c < videos.size(); ++c) {
+    auto source = video::VideoFileSource::Open(videos[c]);
+    if (!source) return source.error();
+    if ((*source)->frame_count() < 1) return Error{videos[c] + ": the video has no frames"};
+    frames = std::max(frames, (*source)->frame_count() - (offsets.empty() ? 0 : offsets[c]));
+    sources.push_back(std::move(*source));
+  }
+  const int cameras = static_cast<int>(videos.size());
+  LightDetection result{LightPoints::Empty(cameras, std::max(frames, 0)), std::vector<LightRejections>(videos.size())};
+  for (size_t c = 0; c < videos.size(); ++c) result.points.cameras[c] = std::filesystem::path(videos[c]).stem();
+  util::ThreadProgress run(progress, cancel, static_cast<long>(cameras) * result.points.frame_count(), "finding the light");
+  std::vector<util::Status> statuses(videos.size(), util::Ok{});
+  util::ParallelFor(videos.size(), options.threads, [&](size_t c) {
+    statuses[c] = DetectInCamera(*sources[c], offsets.empty() ? 0 : offsets[c], static_cast<int>(c), options, run,
+                                 result);
+    if (!statuses[c]) run.Fail();
+  });
+  for (const util::Status& status : statuses) {
+    if (!status) return status.error();
+  }
+  if (cancel && cancel->cancelled()) return Error{"light detection cancelled"};
+  return result;
+}
+
+}  // namespace chiro::calib

@@ -1,0 +1,161 @@
+// Finding the calibration light: one frame's checks and centroid, then rendered videos with a known light path.
+#include "core/calib/light_detection.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <opencv2/imgproc.hpp>
+
+#include "core/synth/calibration_video.h"
+#include "core/synth/camera_rig.h"
+#include "core/synth/dot_light.h"
+#include "core/synth/sensor_noise.h"
+#include "tests/support/scene.h"
+
+namespace chiro::calib {
+namespace {
+
+constexpr double kBackground = 14;
+
+// A 200 x 150 dark frame with the given dots (each a smear path), noise as the calibration video's.
+cv::Mat Grey(const std::vector<std::vector<Eigen::Vector2d>>& dots, double light = 220, double radius = 1.2,
+             unsigned seed = 1) {
+  cv::Mat bgr(150, 200, CV_8UC3, cv::Scalar::all(kBackground));
+  for (const auto& path : dots) synth::AddDotLight(bgr, path, radius, 0.7, light);
+  synth::AddSensorNoise(bgr, 2, 0.05, seed);
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
+const cv::Mat kFlat(150, 200, CV_8UC1, cv::Scalar(kBackground));
+
+FrameLight Find(const cv::Mat& grey) { return FindLightInFrame(grey, kFlat, {}); }
+
+TEST(FindLightInFrame, TheCentroidOfOneDotIsWithinATenthOfAPixel) {
+  double worst = 0;
+  for (int k = 0; k < 25; ++k) {
+    const Eigen::Vector2d truth(80 + 0.2 * (k % 5) + 0.037 * k, 60 + 0.2 * (k / 5) + 0.011 * k);
+    const FrameLight light = Find(Grey({{truth}}, 220, 1.2, static_cast<unsigned>(k + 1)));
+    ASSERT_EQ(light.verdict, LightVerdict::kFound) << LightVerdictName(light.verdict);
+    worst = std::max(worst, (light.centroid_px - truth).norm());
+  }
+  EXPECT_LT(worst, 0.1);  // measured: 0.037 px over these sub-pixel positions
+  std::cout << "worst centroid error of a still dot, 25 sub-pixel positions: " << worst << " px\n";
+}
+
+TEST(FindLightInFrame, EachRejectionHasItsReason) {
+  EXPECT_EQ(Find(Grey({})).verdict, LightVerdict::kNoLight);
+  EXPECT_EQ(Find(Grey({{{50, 50}}, {{150, 100}}})).verdict, LightVerdict::kSeveralLights);
+  EXPECT_EQ(Find(Grey({{{0.5, 70}}})).verdict, LightVerdict::kTouchesBorder);
+  EXPECT_EQ(Find(Grey({{{100, 70}}}, 1500, 2.5)).verdict, LightVerdict::kSaturated);
+  std::vector<Eigen::Vector2d> streak;
+  for (int s = 0; s <= 40; ++s) streak.emplace_back(90 + 0.25 * s, 70);
+  EXPECT_EQ(Find(Grey({streak})).verdict, LightVerdict::kStreaked);
+  EXPECT_EQ(Find(Grey({{{100, 70}}}, 220, 13)).verdict, LightVerdict::kTooLarge);
+}
+
+TEST(FindLightInFrame, ADimSpeckBelowTheContrastIsNoLight) {
+  // 25 grey levels at the centre: below min_contrast (40), so the frame has no light rather than a bad one.
+  EXPECT_EQ(Find(Grey({{{100, 70}}}, 25)).verdict, LightVerdict::kNoLight);
+}
+
+struct RenderedRig {
+  std::vector<camera::Camera> cameras;
+  synth::CalibrationVideoOptions options;
+  Eigen::Matrix3Xd path;
+  Eigen::MatrixXd u, v;
+  std::vector<std::string> videos;
+};
+
+// Three demo-rig cameras filming 40 frames of the calibration light, written once for the suite.
+const RenderedRig& Rig() {
+  static const RenderedRig rig = [] {
+    RenderedRig r;
+    r.cameras = synth::MakeCameraRig({.num_cameras = 3});
+    r.options.frames = 40;
+    r.path = synth::CalibrationLightPath(r.options);
+    synth::CalibrationLightPixels(r.cameras, r.path, r.u, r.v);
+    const std::string dir = test::MakeTempDir();
+    CHIRO_CHECK(synth::WriteCalibrationVideos(r.cameras, r.path, dir, r.options).ok(), "videos written");
+    for (const auto& c : r.cameras) r.videos.push_back(dir + "/" + c.name() + ".mp4");
+    return r;
+  }();
+  return rig;
+}
+
+TEST(DetectLight, RenderedVideosGiveTheLightPathWithinAFifthOfAPixel) {
+  const RenderedRig& rig = Rig();
+  const auto detected = DetectLight(rig.videos, {}, {.threads = 2});
+  ASSERT_TRUE(detected.ok()) << detected.error().message;
+  const LightPoints& p = detected->points;
+  ASSERT_EQ(p.camera_count(), 3);
+  ASSERT_EQ(p.frame_count(), 40);
+  EXPECT_EQ(p.cameras[0], rig.cameras[0].name());
+  EXPECT_EQ(p.sizes[0].width, 1280);
+  std::vector<double> errors;
+  int in_view = 0;
+  for (int c = 0; c < 3; ++c) {
+    for (int f = 0; f < 40; ++f) {
+      const bool truth_seen = !std::isnan(rig.u(c, f));
+      in_view += truth_seen;
+      if (!p.Seen(c, f)) continue;
+      ASSERT_TRUE(truth_seen) << "a light found where none was drawn: camera " << c << " frame " << f;
+      errors.push_back(std::hypot(p.u(c, f) - rig.u(c, f), p.v(c, f) - rig.v(c, f)));
+    }
+    int seen = 0;
+    for (int f = 0; f < 40; ++f) seen += p.Seen(c, f);
+    EXPECT_EQ(detected->rejections[c].Total() + seen, 40) << "every frame is found or has a reason";
+  }
+  ASSERT_GE(static_cast<int>(errors.size()), in_view * 9 / 10) << "most frames in view are found";
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2], p95 = errors[errors.size() * 95 / 100];
+  std::cout << errors.size() << " of " << in_view << " lights in view found; error median " << median
+            << " px, 95th percentile " << p95 << " px, worst " << errors.back() << " px\n";
+  // Measured at the video's crf 18: median 0.086 px, 95th percentile 0.16 px (no bias: mean error under 0.01 px).
+  // H.264's quantisation is most of it: the same dots before encoding are found to 0.04 px.
+  EXPECT_LT(median, 0.1);
+  EXPECT_LT(p95, 0.2);
+}
+
+TEST(DetectLight, FrameOffsetsShiftEachCamerasFrames) {
+  const RenderedRig& rig = Rig();
+  const auto detected = DetectLight(rig.videos, {0, 2, -3}, {});
+  ASSERT_TRUE(detected.ok()) << detected.error().message;
+  const LightPoints& p = detected->points;
+  EXPECT_EQ(p.frame_count(), 43);  // camera 3's video starts 3 project frames late
+  EXPECT_EQ(detected->rejections[1].outside_video, 5);   // frames 38..42 are past its end
+  EXPECT_EQ(detected->rejections[2].outside_video, 3);   // frames 0..2 are before its start
+  for (int f = 0; f < 30; ++f) {
+    if (p.Seen(1, f) && !std::isnan(rig.u(1, f + 2))) {
+      EXPECT_LT(std::abs(p.u(1, f) - rig.u(1, f + 2)), 0.5) << f;
+    }
+    if (p.Seen(2, f + 3) && !std::isnan(rig.u(2, f))) {
+      EXPECT_LT(std::abs(p.u(2, f + 3) - rig.u(2, f)), 0.5) << f;
+    }
+  }
+}
+
+TEST(DetectLight, CancelStopsEarly) {
+  const RenderedRig& rig = Rig();
+  util::CancelToken cancel;
+  double last = 0;
+  const auto detected = DetectLight(rig.videos, {}, {.threads = 1}, [&](double fraction, const std::string&) {
+    last = fraction;
+    cancel.Cancel();
+  }, &cancel);
+  ASSERT_FALSE(detected.ok());
+  EXPECT_EQ(detected.error().message, "light detection cancelled");
+  EXPECT_LT(last, 0.5);
+}
+
+TEST(DetectLight, AMissingVideoIsNamed) {
+  const auto detected = DetectLight({"/nonexistent/cam_0.mp4"}, {}, {});
+  ASSERT_FALSE(detected.ok());
+  EXPECT_NE(detected.error().message.find("/nonexistent/cam_0.mp4"), std::string::npos) << detected.error().message;
+  EXPECT_FALSE(DetectLight(Rig().videos, {1}, {}).ok()) << "one offset for three videos";
+}
+
+}  // namespace
+}  // namespace chiro::calib
