@@ -63,11 +63,13 @@ add_executable(chiro_tests
   synth/flight_video_realism_test.cpp
   synth/h264_writer_test.cpp
   synth/sensor_noise_test.cpp
+  synth/calibration_video_test.cpp
   cli/cli_run.cpp
   cli/chiro_cli_test.cpp
   cli/input_traps_test.cpp
   cli/option_errors_test.cpp
-  cli/smooth_cli_test.cpp)
+  cli/smooth_cli_test.cpp
+  cli/synth_calibration_video_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(chiro_tests PRIVATE chiro::demo chiro::tracking chiro::export chiro::session chiro::video chiro::io chiro::labelling chiro::filter chiro::gpdm chiro::synth chiro::kinematics chiro::calib chiro::camera chiro::math chiro::util
   GTest::gtest GTest::gmock nlohmann_json::nlohmann_json chiro_warnings)

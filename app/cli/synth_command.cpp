@@ -1,14 +1,18 @@
-// chiro synth: a synthetic flight in a synthetic rig, written as a user's files.
+// chiro synth: a synthetic flight in a synthetic rig, written as a user's files; or the calibration light filmed by
+// the rig (--calibration-video).
 #include <fmt/core.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "app/cli/cli_support.h"
 #include "app/cli/render_flags.h"
+#include "core/calib/mcsc_points.h"
 #include "core/io/dltdv_points.h"
 #include "core/kinematics/skeleton_file.h"
+#include "core/synth/calibration_video.h"
 #include "core/synth/camera_rig.h"
 #include "core/synth/flight.h"
 #include "core/synth/flight_video.h"
@@ -29,6 +33,7 @@ struct SynthOptions {
   double wingbeat = 8;
   unsigned seed = 1;
   bool video = false;
+  std::string calibration_video;
   RenderFlags render;
 };
 
@@ -48,7 +53,60 @@ std::string TruthCsv(const kinematics::Skeleton& s, const synth::Flight& flight)
   return out.str();
 }
 
+// frame, time, the light's position.
+std::string LightPathCsv(const Eigen::Matrix3Xd& path, double fps) {
+  std::ostringstream out;
+  out << "frame,time_s,x_m,y_m,z_m\n";
+  for (Eigen::Index f = 0; f < path.cols(); ++f) {
+    out << f << "," << util::FormatDouble(static_cast<double>(f) / fps);
+    for (int i = 0; i < 3; ++i) out << "," << util::FormatDouble(path(i, f));
+    out << "\n";
+  }
+  return out.str();
+}
+
+// The exact pixels of the light in every camera, as MultiCamSelfCal's point files (no lens files: the truth is in
+// calibration.toml).
+calib::McscPoints TruthPoints(const std::vector<camera::Camera>& cameras, const Eigen::Matrix3Xd& path) {
+  calib::McscPoints truth{calib::LightPoints::Empty(static_cast<int>(cameras.size()), static_cast<int>(path.cols())),
+                          {}};
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    truth.points.cameras[c] = cameras[c].name();
+    truth.points.sizes[c] = cameras[c].image_size();
+  }
+  synth::CalibrationLightPixels(cameras, path, truth.points.u, truth.points.v);
+  return truth;
+}
+
+// DIR/videos/<camera>.mp4, and the truth: DIR/light_path.csv, DIR/calibration.toml, DIR/truth/ (the pixels).
+void RunCalibrationVideo(const SynthOptions& o) {
+  const std::string& dir = o.calibration_video;
+  const synth::CalibrationVideoOptions video{
+      .frames = static_cast<int>(std::lround(o.seconds * o.fps)), .fps = o.fps, .seed = o.seed};
+  OrThrowFlags(video.Check(), {{"frames", "--seconds"}, {"fps", "--fps"}});
+  const std::vector<camera::Camera> cameras = MakeCheckedRig({.num_cameras = o.cameras});
+  const Eigen::Matrix3Xd path = synth::CalibrationLightPath(video);
+  std::filesystem::create_directories(dir + "/videos");
+  std::filesystem::create_directories(dir + "/truth");
+  std::vector<std::string> notes;
+  OrThrow(util::WriteTextFile(dir + "/calibration.toml", OrThrow(camera::FormatAniposeToml({cameras, {}}, notes))));
+  OrThrow(util::WriteTextFile(dir + "/light_path.csv", LightPathCsv(path, o.fps)));
+  const calib::McscPoints truth = TruthPoints(cameras, path);
+  OrThrow(calib::WriteMcscPoints(truth, dir + "/truth"));
+  OrThrow(synth::WriteCalibrationVideos(cameras, path, dir + "/videos", video, StderrProgress("calibration video")));
+  const Eigen::Index seen = (truth.points.u.array() == truth.points.u.array()).count();
+  fmt::print(stderr,
+             "\n{} frames at {} fps, {} cameras: the light in view {} times of {}; wrote {}/videos, light_path.csv, "
+             "calibration.toml, truth/\n",
+             video.frames, o.fps, o.cameras, seen, truth.points.u.size(), dir);
+}
+
 void Run(const SynthOptions& o) {
+  if (!o.calibration_video.empty()) RunCalibrationVideo(o);
+  if (o.out.empty()) {
+    if (o.calibration_video.empty()) throw CommandError("expected --out DIR (a flight) or --calibration-video DIR");
+    return;
+  }
   const synth::FlightOptions flight_options{
       .fps = o.fps, .seconds = o.seconds, .speed_m_per_s = o.speed, .wingbeat_hz = o.wingbeat, .seed = o.seed};
   OrThrowFlags(
@@ -90,7 +148,7 @@ void Run(const SynthOptions& o) {
 void AddSynthCommand(CLI::App& app) {
   auto o = std::make_shared<SynthOptions>();
   CLI::App* synth = app.add_subcommand("synth", "Synthesise a bat flight filmed by a camera rig");
-  synth->add_option("--out", o->out, "Output folder")->required();
+  synth->add_option("--out", o->out, "Output folder of the flight");
   synth->add_option("--fps", o->fps, "Frame rate")->capture_default_str()->check(CLI::PositiveNumber);
   synth->add_option("--cameras", o->cameras, "Number of cameras")->capture_default_str();
   synth->add_option("--seconds", o->seconds, "Duration")->capture_default_str()->check(CLI::PositiveNumber);
@@ -104,6 +162,9 @@ void AddSynthCommand(CLI::App& app) {
   CLI::Option* video =
       synth->add_flag("--video", o->video, "Also render one H.264 video per camera to OUT/videos/<camera>.mp4");
   AddRenderFlags(*synth, o->render, video);
+  synth->add_option("--calibration-video", o->calibration_video,
+                    "Film one light moving through the rig's volume: DIR/videos/<camera>.mp4, with the truth in "
+                    "DIR/light_path.csv, DIR/calibration.toml and DIR/truth/ (MultiCamSelfCal point files)");
   synth->callback([o] { Run(*o); });
 }
 
