@@ -31,7 +31,7 @@ struct LightDetectionOptions {
   double saturation_grey = 250;  // grey levels at which the sensor clips
   int max_saturated_px = 2;      // more clipped pixels than this: saturated, the centroid is unreliable
   double max_elongation = 4;     // ratio of the blob's second-moment eigenvalues (2:1 axes give 4): a streak above
-  int margin_px = 2;             // around the blob's bounding box, for the centroid
+  int margin_px = 1;             // around the blob's bounding box, for the centroid
   int background_samples = 9;    // frames whose per-pixel median is the background
   int threads = 0;               // cameras decoded at once; 0: one per core
 
