@@ -1,0 +1,101 @@
+// Google Benchmark: finding the calibration light. One 720p frame's detection (no decoding), and whole rendered
+// 720p H.264 calibration videos decoded and searched, cameras in parallel on every core. The target:
+// 200 frames/s per camera, all cores used.
+//   build-bench/bin/chiro_bench --benchmark_filter='BM_FindLightInFrame|BM_DetectLight' --benchmark_repetitions=5
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <thread>
+
+#include "core/calib/light_detection.h"
+#include "core/synth/calibration_video.h"
+#include "core/synth/camera_rig.h"
+#include "core/video/frame_source.h"
+
+namespace chiro {
+namespace {
+
+constexpr int kCameras = 4;
+constexpr int kFrames = 240;  // 2 s at 120 fps
+
+struct RenderedVideos {
+  std::vector<camera::Camera> cameras;
+  synth::CalibrationVideoOptions options;
+  Eigen::Matrix3Xd path;
+  std::vector<std::string> files;
+};
+
+// kCameras demo-rig videos of kFrames, rendered once into the temporary folder.
+const RenderedVideos& Videos() {
+  static const RenderedVideos videos = [] {
+    RenderedVideos v;
+    v.cameras = synth::MakeCameraRig({.num_cameras = kCameras});
+    v.options.frames = kFrames;
+    v.path = synth::CalibrationLightPath(v.options);
+    const std::string dir = (std::filesystem::temp_directory_path() / "chiro_light_detection_bench").string();
+    std::filesystem::create_directories(dir);
+    if (!synth::WriteCalibrationVideos(v.cameras, v.path, dir, v.options).ok()) std::abort();
+    for (const auto& c : v.cameras) v.files.push_back(dir + "/" + c.name() + ".mp4");
+    return v;
+  }();
+  return videos;
+}
+
+// Detection alone on one frame with the light in view: the grey conversion, threshold, components and centroid.
+void BM_FindLightInFrame(benchmark::State& state) {
+  const RenderedVideos& v = Videos();
+  cv::Mat grey, background;
+  cv::cvtColor(synth::RenderCalibrationFrame(v.cameras[0], v.path, 0, v.options), grey, cv::COLOR_BGR2GRAY);
+  background = cv::Mat(grey.size(), CV_8UC1, cv::Scalar(v.options.background_grey));
+  int found = 0;
+  for (auto _ : state) found += calib::FindLightInFrame(grey, background, {}).verdict == calib::LightVerdict::kFound;
+  state.counters["found"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FindLightInFrame)->Unit(benchmark::kMicrosecond);
+
+// Decoding alone, one camera's video start to end, for the share of the whole that is the decoder's (its own
+// threads included in frames_per_cpu_s).
+void BM_DecodeVideo(benchmark::State& state) {
+  const RenderedVideos& v = Videos();
+  const std::clock_t cpu_start = std::clock();
+  cv::Mat bgr;
+  for (auto _ : state) {
+    auto source = video::VideoFileSource::Open(v.files[0]);
+    if (!source) state.SkipWithError(source.error().message.c_str());
+    for (int f = 0; f < kFrames; ++f) benchmark::DoNotOptimize((*source)->ReadInto(f, bgr).ok());
+  }
+  const double frames = static_cast<double>(kFrames) * static_cast<double>(state.iterations());
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["frames_per_cpu_s"] = frames / (static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+}
+BENCHMARK(BM_DecodeVideo)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Whole videos: open, background, decode and search every frame; the argument is the number of threads (0: one
+// per core). frames_per_s: all cameras' frames over the wall time; frames_per_s_per_thread: that over the threads
+// decoding side by side; frames_per_cpu_s: over the CPU time (a machine shared with other work slows the wall time).
+void BM_DetectLight(benchmark::State& state) {
+  const RenderedVideos& v = Videos();
+  const int threads = static_cast<int>(state.range(0));
+  const std::clock_t cpu_start = std::clock();  // the process's CPU time, every thread's
+  for (auto _ : state) {
+    auto detected = calib::DetectLight(v.files, {}, {.threads = threads});
+    if (!detected.ok()) state.SkipWithError(detected.error().message.c_str());
+    benchmark::DoNotOptimize(detected);
+  }
+  const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  const int used = threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : threads;
+  const double frames = static_cast<double>(kCameras) * kFrames * static_cast<double>(state.iterations());
+  state.counters["cores"] = used;
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["frames_per_s_per_thread"] =
+      benchmark::Counter(frames / std::min(used, kCameras), benchmark::Counter::kIsRate);
+  // What one core does when it is not shared: the frames over the CPU time all threads spent.
+  state.counters["frames_per_cpu_s"] = frames / cpu_s;
+}
+BENCHMARK(BM_DetectLight)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace chiro
