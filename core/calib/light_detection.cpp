@@ -85,8 +85,8 @@ util::Status DetectInCamera(video::FrameSource& source, int offset, int camera, 
 }  // namespace
 
 util::Expected<LightDetection> DetectLight(const std::vector<std::string>& videos, const std::vector<int>& offsets,
-                                           const LightDetectionOptions& options,
-                                           const util::ProgressCallback& progress, const util::CancelToken* cancel) {
+                                           const LightDetectionOptions& options, const util::ProgressCallback& progress,
+                                           const util::CancelToken* cancel) {
   CHIRO_CHECK_OPTIONS(options);
   if (videos.empty()) return Error{"light detection: expected at least one video"};
   if (!offsets.empty() && offsets.size() != videos.size()) {
@@ -105,11 +105,12 @@ util::Expected<LightDetection> DetectLight(const std::vector<std::string>& video
   const int cameras = static_cast<int>(videos.size());
   LightDetection result{LightPoints::Empty(cameras, std::max(frames, 0)), std::vector<LightRejections>(videos.size())};
   for (size_t c = 0; c < videos.size(); ++c) result.points.cameras[c] = std::filesystem::path(videos[c]).stem();
-  util::ThreadProgress run(progress, cancel, static_cast<long>(cameras) * result.points.frame_count(), "finding the light");
+  util::ThreadProgress run(progress, cancel, static_cast<long>(cameras) * result.points.frame_count(),
+                           "finding the light");
   std::vector<util::Status> statuses(videos.size(), util::Ok{});
   util::ParallelFor(videos.size(), options.threads, [&](size_t c) {
-    statuses[c] = DetectInCamera(*sources[c], offsets.empty() ? 0 : offsets[c], static_cast<int>(c), options, run,
-                                 result);
+    statuses[c] =
+        DetectInCamera(*sources[c], offsets.empty() ? 0 : offsets[c], static_cast<int>(c), options, run, result);
     if (!statuses[c]) run.Fail();
   });
   for (const util::Status& status : statuses) {

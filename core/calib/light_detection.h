@@ -25,9 +25,9 @@
 namespace chiro::calib {
 
 struct LightDetectionOptions {
-  double min_contrast = 40;     // grey levels above the background: the blobs' threshold
-  int min_area_px = 3;          // smaller components are noise, not a light
-  int max_area_px = 400;        // larger: a reflection or a lamp, not the light
+  double min_contrast = 40;      // grey levels above the background: the blobs' threshold
+  int min_area_px = 3;           // smaller components are noise, not a light
+  int max_area_px = 400;         // larger: a reflection or a lamp, not the light
   double saturation_grey = 250;  // grey levels at which the sensor clips
   int max_saturated_px = 2;      // more clipped pixels than this: saturated, the centroid is unreliable
   double max_elongation = 4;     // ratio of the blob's second-moment eigenvalues (2:1 axes give 4): a streak above

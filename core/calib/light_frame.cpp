@@ -124,8 +124,8 @@ FrameLight FindLightInFrame(const cv::Mat& grey, const cv::Mat& background, cons
   if (found > 1) return {LightVerdict::kSeveralLights};
   const cv::Rect local(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
                        stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
-  return CheckBlob(grey, difference, labels, label, local, bounds.tl(),
-                   stats.at<int>(label, cv::CC_STAT_AREA), options);
+  return CheckBlob(grey, difference, labels, label, local, bounds.tl(), stats.at<int>(label, cv::CC_STAT_AREA),
+                   options);
 }
 
 }  // namespace chiro::calib

@@ -56,8 +56,9 @@ Expected<std::vector<NumberRow>> ReadIdMat(const std::string& path) {
     }
     for (size_t c = 0; c < frames; ++c) {
       if (row.values[c] != 0 && row.values[c] != 1) {
-        return Error::At(path, row.line, "column " + std::to_string(c + 1) + ": expected 0 or 1, found " +
-                                             util::FormatDouble(row.values[c]));
+        return Error::At(
+            path, row.line,
+            "column " + std::to_string(c + 1) + ": expected 0 or 1, found " + util::FormatDouble(row.values[c]));
       }
     }
   }
@@ -91,9 +92,9 @@ util::Status FillSeenPoints(const std::vector<NumberRow>& rows, const std::vecto
   }
   for (const NumberRow& row : rows) {
     if (row.values.size() != frames) {
-      return Error::At(path, row.line,
-                       "expected " + std::to_string(frames) + " columns (as IdMat), found " +
-                           std::to_string(row.values.size()));
+      return Error::At(
+          path, row.line,
+          "expected " + std::to_string(frames) + " columns (as IdMat), found " + std::to_string(row.values.size()));
     }
   }
   for (size_t c = 0; c < idmat.size(); ++c) {
@@ -136,8 +137,8 @@ util::Expected<McscPoints> ReadMcscPoints(const std::string& points_path, const 
   auto sizes = ReadResolutions(res_path, cameras);
   if (!sizes) return sizes.error();
   if (!rad_paths.empty() && rad_paths.size() != cameras) {
-    return Error{"expected one .rad file per camera of " + idmat_path + " (" + std::to_string(cameras) +
-                 "), given " + std::to_string(rad_paths.size())};
+    return Error{"expected one .rad file per camera of " + idmat_path + " (" + std::to_string(cameras) + "), given " +
+                 std::to_string(rad_paths.size())};
   }
   McscPoints result;
   result.points = LightPoints::Empty(static_cast<int>(cameras), static_cast<int>(idmat->front().values.size()));

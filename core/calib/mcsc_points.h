@@ -23,7 +23,7 @@
 namespace chiro::calib {
 
 struct McscPoints {
-  LightPoints points;                                     // cameras named camera1, camera2, ... as ReadMcsc names them
+  LightPoints points;  // cameras named camera1, camera2, ... as ReadMcsc names them
   std::vector<std::optional<camera::LensDistortion>> lenses;  // one per camera; none without .rad files
 };
 

@@ -62,7 +62,8 @@ util::Status WriteOneVideo(const camera::Camera& camera, const Eigen::Matrix3Xd&
                            const CalibrationVideoOptions& options, util::ThreadProgress& run) {
   const camera::ImageSize size = camera.image_size();
   if (!size.Known()) return util::Error{camera.name() + ": the camera has no image size; cannot render a video"};
-  auto writer = H264Writer::Open(file, cv::Size(size.width, size.height), {options.fps, options.keyframe_interval, options.crf});
+  auto writer =
+      H264Writer::Open(file, cv::Size(size.width, size.height), {options.fps, options.keyframe_interval, options.crf});
   if (!writer) return writer.error();
   for (int f = 0; f < path.cols() && !run.Stop(); ++f) {
     if (auto written = (*writer)->Write(RenderCalibrationFrame(camera, path, f, options)); !written) return written;
@@ -142,7 +143,7 @@ util::Status WriteCalibrationVideos(const std::vector<camera::Camera>& cameras, 
                                     const util::ProgressCallback& progress, const util::CancelToken* cancel) {
   if (auto status = options.Check(); !status) return util::Error{folder + ": " + status.error().message};
   util::ThreadProgress run(progress, cancel, static_cast<long>(cameras.size()) * path.cols(),
-                          "rendering the calibration videos", 16);
+                           "rendering the calibration videos", 16);
   std::vector<util::Status> statuses(cameras.size(), util::Ok{});
   util::ParallelFor(cameras.size(), 0, [&](size_t c) {
     statuses[c] = WriteOneVideo(cameras[c], path, folder + "/" + cameras[c].name() + ".mp4", options, run);

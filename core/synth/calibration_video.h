@@ -22,7 +22,7 @@ namespace chiro::synth {
 struct CalibrationVideoOptions {
   int frames = 600;
   double fps = 120;
-  Eigen::Vector3d box_centre = Eigen::Vector3d(0, 0, 1.5);     // the demo rig's target
+  Eigen::Vector3d box_centre = Eigen::Vector3d(0, 0, 1.5);  // the demo rig's target
   Eigen::Vector3d box_half_size = Eigen::Vector3d(1.4, 1.4, 0.9);
   double frequency_hz = 0.07;    // of the slowest sinusoid: with the box above, the light moves at about 1 m/s
   double light_grey = 220;       // added at a still dot's centre

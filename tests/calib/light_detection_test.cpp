@@ -125,9 +125,9 @@ TEST(DetectLight, FrameOffsetsShiftEachCamerasFrames) {
   const auto detected = DetectLight(rig.videos, {0, 2, -3}, {});
   ASSERT_TRUE(detected.ok()) << detected.error().message;
   const LightPoints& p = detected->points;
-  EXPECT_EQ(p.frame_count(), 43);  // camera 3's video starts 3 project frames late
-  EXPECT_EQ(detected->rejections[1].outside_video, 5);   // frames 38..42 are past its end
-  EXPECT_EQ(detected->rejections[2].outside_video, 3);   // frames 0..2 are before its start
+  EXPECT_EQ(p.frame_count(), 43);                       // camera 3's video starts 3 project frames late
+  EXPECT_EQ(detected->rejections[1].outside_video, 5);  // frames 38..42 are past its end
+  EXPECT_EQ(detected->rejections[2].outside_video, 3);  // frames 0..2 are before its start
   for (int f = 0; f < 30; ++f) {
     if (p.Seen(1, f) && !std::isnan(rig.u(1, f + 2))) {
       EXPECT_LT(std::abs(p.u(1, f) - rig.u(1, f + 2)), 0.5) << f;
@@ -142,10 +142,13 @@ TEST(DetectLight, CancelStopsEarly) {
   const RenderedRig& rig = Rig();
   util::CancelToken cancel;
   double last = 0;
-  const auto detected = DetectLight(rig.videos, {}, {.threads = 1}, [&](double fraction, const std::string&) {
-    last = fraction;
-    cancel.Cancel();
-  }, &cancel);
+  const auto detected = DetectLight(
+      rig.videos, {}, {.threads = 1},
+      [&](double fraction, const std::string&) {
+        last = fraction;
+        cancel.Cancel();
+      },
+      &cancel);
   ASSERT_FALSE(detected.ok());
   EXPECT_EQ(detected.error().message, "light detection cancelled");
   EXPECT_LT(last, 0.5);

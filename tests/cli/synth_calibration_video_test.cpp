@@ -50,9 +50,9 @@ TEST(SynthCalibrationVideoCli, WritesVideosAndTheTruthTheLightIsFoundBackIn) {
     for (int f = 0; f < 15; ++f) {
       if (!found->points.Seen(c, f) || !points->points.Seen(c, f)) continue;
       ++compared;
-      EXPECT_LT(std::hypot(found->points.u(c, f) - points->points.u(c, f),
-                           found->points.v(c, f) - points->points.v(c, f)),
-                0.5);
+      EXPECT_LT(
+          std::hypot(found->points.u(c, f) - points->points.u(c, f), found->points.v(c, f) - points->points.v(c, f)),
+          0.5);
     }
   }
   EXPECT_GE(compared, 40) << "of 45 views";

@@ -13,7 +13,8 @@ namespace {
 TEST(CalibrationLightPath, StaysInTheBoxFillsItAndMovesSmoothly) {
   const CalibrationVideoOptions options{.frames = 3000};  // 25 s at 120 fps
   const Eigen::Matrix3Xd path = CalibrationLightPath(options);
-  const Eigen::Vector3d low = options.box_centre - options.box_half_size, high = options.box_centre + options.box_half_size;
+  const Eigen::Vector3d low = options.box_centre - options.box_half_size,
+                        high = options.box_centre + options.box_half_size;
   for (int i = 0; i < 3; ++i) {
     EXPECT_GE(path.row(i).minCoeff(), low(i));
     EXPECT_LE(path.row(i).maxCoeff(), high(i));
