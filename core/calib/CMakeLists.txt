@@ -1,7 +1,7 @@
 # Self-calibration from a moving light (docs/calibration.md). Ceres stays private:
 # nothing above this module sees its headers.
 chiro_add_module(calib
-  SOURCES light_points.cpp mcsc_points.cpp light_frame.cpp light_detection.cpp
+  SOURCES light_points.cpp mcsc_points.cpp light_frame.cpp light_detection.cpp grey_video.cpp
   DEPS chiro::video chiro::camera chiro::math chiro::util Eigen3::Eigen opencv_core)
-# imgproc for the light's grey images and connected components.
-target_link_libraries(chiro_calib PRIVATE Ceres::ceres opencv_imgproc)
+# imgproc for the light's grey images and connected components; libav decodes the videos' luma (grey_video.h).
+target_link_libraries(chiro_calib PRIVATE Ceres::ceres opencv_imgproc PkgConfig::LIBAV)

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <memory>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
+#include "core/calib/grey_video.h"
 #include "core/util/field_check.h"
 #include "core/util/parallel_for.h"
 #include "core/util/thread_progress.h"
@@ -17,26 +19,26 @@ namespace {
 
 using util::Error;
 
-// Per-pixel median of `samples` frames spread evenly over the video.
-util::Expected<cv::Mat> MedianBackground(video::FrameSource& source, int samples) {
-  const int n = source.frame_count();
-  const int k = std::min(samples, n);
-  std::vector<cv::Mat> greys;
-  cv::Mat bgr;
+// Per-pixel median of `samples` frames spread evenly over the video's `frames`.
+util::Expected<cv::Mat> MedianBackground(GreyVideoReader& reader, int frames, int samples) {
+  const int k = std::min(samples, frames);
+  std::vector<cv::Mat> greys(static_cast<size_t>(k));
   for (int i = 0; i < k; ++i) {
-    const int frame = k == 1 ? 0 : static_cast<int>(std::lround(static_cast<double>(i) * (n - 1) / (k - 1)));
-    if (auto read = source.ReadInto(frame, bgr); !read) return read.error();
-    cv::Mat grey;
-    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-    greys.push_back(grey);
+    const int frame = k == 1 ? 0 : static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (k - 1)));
+    auto read = reader.ReadAt(frame, greys[static_cast<size_t>(i)]);
+    if (!read) return read.error();
+    if (!*read) return Error{"frame " + std::to_string(frame) + " is past the video's end"};
   }
   cv::Mat median(greys.front().size(), CV_8UC1);
   std::vector<uchar> values(static_cast<size_t>(k));
+  std::vector<const uchar*> rows(static_cast<size_t>(k));
   for (int y = 0; y < median.rows; ++y) {
+    for (int i = 0; i < k; ++i) rows[static_cast<size_t>(i)] = greys[static_cast<size_t>(i)].ptr<uchar>(y);
+    uchar* out = median.ptr<uchar>(y);
     for (int x = 0; x < median.cols; ++x) {
-      for (int i = 0; i < k; ++i) values[static_cast<size_t>(i)] = greys[static_cast<size_t>(i)].at<uchar>(y, x);
+      for (int i = 0; i < k; ++i) values[static_cast<size_t>(i)] = rows[static_cast<size_t>(i)][x];
       std::nth_element(values.begin(), values.begin() + k / 2, values.end());
-      median.at<uchar>(y, x) = values[static_cast<size_t>(k / 2)];
+      out[x] = values[static_cast<size_t>(k / 2)];
     }
   }
   return median;
@@ -54,22 +56,30 @@ void Count(LightVerdict verdict, LightRejections& r) {
   }
 }
 
-// One camera's row of points and its rejections.
-util::Status DetectInCamera(video::FrameSource& source, int offset, int camera, const LightDetectionOptions& o,
-                            util::ThreadProgress& run, LightDetection& result) {
-  auto background = MedianBackground(source, o.background_samples);
-  if (!background) return background.error();
+// One camera's row of points and its rejections, the frames read in order after the background's seeks.
+util::Status DetectInCamera(const std::string& path, int video_frames, int offset, int camera,
+                            const LightDetectionOptions& o, util::ThreadProgress& run, LightDetection& result) {
+  auto reader = GreyVideoReader::Open(path);
+  if (!reader) return reader.error();
+  auto background = MedianBackground(**reader, video_frames, o.background_samples);
+  if (!background) return Error{path + ": " + background.error().message};
   result.points.sizes[static_cast<size_t>(camera)] = {background->cols, background->rows};
+  // The first video frame in the project, read now and used when the loop reaches it.
+  cv::Mat grey;
+  auto first = (*reader)->ReadAt(std::max(offset, 0), grey);
+  if (!first) return first.error();
+  bool more = *first, pending = *first;
   LightRejections& rejected = result.rejections[static_cast<size_t>(camera)];
-  cv::Mat bgr, grey;
   for (int f = 0; f < result.points.frame_count(); ++f) {
     if (run.Stop()) return util::Ok{};
-    const int video_frame = f + offset;
-    if (video_frame < 0 || video_frame >= source.frame_count()) {
+    if (f + offset >= 0 && more && !std::exchange(pending, false)) {
+      auto next = (*reader)->Next(grey);
+      if (!next) return next.error();
+      more = *next;
+    }
+    if (f + offset < 0 || !more) {
       ++rejected.outside_video;
     } else {
-      if (auto read = source.ReadInto(video_frame, bgr); !read) return read;
-      cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
       const FrameLight light = FindLightInFrame(grey, *background, o);
       Count(light.verdict, rejected);
       if (light.verdict == LightVerdict::kFound) {
@@ -109,8 +119,8 @@ util::Expected<LightDetection> DetectLight(const std::vector<std::string>& video
                            "finding the light");
   std::vector<util::Status> statuses(videos.size(), util::Ok{});
   util::ParallelFor(videos.size(), options.threads, [&](size_t c) {
-    statuses[c] =
-        DetectInCamera(*sources[c], offsets.empty() ? 0 : offsets[c], static_cast<int>(c), options, run, result);
+    statuses[c] = DetectInCamera(videos[c], sources[c]->frame_count(), offsets.empty() ? 0 : offsets[c],
+                                 static_cast<int>(c), options, run, result);
     if (!statuses[c]) run.Fail();
   });
   for (const util::Status& status : statuses) {

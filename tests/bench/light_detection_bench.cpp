@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
+#include "core/calib/grey_video.h"
 #include "core/calib/light_detection.h"
 #include "core/synth/calibration_video.h"
 #include "core/synth/camera_rig.h"
@@ -18,8 +19,8 @@
 namespace chiro {
 namespace {
 
-constexpr int kCameras = 4;
-constexpr int kFrames = 240;  // 2 s at 120 fps
+constexpr int kCameras = 2;  // as many as this machine has cores: each thread decodes one camera
+constexpr int kFrames = 1200;  // 10 s at 120 fps: the background's seeks are a small share, as in a calibration
 
 struct RenderedVideos {
   std::vector<camera::Camera> cameras;
@@ -72,6 +73,22 @@ void BM_DecodeVideo(benchmark::State& state) {
   state.counters["frames_per_cpu_s"] = frames / (static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
 }
 BENCHMARK(BM_DecodeVideo)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The grey reader alone (libavcodec on one thread, the luma plane): what light detection decodes with.
+void BM_ReadGreyVideo(benchmark::State& state) {
+  const RenderedVideos& v = Videos();
+  const std::clock_t cpu_start = std::clock();
+  cv::Mat grey;
+  for (auto _ : state) {
+    auto reader = calib::GreyVideoReader::Open(v.files[0]);
+    if (!reader) state.SkipWithError(reader.error().message.c_str());
+    while ((*reader)->Next(grey).value()) benchmark::DoNotOptimize(grey.data);
+  }
+  const double frames = static_cast<double>(kFrames) * static_cast<double>(state.iterations());
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["frames_per_cpu_s"] = frames / (static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+}
+BENCHMARK(BM_ReadGreyVideo)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Whole videos: open, background, decode and search every frame; the argument is the number of threads (0: one
 // per core). frames_per_s: all cameras' frames over the wall time; frames_per_s_per_thread: that over the threads

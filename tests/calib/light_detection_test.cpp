@@ -7,6 +7,7 @@
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 
+#include "core/calib/grey_video.h"
 #include "core/synth/calibration_video.h"
 #include "core/synth/camera_rig.h"
 #include "core/synth/dot_light.h"
@@ -161,5 +162,44 @@ TEST(DetectLight, AMissingVideoIsNamed) {
   EXPECT_FALSE(DetectLight(Rig().videos, {1}, {}).ok()) << "one offset for three videos";
 }
 
+// The luma, stretched to 0-255, is the brightness that was encoded: compared with the frames as rendered.
+// (OpenCV's BGR frames of the same videos come out 1.5 grey levels darker on average.)
+TEST(GreyVideoReader, GivesTheRenderedBrightnessOfEveryFrameInOrder) {
+  const RenderedRig& rig = Rig();
+  auto reader = GreyVideoReader::Open(rig.videos[0]);
+  ASSERT_TRUE(reader.ok()) << reader.error().message;
+  cv::Mat grey, rendered;
+  double worst_mean = 0;
+  for (int f = 0; f < 40; ++f) {
+    auto next = (*reader)->Next(grey);
+    ASSERT_TRUE(next.ok() && *next) << "frame " << f;
+    cv::cvtColor(synth::RenderCalibrationFrame(rig.cameras[0], rig.path, f, rig.options), rendered, cv::COLOR_BGR2GRAY);
+    worst_mean = std::max(worst_mean, std::abs(cv::mean(grey)[0] - cv::mean(rendered)[0]));
+  }
+  auto end = (*reader)->Next(grey);
+  ASSERT_TRUE(end.ok());
+  EXPECT_FALSE(*end) << "40 frames, then the end";
+  EXPECT_EQ((*reader)->frames_read(), 40);
+  std::cout << "decoded against rendered brightness: worst frame mean " << worst_mean << " grey levels\n";
+  EXPECT_LT(worst_mean, 0.7);
+  EXPECT_FALSE(GreyVideoReader::Open("/nonexistent/cam.mp4").ok());
+}
+
+TEST(GreyVideoReader, ReadAtGivesTheFrameReadingInOrderGives) {
+  const RenderedRig& rig = Rig();
+  auto in_order = GreyVideoReader::Open(rig.videos[1]);
+  auto seeking = GreyVideoReader::Open(rig.videos[1]);
+  ASSERT_TRUE(in_order.ok() && seeking.ok());
+  std::vector<cv::Mat> frames(40);
+  for (cv::Mat& frame : frames) ASSERT_TRUE((*in_order)->Next(frame).value());
+  cv::Mat grey;
+  for (int f : {39, 0, 29, 30, 31, 7, 7}) {
+    ASSERT_TRUE((*seeking)->ReadAt(f, grey).value()) << f;
+    EXPECT_EQ(cv::norm(grey, frames[static_cast<size_t>(f)], cv::NORM_INF), 0) << "frame " << f;
+  }
+  ASSERT_TRUE((*seeking)->Next(grey).value());
+  EXPECT_EQ(cv::norm(grey, frames[8], cv::NORM_INF), 0) << "reading on after a seek";
+  EXPECT_FALSE((*seeking)->ReadAt(40, grey).value()) << "past the end";
+}
 }  // namespace
 }  // namespace chiro::calib
