@@ -1,7 +1,7 @@
 // Finding the calibration light in every camera's video (docs/calibration.md, "Finding the light").
 //
 // Per camera, a background image is the per-pixel median of background_samples frames spread over the video (the
-// light, moving, is in few of them). Per frame, the grey image (BT.601, as snapping measures it) minus the
+// light, moving, is in few of them). Per frame, the grey image (the video's luma, grey_video.h) minus the
 // background is thresholded at min_contrast; the 8-connected components of at least min_area_px pixels are the
 // candidate lights. A frame is kept only when exactly one is found and it is whole, not saturated and not streaked;
 // every other frame is counted under its reason. The light's position is the centroid of the background-subtracted

@@ -1,7 +1,8 @@
 // Google Benchmark: finding the calibration light. One 720p frame's detection (no decoding), and whole rendered
 // 720p H.264 calibration videos decoded and searched, cameras in parallel on every core. The target:
 // 200 frames/s per camera, all cores used.
-//   build-bench/bin/chiro_bench --benchmark_filter='BM_FindLightInFrame|BM_DetectLight' --benchmark_repetitions=5
+//   build-bench/bin/chiro_bench --benchmark_filter='BM_FindLightInFrame|BM_ReadGreyVideo|BM_DecodeVideo|BM_DetectLight'
+//     --benchmark_repetitions=3 (docs/calibration.md has the figures)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -114,7 +114,7 @@ TEST(DetectLight, RenderedVideosGiveTheLightPathWithinAFifthOfAPixel) {
   const double median = errors[errors.size() / 2], p95 = errors[errors.size() * 95 / 100];
   std::cout << errors.size() << " of " << in_view << " lights in view found; error median " << median
             << " px, 95th percentile " << p95 << " px, worst " << errors.back() << " px\n";
-  // Measured at the video's crf 18: median 0.084 px, 95th percentile 0.15 px (no bias: mean error under 0.01 px;
+  // Measured at the video's crf 18: median 0.082 px, 95th percentile 0.15 px (no bias: mean error under 0.01 px;
   // a margin of 0 or 2 px around the blob gave 0.19 px at the 95th percentile).
   // H.264's quantisation is most of it: the same dots before encoding are found to 0.03 px.
   EXPECT_LT(median, 0.1);
