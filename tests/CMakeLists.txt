@@ -23,6 +23,10 @@ add_executable(chiro_tests
   camera/triangulation_test.cpp
   camera/epipolar_test.cpp
   camera/calibration_formats_test.cpp
+  calib/light_scene.cpp
+  calib/bundle_residual_test.cpp
+  calib/euclidean_upgrade_test.cpp
+  calib/self_calibration_test.cpp
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
   io/mocap_amc_test.cpp
