@@ -20,7 +20,7 @@
 namespace chiro {
 namespace {
 
-constexpr int kCameras = 2;  // as many as this machine has cores: each thread decodes one camera
+constexpr int kCameras = 2;    // as many as this machine has cores: each thread decodes one camera
 constexpr int kFrames = 1200;  // 10 s at 120 fps: the background's seeks are a small share, as in a calibration
 
 struct RenderedVideos {
@@ -58,36 +58,39 @@ void BM_FindLightInFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_FindLightInFrame)->Unit(benchmark::kMicrosecond);
 
-// Decoding alone, one camera's video start to end, for the share of the whole that is the decoder's (its own
-// threads included in frames_per_cpu_s).
+// The frame rates of a benchmark that read `frames` frames per iteration: over the wall time, and over the
+// process's CPU time since cpu_start (every thread's, a decoder's own threads included).
+void SetFrameRates(benchmark::State& state, double frames_per_iteration, std::clock_t cpu_start) {
+  const double frames = frames_per_iteration * static_cast<double>(state.iterations());
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["frames_per_cpu_s"] = frames / (static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+}
+
+// Decoding alone through video::VideoFileSource (OpenCV's FFmpeg backend, BGR frames), one video start to end.
 void BM_DecodeVideo(benchmark::State& state) {
-  const RenderedVideos& v = Videos();
+  const std::string& file = Videos().files[0];
   const std::clock_t cpu_start = std::clock();
   cv::Mat bgr;
   for (auto _ : state) {
-    auto source = video::VideoFileSource::Open(v.files[0]);
+    auto source = video::VideoFileSource::Open(file);
     if (!source) state.SkipWithError(source.error().message.c_str());
     for (int f = 0; f < kFrames; ++f) benchmark::DoNotOptimize((*source)->ReadInto(f, bgr).ok());
   }
-  const double frames = static_cast<double>(kFrames) * static_cast<double>(state.iterations());
-  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
-  state.counters["frames_per_cpu_s"] = frames / (static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+  SetFrameRates(state, kFrames, cpu_start);
 }
 BENCHMARK(BM_DecodeVideo)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The grey reader alone (libavcodec on one thread, the luma plane): what light detection decodes with.
 void BM_ReadGreyVideo(benchmark::State& state) {
-  const RenderedVideos& v = Videos();
+  const std::string& file = Videos().files[0];
   const std::clock_t cpu_start = std::clock();
   cv::Mat grey;
   for (auto _ : state) {
-    auto reader = calib::GreyVideoReader::Open(v.files[0]);
+    auto reader = calib::GreyVideoReader::Open(file);
     if (!reader) state.SkipWithError(reader.error().message.c_str());
     while ((*reader)->Next(grey).value()) benchmark::DoNotOptimize(grey.data);
   }
-  const double frames = static_cast<double>(kFrames) * static_cast<double>(state.iterations());
-  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
-  state.counters["frames_per_cpu_s"] = frames / (static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+  SetFrameRates(state, kFrames, cpu_start);
 }
 BENCHMARK(BM_ReadGreyVideo)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -103,15 +106,12 @@ void BM_DetectLight(benchmark::State& state) {
     if (!detected.ok()) state.SkipWithError(detected.error().message.c_str());
     benchmark::DoNotOptimize(detected);
   }
-  const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   const int used = threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : threads;
-  const double frames = static_cast<double>(kCameras) * kFrames * static_cast<double>(state.iterations());
   state.counters["cores"] = used;
-  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
-  state.counters["frames_per_s_per_thread"] =
-      benchmark::Counter(frames / std::min(used, kCameras), benchmark::Counter::kIsRate);
-  // What one core does when it is not shared: the frames over the CPU time all threads spent.
-  state.counters["frames_per_cpu_s"] = frames / cpu_s;
+  SetFrameRates(state, static_cast<double>(kCameras) * kFrames, cpu_start);
+  state.counters["frames_per_s_per_thread"] = benchmark::Counter(
+      static_cast<double>(kCameras) * kFrames * static_cast<double>(state.iterations()) / std::min(used, kCameras),
+      benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DetectLight)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
