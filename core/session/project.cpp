@@ -177,7 +177,7 @@ std::string Project::ResolvedPath(const CameraSource& source) const {
 
 int Project::num_frames() const {
   int frames = 0;
-  for (const CameraSource& source : sources_) frames = std::max(frames, source.frame_count + source.frame_offset);
+  for (const CameraSource& source : sources_) frames = std::max(frames, source.frame_count - source.frame_offset);  // as FrameLoader decodes them
   return frames;
 }
 

@@ -65,7 +65,7 @@ TEST(Project, CreateAndReopenKeepsCamerasSourcesAndSkeleton) {
   ASSERT_EQ(project->sources().size(), 3u);
   EXPECT_EQ(project->sources()[0].path, "cam0") << "stored relative to the project file";
   EXPECT_TRUE(fs::is_directory(project->ResolvedPath(project->sources()[0])));
-  EXPECT_EQ(project->num_frames(), 5) << "camera 2's offset of one frame";
+  EXPECT_EQ(project->num_frames(), 4) << "camera 2's offset of one frame: its video starts a frame early";
   ASSERT_EQ(project->calibration().cameras.size(), 3u);
   const Eigen::Vector3d x(0.1, -0.2, 1.4);
   for (size_t k = 0; k < 3; ++k) {
@@ -141,13 +141,13 @@ TEST(Project, ImportsPointTracksInOneTransactionAndStoresRuns) {
   ASSERT_TRUE(project);
   camera::PointTracks2d tracks = *project->AllLabels();
   tracks.Set(Key(0, 0, 0), {1, 2});
-  tracks.Set(Key(4, 33, 2), {3, 4});
+  tracks.Set(Key(3, 33, 2), {3, 4});
   EXPECT_EQ(*project->ImportLabels(tracks, LabelProvenance::kImported), 2);
-  EXPECT_EQ(project->LabelsInFrame(4)->front().provenance, LabelProvenance::kImported);
+  EXPECT_EQ(project->LabelsInFrame(3)->front().provenance, LabelProvenance::kImported);
   const camera::PointTracks2d back = *project->AllLabels();
   EXPECT_TRUE((back.values.array().isNaN() == tracks.values.array().isNaN()).all());
   EXPECT_EQ(back.Get(Key(0, 0, 0)), Eigen::Vector2d(1, 2));
-  EXPECT_EQ(back.Get(Key(4, 33, 2)), Eigen::Vector2d(3, 4));
+  EXPECT_EQ(back.Get(Key(3, 33, 2)), Eigen::Vector2d(3, 4));
 
   EXPECT_FALSE(project->ImportLabels(camera::PointTracks2d::Empty({"a"}, 3, 2), LabelProvenance::kImported));
   const auto id = project->SaveRun({0, "first", "isc", "{}", "{\"frames\": 5}", "frame\n0\n", ""});
