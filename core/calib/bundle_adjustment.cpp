@@ -23,9 +23,9 @@ struct RawPixelError {
     if (!(x[2] > T(0))) return false;
     const T nx = x[0] / x[2], ny = x[1] / x[2];
     const T& f = intrinsics[0];
-    const T &k1 = intrinsics[3], &k2 = intrinsics[4], &p1 = intrinsics[5], &p2 = intrinsics[6], &k3 = intrinsics[7];
+    const T &k1 = intrinsics[3], &k2 = intrinsics[4], &p1 = intrinsics[5], &p2 = intrinsics[6];
     const T r2 = nx * nx + ny * ny;
-    const T radial = T(1) + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const T radial = T(1) + k1 * r2 + k2 * r2 * r2;
     const T dx = nx * radial + T(2) * p1 * nx * ny + p2 * (r2 + T(2) * nx * nx);
     const T dy = ny * radial + p1 * (r2 + T(2) * ny * ny) + T(2) * p2 * nx * ny;
     residual[0] = f * dx + intrinsics[1] - T(u);
@@ -41,7 +41,6 @@ std::vector<int> HeldIntrinsics(const BundleStage& stage) {
   if (!stage.principal_point) held.insert(held.end(), {1, 2});
   if (!stage.radial) held.insert(held.end(), {3, 4});
   if (!stage.tangential) held.insert(held.end(), {5, 6});
-  if (!stage.k3) held.push_back(7);
   return held;
 }
 
@@ -81,7 +80,7 @@ BundleCamera BundleCamera::From(double f, const Eigen::Vector2d& principal_point
   BundleCamera camera;
   camera.pose.head<3>() = math::RodriguesFromRotation(cam_from_world.linear());
   camera.pose.tail<3>() = cam_from_world.translation();
-  camera.intrinsics << f, principal_point.x(), principal_point.y(), 0, 0, 0, 0, 0;
+  camera.intrinsics << f, principal_point.x(), principal_point.y(), 0, 0, 0, 0;
   return camera;
 }
 
@@ -94,7 +93,7 @@ Eigen::Isometry3d BundleCamera::CamFromWorld() const {
 
 camera::Camera BundleCamera::ToCamera(const std::string& name, camera::ImageSize size) const {
   const Eigen::Matrix3d K = camera::MakeK(intrinsics(0), intrinsics(0), intrinsics(1), intrinsics(2));
-  const camera::DistortionCoefficients lens{intrinsics(3), intrinsics(4), intrinsics(5), intrinsics(6), intrinsics(7)};
+  const camera::DistortionCoefficients lens{intrinsics(3), intrinsics(4), intrinsics(5), intrinsics(6), 0};
   return camera::Camera::Pinhole(name, K, lens, size, CamFromWorld());
 }
 
@@ -132,7 +131,7 @@ util::Expected<BundleSummary> AdjustBundle(BundleState& state, const std::vector
     if (!active[i] || std::isnan(norms[i])) continue;
     ceres::LossFunction* loss = stage.huber_px > 0 ? new ceres::HuberLoss(stage.huber_px) : nullptr;
     problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<RawPixelError, 2, 6, 8, 3>(new RawPixelError{o.px.x(), o.px.y()}), loss,
+        new ceres::AutoDiffCostFunction<RawPixelError, 2, 6, 7, 3>(new RawPixelError{o.px.x(), o.px.y()}), loss,
         state.cameras[o.camera]->pose.data(), state.cameras[o.camera]->intrinsics.data(),
         state.points[o.frame]->data());
     in_problem[o.camera] = 1;
@@ -145,8 +144,8 @@ util::Expected<BundleSummary> AdjustBundle(BundleState& state, const std::vector
   for (size_t c = 0; c < state.cameras.size(); ++c) {
     if (!in_problem[c]) continue;
     double* intrinsics = state.cameras[c]->intrinsics.data();
-    if (held.size() == 8) problem.SetParameterBlockConstant(intrinsics);
-    else if (!held.empty()) problem.SetManifold(intrinsics, new ceres::SubsetManifold(8, held));
+    if (held.size() == 7) problem.SetParameterBlockConstant(intrinsics);
+    else if (!held.empty()) problem.SetManifold(intrinsics, new ceres::SubsetManifold(7, held));
   }
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type =

@@ -1,8 +1,9 @@
 // Bundle adjustment of the light's positions and the cameras, in raw pixels (Ceres, kept out of this header).
 //
-// Per camera: cam_from_world as angle-axis + t, and intrinsics f, cx, cy, k1, k2, p1, p2, k3: a pinhole with
-// fx = fy = f (square pixels), zero skew, and the camera module's lens model on the same K (lens_distortion.h):
-//   x = R X + t,  n = x.xy / x.z,  d = DistortNormalized(k1, k2, p1, p2, k3; n),  raw = (f d.x + cx, f d.y + cy).
+// Per camera: cam_from_world as angle-axis + t, and intrinsics f, cx, cy, k1, k2, p1, p2: a pinhole with
+// fx = fy = f (square pixels), zero skew, and the camera module's lens model on the same K
+// (lens_distortion.h, k3 = 0):
+//   x = R X + t,  n = x.xy / x.z,  d = DistortNormalized(k1, k2, p1, p2; n),  raw = (f d.x + cx, f d.y + cy).
 // Gauge: the reference camera's pose is held constant (6 of the 7 degrees of freedom of a similarity) and one
 // translation coordinate of a second camera (its largest) is held as well (the scale).
 #pragma once
@@ -39,7 +40,6 @@ struct BundleStage {
   bool principal_point = false;
   bool radial = false;      // k1 k2
   bool tangential = false;  // p1 p2
-  bool k3 = false;
   double huber_px = 0;      // Huber loss scale in pixels; 0: plain least squares
   int max_iterations = 50;
 };

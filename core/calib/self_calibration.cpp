@@ -173,7 +173,7 @@ BundleStage FinalStage(const SelfCalOptions& options, double huber_px) {
   return {.focal = true,
           .principal_point = options.estimate_principal_point,
           .radial = true,
-          .tangential = options.estimate_tangential, .k3 = options.estimate_k3,
+          .tangential = options.estimate_tangential,
           .huber_px = huber_px,
           .max_iterations = 100};
 }

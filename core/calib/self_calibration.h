@@ -30,7 +30,6 @@ struct SelfCalOptions {
   int ransac_iterations = 1000;
   unsigned seed = 1;                      // RANSAC's random numbers
   bool estimate_tangential = false;       // p1 p2 besides k1 k2
-  bool estimate_k3 = false;               // k3 besides k1 k2, in the last stages
   double outlier_sigmas = 4.5;            // rejection floor in noise sigmas (outliers.h)
   double min_outlier_px = 1;              // and never below this
   double drop_cameras_above_px = 0;       // drop cameras with a larger mean_all_px, then re-solve; 0: keep all

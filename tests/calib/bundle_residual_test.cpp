@@ -21,8 +21,7 @@ TEST(BundleResidual, MatchesCameraProjectWithLensTo1e9Px) {
     }();
     BundleCamera bundle =
         BundleCamera::From(600 + 200 * unit(rng), {640 + 20 * unit(rng), 360 + 20 * unit(rng)}, cam_from_world);
-    bundle.intrinsics.tail<5>() << 0.3 * unit(rng), 0.1 * unit(rng), 0.01 * unit(rng), 0.01 * unit(rng),
-        0.02 * unit(rng);
+    bundle.intrinsics.tail<4>() << 0.3 * unit(rng), 0.1 * unit(rng), 0.01 * unit(rng), 0.01 * unit(rng);
     const camera::Camera camera = bundle.ToCamera("c", {1280, 720});
     // A point in front of the camera, within about 40 deg of its axis.
     const Eigen::Vector3d in_camera(unit(rng), unit(rng) * 0.6, 1.5 + unit(rng) * 0.5);
