@@ -2,10 +2,11 @@
 //
 //   projective start (projective_reconstruction.h, no focal length assumed)
 //   -> linear Euclidean upgrade (euclidean_upgrade.h)
-//   -> staged bundle adjustment in raw pixels (bundle_adjustment.h): f; then f, principal point, k1 k2
-//      (and p1 p2 if asked)
+//   -> staged bundle adjustment in raw pixels (bundle_adjustment.h): f; then f, k1 k2 (and the principal point
+//      if asked)
 //   -> re-triangulation of the frames the start left out, then rounds of outlier rejection (outliers.h) and
-//      re-solving with a shrinking threshold, then a plain least-squares solve on the inliers
+//      re-solving with a shrinking threshold (p1 p2 free from here unless cleared), then a plain least-squares
+//      solve on the inliers
 //   -> optionally, cameras whose mean error is above a threshold are dropped and the rest solved again.
 //
 // The result is up to a similarity: the first calibrated camera sits at the origin looking down +z (its
@@ -29,7 +30,7 @@ struct SelfCalOptions {
   double tolerance_px = 10;  // inlier tolerance of the projective start; it absorbs the lens distortion
   int ransac_iterations = 1000;
   unsigned seed = 1;                      // RANSAC's random numbers
-  bool estimate_tangential = false;       // p1 p2 besides k1 k2
+  bool estimate_tangential = true;        // p1 p2 besides k1 k2 (docs/calibration.md: measured)
   double outlier_sigmas = 4.5;            // rejection floor in noise sigmas (outliers.h)
   double min_outlier_px = 1;              // and never below this
   double drop_cameras_above_px = 0;       // drop cameras with a larger mean_all_px, then re-solve; 0: keep all

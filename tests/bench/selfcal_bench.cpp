@@ -2,7 +2,8 @@
 // against the truth as counters (docs/calibration.md, "The solver").
 //   demo_21x3000: the demo rig (21 cameras, 1280x720, f 700 px, the demo's barrel lens), 3000 frames;
 //   rig_4x1125:   4 cameras of the same kind, 1125 frames (the size of MultiCamSelfCal's quick test);
-//   _free_pp: the principal point estimated; _k1k2_lens: the demo lens without p1 p2 k3 (the solver's model).
+//   _free_pp: the principal point estimated; _held_p1p2: p1 p2 held at 0; _sparse_schur: Ceres's SPARSE_SCHUR
+//   in place of DENSE_SCHUR; _k1k2_lens: the demo lens without p1 p2 k3 (the solver's model).
 // The light moves uniformly in a 2 m cube around the rig's target; 0.5 px noise per axis; seen wherever it is in
 // the image (missing = 0) or also dropped at random (the argument: missing percent). Seeds: the second argument.
 #include <benchmark/benchmark.h>
@@ -15,15 +16,17 @@ namespace chiro {
 namespace {
 
 // lens_k1k2_only: the demo lens without its p1 p2 k3, i.e. inside the solver's model.
-void BM_SelfCalibrate(benchmark::State& state, int cameras, int frames, bool free_principal_point,
-                      bool lens_k1k2_only) {
+void BM_SelfCalibrate(benchmark::State& state, int cameras, int frames, bool free_principal_point, bool lens_k1k2_only,
+                      bool free_tangential = true, calib::BundleSolver solver = calib::BundleSolver::kDenseSchur) {
   synth::RigOptions rig{.num_cameras = cameras};
   if (lens_k1k2_only) rig.distortion = {rig.distortion.k1, rig.distortion.k2};
-  const test::LightScene scene = test::MakeLightScene(
-      synth::MakeCameraRig(rig),
-      {.frames = frames, .noise_px = 0.5, .missing_fraction = static_cast<double>(state.range(0)) / 100,
-       .seed = static_cast<unsigned>(state.range(1))});
-  const calib::SelfCalOptions options{.estimate_principal_point = free_principal_point};
+  const test::LightScene scene =
+      test::MakeLightScene(synth::MakeCameraRig(rig), {.frames = frames,
+                                                       .noise_px = 0.5,
+                                                       .missing_fraction = static_cast<double>(state.range(0)) / 100,
+                                                       .seed = static_cast<unsigned>(state.range(1))});
+  const calib::SelfCalOptions options{
+      .estimate_tangential = free_tangential, .estimate_principal_point = free_principal_point, .solver = solver};
   std::optional<calib::SelfCalResult> result;
   for (auto _ : state) {
     auto solved = calib::SelfCalibrate(scene.points, options);
@@ -57,6 +60,15 @@ BENCHMARK_CAPTURE(BM_SelfCalibrate, demo_21x3000_free_pp, 21, 3000, true, false)
     ->Iterations(1);
 BENCHMARK_CAPTURE(BM_SelfCalibrate, demo_21x3000_k1k2_lens, 21, 3000, false, true)
     ->ArgsProduct({{0}, {1, 2}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_SelfCalibrate, demo_21x3000_held_p1p2, 21, 3000, false, false, false)
+    ->ArgsProduct({{0}, {1, 2}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_SelfCalibrate, demo_21x3000_sparse_schur, 21, 3000, false, false, true,
+                  calib::BundleSolver::kSparseSchur)
+    ->Args({0, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(BM_SelfCalibrate, rig_4x1125, 4, 1125, false, false)

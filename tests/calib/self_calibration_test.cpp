@@ -18,11 +18,12 @@ namespace {
 std::vector<camera::Camera> SmallRig() { return synth::MakeCameraRig({.num_cameras = 8}); }
 
 // The RMS of the 2D residuals a least-squares fit leaves on Gaussian noise of sigma per axis: sigma sqrt(2) scaled
-// by sqrt(1 - p / n) for p free parameters (3 per point, 9 per camera: pose, f, k1, k2; minus the 7 of the gauge)
+// by sqrt(1 - p / n) for p free parameters (3 per point, 11 per camera: pose, f, k1, k2, p1, p2; minus the 7 of
+// the gauge)
 // and n = 2 per observation.
 double ExpectedRms(const SelfCalResult& result, double sigma) {
   const double p = 3.0 * static_cast<double>(result.points.cols()) +
-                   9.0 * static_cast<double>(result.calibration.cameras.size()) - 7;
+                   11.0 * static_cast<double>(result.calibration.cameras.size()) - 7;
   return sigma * std::sqrt(2.0) * std::sqrt(1 - p / (2.0 * result.observations));
 }
 
