@@ -23,6 +23,7 @@ add_executable(chiro_tests
   camera/triangulation_test.cpp
   camera/epipolar_test.cpp
   camera/calibration_formats_test.cpp
+  camera/calibration_writers_test.cpp
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
   io/mocap_amc_test.cpp

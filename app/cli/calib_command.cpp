@@ -1,4 +1,5 @@
-// chiro calib convert: read any supported calibration, write Anipose calibration.toml.
+// chiro calib convert: read any supported calibration, write it in any (Anipose calibration.toml by default).
+// chiro calib selfcal is in calib_selfcal_command.cpp.
 #include <fmt/core.h>
 
 #include <memory>
@@ -13,7 +14,7 @@ struct ConvertOptions {
   CalibrationInput input;
   std::string origin;
   double scale = 1;
-  std::string out;
+  std::string out, out_format = "auto";
 };
 
 }  // namespace
@@ -22,7 +23,7 @@ void AddCalibCommand(CLI::App& app) {
   CLI::App* calib = app.add_subcommand("calib", "Camera calibrations");
   calib->require_subcommand(1);
   auto options = std::make_shared<ConvertOptions>();
-  CLI::App* convert = calib->add_subcommand("convert", "Convert a calibration to Anipose calibration.toml");
+  CLI::App* convert = calib->add_subcommand("convert", "Convert a calibration (to Anipose calibration.toml, ...)");
   AddCalibrationInputOptions(*convert, options->input, /*positional=*/true);
   convert
       ->add_option("--origin", options->origin,
@@ -31,7 +32,12 @@ void AddCalibCommand(CLI::App& app) {
       ->check(CLI::IsMember({"top-left", "bottom-left"}));
   convert->add_option("--scale", options->scale, "Multiply world coordinates, e.g. 0.001 for mm to m")
       ->check(CLI::PositiveNumber);
-  convert->add_option("--out", options->out, "Output calibration.toml")->required();
+  convert
+      ->add_option("--out", options->out,
+                   "Output: .toml (Anipose), .yaml/.xml (OpenCV), .csv (DLT), a folder (MultiCamSelfCal)")
+      ->required();
+  convert->add_option("--out-format", options->out_format, "The output's format instead of by --out's name")
+      ->check(CLI::IsMember({"auto", "anipose", "opencv", "dlt", "mcsc"}));
   convert->callback([options] {
     camera::Calibration calibration = LoadCalibration(options->input);
     if (!options->origin.empty()) {
@@ -42,11 +48,13 @@ void AddCalibCommand(CLI::App& app) {
       for (camera::Camera& c : calibration.cameras) c = c.WithWorldScaled(options->scale);
     }
     std::vector<std::string> notes = calibration.notes;
-    const std::string toml = OrThrow(camera::FormatAniposeToml(calibration, notes));
-    OrThrow(util::WriteTextFile(options->out, toml));
+    const auto written = OrThrow(camera::WriteCalibration(calibration, options->out,
+                                                          *camera::ParseCalibrationFormat(options->out_format), notes));
     for (const std::string& note : notes) fmt::print(stderr, "note: {}\n", note);
-    fmt::print(stderr, "wrote {} cameras to {}\n", calibration.cameras.size(), options->out);
+    for (const std::string& path : written)
+      fmt::print(stderr, "wrote {} cameras to {}\n", calibration.cameras.size(), path);
   });
+  AddCalibSelfcalCommand(*calib);
 }
 
 }  // namespace chiro::cli

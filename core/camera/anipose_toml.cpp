@@ -110,6 +110,7 @@ util::Expected<Calibration> ParseAniposeToml(const std::string& text, const std:
     calibration.cameras.push_back(std::move(*camera));
   }
   if (calibration.cameras.empty()) return Error{path + ": no [cam_N] tables found (expected Anipose calibration.toml)"};
+  calibration.up_to_similarity = root["metadata"]["world"].value_or(std::string{}) == kWorldUpToSimilarity;
   return calibration;
 }
 

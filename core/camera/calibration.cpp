@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/camera/calibration_formats.h"
+#include "core/camera/pinhole_export.h"
 #include "core/math/rotation.h"
 #include "core/util/field_check.h"
 #include "core/util/natural_sort.h"
@@ -41,6 +42,10 @@ std::optional<size_t> Calibration::IndexOf(const std::string& camera_name) const
     if (cameras[i].name() == camera_name) return i;
   }
   return std::nullopt;
+}
+
+void Calibration::TransformWorld(const Similarity& similarity) {
+  for (Camera& camera : cameras) camera = camera.WithWorldTransformed(similarity);
 }
 
 namespace {
@@ -100,12 +105,64 @@ Expected<Calibration> ReadCalibration(const std::vector<std::string>& paths, con
       all.cameras.push_back(std::move(camera));
     }
     all.notes.insert(all.notes.end(), part->notes.begin(), part->notes.end());
+    all.up_to_similarity = all.up_to_similarity || part->up_to_similarity;
   }
   if (all.cameras.empty()) return Error{paths.front() + ": no cameras found"};
   // One camera per file (OpenCV): order by camera name, since shell globs sort
   // as text (cam10.yaml before cam2.yaml). A single file keeps its own order.
   if (paths.size() > 1) all.SortNaturally();
   return all;
+}
+
+namespace {
+
+Expected<std::vector<std::string>> WriteDlt(const Calibration& calibration, const std::string& path,
+                                            std::vector<std::string>& notes) {
+  auto files = FormatDltCsv(calibration, notes);
+  if (!files) return files.error();
+  if (auto status = util::WriteTextFile(path, files->coefficients); !status) return status.error();
+  std::vector<std::string> written = {path};
+  if (!files->profile.empty()) {
+    const std::filesystem::path profile = std::filesystem::path(path).replace_extension().string() + ".profile.txt";
+    if (auto status = util::WriteTextFile(profile.string(), files->profile); !status) return status.error();
+    written.push_back(profile.string());
+    notes.push_back("the lenses are in the camera profile " + profile.string() + ": read it with --profile");
+  }
+  return written;
+}
+
+Expected<std::vector<std::string>> WriteText(const std::string& path, const Expected<std::string>& text) {
+  if (!text) return text.error();
+  if (auto status = util::WriteTextFile(path, *text); !status) return status.error();
+  return std::vector<std::string>{path};
+}
+
+}  // namespace
+
+Expected<CalibrationFormat> CalibrationOutputFormat(const std::string& path, CalibrationFormat format) {
+  if (format != CalibrationFormat::kAuto) return format;
+  const bool folder = std::filesystem::is_directory(path) || std::filesystem::path(path).extension().empty();
+  return folder ? Expected<CalibrationFormat>(CalibrationFormat::kMcsc) : DetectFormat(path);
+}
+
+Expected<std::vector<std::string>> WriteCalibration(const Calibration& calibration, const std::string& path,
+                                                    CalibrationFormat requested, std::vector<std::string>& notes) {
+  if (calibration.cameras.empty()) return Error{path + ": no cameras to write"};
+  const auto chosen = CalibrationOutputFormat(path, requested);
+  if (!chosen) return chosen.error();
+  const CalibrationFormat format = *chosen;
+  if (calibration.up_to_similarity && (format == CalibrationFormat::kDlt || format == CalibrationFormat::kMcsc)) {
+    notes.push_back(path + ": the world is up to a similarity (no known length), which this format cannot record");
+  }
+  switch (format) {
+    case CalibrationFormat::kAnipose: return WriteText(path, FormatAniposeToml(calibration, notes));
+    case CalibrationFormat::kOpenCv:
+      return WriteText(path, FormatOpenCvYaml(calibration, util::EndsWith(util::ToLower(path), ".xml"), notes));
+    case CalibrationFormat::kDlt: return WriteDlt(calibration, path, notes);
+    case CalibrationFormat::kMcsc: return WriteMcsc(calibration, path, notes);
+    case CalibrationFormat::kAuto: break;
+  }
+  return Error{path + ": no calibration format chosen"};
 }
 
 util::Status DeclareDltOrigin(Calibration& calibration, PixelOrigin origin, bool require_height) {
@@ -151,54 +208,16 @@ std::string TomlArray(const Vector& v) {
   return text + "]";
 }
 
-// Largest raw-pixel difference, over a grid on the image, between a lens and the
-// same coefficients applied with another K.
-double LensApproximationError(const LensDistortion& lens, const Eigen::Matrix3d& K, ImageSize size) {
-  const LensDistortion approximation(K, lens.coefficients());
-  double worst = 0;
-  for (int i = 0; i <= 20; ++i) {
-    for (int j = 0; j <= 20; ++j) {
-      const Eigen::Vector2d raw(size.width * i / 20.0, size.height * j / 20.0);
-      const Eigen::Vector2d linear = lens.Undistort(raw);
-      if (!linear.allFinite()) continue;
-      worst = std::max(worst, (approximation.Distort(linear) - raw).norm());
-    }
-  }
-  return worst;
-}
-
 }  // namespace
 
 Expected<std::string> FormatAniposeToml(const Calibration& calibration, std::vector<std::string>& notes) {
   std::ostringstream out;
   for (size_t index = 0; index < calibration.cameras.size(); ++index) {
     const Camera& camera = calibration.cameras[index];
-    const std::string who = "camera '" + camera.name() + "'";
-    if (camera.pixel_frame() == PixelFrame::kAsDigitised) {
-      return Error{who +
-                   ": the DLT coefficients do not say which image origin they were computed in; pass "
-                   "--origin top-left (DLTdv8) or --origin bottom-left (DLTdv 5-7, Argus)"};
-    }
-    if (!camera.image_size().Known()) {
-      return Error{who + ": image size unknown; give a camera profile or --image-size WIDTHxHEIGHT"};
-    }
-    const auto pinhole = camera.Decompose();
-    if (!pinhole) return Error{who + ": the projection has no finite camera centre, so no K, R, t exist"};
+    const auto pinhole = PinholeForExport(camera, notes);
+    if (!pinhole) return pinhole.error();
     const Eigen::Matrix3d& K = pinhole->K;
-    DistortionCoefficients distortion;
-    if (camera.lens()) {
-      distortion = camera.lens()->coefficients();
-      const double relative = (camera.lens()->K() - K).norm() / K.norm();
-      if (relative > 1e-9) {
-        notes.push_back(who +
-                        ": the distortion profile's K differs from the DLT's K; the exported lens is off by up to " +
-                        util::FormatDouble(LensApproximationError(*camera.lens(), K, camera.image_size())) + " px");
-      }
-    }
-    if (std::abs(K(0, 1)) > 1e-6 * K(0, 0)) {
-      notes.push_back(who + ": K has a skew of " + util::FormatDouble(K(0, 1)) +
-                      " px, which OpenCV-based tools (Anipose) ignore");
-    }
+    const DistortionCoefficients& distortion = pinhole->distortion;
     const Eigen::Vector3d rotation = math::RodriguesFromRotation(pinhole->cam_from_world.linear());
     out << "[cam_" << index << "]\n";
     out << "name = \"" << camera.name() << "\"\n";
@@ -209,6 +228,7 @@ Expected<std::string> FormatAniposeToml(const Calibration& calibration, std::vec
     out << "translation = " << TomlArray(pinhole->cam_from_world.translation()) << "\n\n";
   }
   out << "[metadata]\nadjusted = false\nsource = \"ChiroTrack\"\n";
+  if (calibration.up_to_similarity) out << "world = \"" << kWorldUpToSimilarity << "\"\n";
   return out.str();
 }
 

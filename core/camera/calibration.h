@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/camera/camera.h"
+#include "core/camera/similarity.h"
 #include "core/util/expected.h"
 
 namespace chiro::camera {
@@ -25,9 +26,15 @@ struct Calibration {
   std::vector<Camera> cameras;
   // Approximations and assumptions made while reading or converting, for the user.
   std::vector<std::string> notes;
+  // The world is known only up to a similarity (self-calibration without a known length):
+  // coordinates have no unit, so exports refuse metric units (TRC, C3D). Anipose's
+  // [metadata] and the OpenCV YAML carry it; the other formats cannot.
+  bool up_to_similarity = false;
 
   void SortNaturally();
   std::optional<size_t> IndexOf(const std::string& camera_name) const;
+  // Every camera moved into the world x' = s R x + t (camera.h, WithWorldTransformed).
+  void TransformWorld(const Similarity& similarity);
 };
 
 enum class CalibrationFormat { kAuto, kAnipose, kOpenCv, kDlt, kMcsc };
@@ -53,6 +60,17 @@ util::Status DeclareDltOrigin(Calibration& calibration, PixelOrigin origin, bool
 // A DLT with a distortion profile needs a declared origin: the profile's lens acts
 // on top-left pixels. Fails, naming the camera, when one is still as digitised.
 util::Status RequireOriginForProfiles(const Calibration& calibration);
+
+// The format WriteCalibration writes `path` in (to refuse a bad name before long work).
+util::Expected<CalibrationFormat> CalibrationOutputFormat(const std::string& path, CalibrationFormat format);
+
+// Writes a calibration in a format ReadCalibration reads: kAuto picks by the name as
+// ReadCalibration does (.toml, .yaml/.yml/.xml, .csv/.txt; a name without an
+// extension is a MultiCamSelfCal folder). A DLT with lenses gets its camera profile
+// beside it as <stem>.profile.txt. Returns the files written; notes get what the
+// format approximates or cannot hold.
+util::Expected<std::vector<std::string>> WriteCalibration(const Calibration& calibration, const std::string& path,
+                                                          CalibrationFormat format, std::vector<std::string>& notes);
 
 // Anipose calibration.toml text. Cameras that are not exactly pinhole + lens in
 // one K are approximated; the largest pixel error of the approximation over the

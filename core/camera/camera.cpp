@@ -165,6 +165,31 @@ Camera Camera::WithWorldScaled(double scale) const {
   return scaled;
 }
 
+Camera Camera::WithWorldTransformed(const Similarity& similarity) const {
+  const double s = similarity.scale;
+  const Eigen::Matrix3d& R = similarity.rotation;
+  CHIRO_CHECK(s > 0, "a similarity's scale must be positive");
+  CHIRO_CHECK((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-9 && R.determinant() > 0,
+              "a similarity's rotation must be a proper rotation");
+  const Eigen::Vector3d& t = similarity.translation;
+  Camera moved = *this;
+  if (pinhole_) {
+    // x = R^T (x' - t) / s; the camera frame scaled by s projects the same: R_c' = R_c R^T, t_c' = s t_c - R_c' t.
+    Eigen::Isometry3d& cam_from_world = moved.pinhole_->cam_from_world;
+    cam_from_world.linear() = pinhole_->cam_from_world.linear() * R.transpose();
+    cam_from_world.translation() = s * pinhole_->cam_from_world.translation() - cam_from_world.linear() * t;
+    moved.P_ = pinhole_->K * cam_from_world.matrix().topRows<3>();
+  } else {
+    // P' = P [R^T, -R^T t; 0, s], i.e. P times the inverse similarity times s > 0 (depth keeps its sign).
+    Eigen::Matrix4d world_from_moved = Eigen::Matrix4d::Zero();
+    world_from_moved.topLeftCorner<3, 3>() = R.transpose();
+    world_from_moved.topRightCorner<3, 1>() = -R.transpose() * t;
+    world_from_moved(3, 3) = s;
+    moved.P_ = P_ * world_from_moved;
+  }
+  return moved;
+}
+
 Camera Camera::Renamed(std::string name) const {
   Camera renamed = *this;
   renamed.name_ = std::move(name);

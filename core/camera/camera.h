@@ -22,6 +22,7 @@
 #include <string>
 
 #include "core/camera/lens_distortion.h"
+#include "core/camera/similarity.h"
 
 namespace chiro::camera {
 
@@ -88,6 +89,9 @@ class Camera {
   Camera DeclaredTopLeft() const;
   // World coordinates multiplied by scale (e.g. 0.001 for millimetres to metres).
   Camera WithWorldScaled(double scale) const;
+  // The same camera in a world moved by a similarity (x' = s R x + t): it projects
+  // similarity.Apply(x) where this camera projects x, lens and pixel frame unchanged.
+  Camera WithWorldTransformed(const Similarity& similarity) const;
   Camera Renamed(std::string name) const;
 
  private:

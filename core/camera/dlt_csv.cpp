@@ -1,4 +1,5 @@
-// Reader for DLT coefficient files (DLTdv, easyWand, Argus) and camera profiles.
+// Reader and writer of DLT coefficient files (DLTdv, easyWand, Argus) and camera profiles.
+#include <cmath>
 #include <map>
 
 #include "core/camera/calibration_formats.h"
@@ -55,7 +56,64 @@ Expected<std::map<int, ProfileEntry>> ReadProfile(const std::string& path) {
   return entries;
 }
 
+// One profile line: the lens's own K (fy = f * aspect, no skew) or, without a lens,
+// the camera's K and zero coefficients.
+Expected<std::string> ProfileLine(const Camera& camera, int index, std::vector<std::string>& notes) {
+  const std::string who = "camera '" + camera.name() + "'";
+  if (!camera.image_size().Known()) return Error{who + ": the camera profile needs the image size, which is unknown"};
+  const auto pinhole = camera.Decompose();
+  Eigen::Matrix3d K = camera.lens() ? camera.lens()->K() : pinhole ? pinhole->K : MakeK(1, 1, 0, 0);
+  const DistortionCoefficients c = camera.lens() ? camera.lens()->coefficients() : DistortionCoefficients{};
+  if (std::abs(K(0, 1)) > 1e-6 * K(0, 0)) {
+    notes.push_back(who + ": the camera profile has no skew; the lens's K skew of " + util::FormatDouble(K(0, 1)) +
+                    " px is dropped");
+  }
+  std::string line = std::to_string(index);
+  for (double value : {K(0, 0), double(camera.image_size().width), double(camera.image_size().height), K(0, 2), K(1, 2),
+                       K(1, 1) / K(0, 0), c.k1, c.k2, c.p1, c.p2, c.k3}) {
+    line += " " + util::FormatDouble(value);
+  }
+  return line + "\n";
+}
+
 }  // namespace
+
+util::Expected<DltFiles> FormatDltCsv(const Calibration& calibration, std::vector<std::string>& notes) {
+  Eigen::MatrixXd coefficients(11, static_cast<Eigen::Index>(calibration.cameras.size()));
+  bool any_lens = false, any_top_left = false;
+  for (size_t c = 0; c < calibration.cameras.size(); ++c) {
+    const Camera& camera = calibration.cameras[c];
+    const auto dlt = camera.ToDlt11();
+    if (!dlt) {
+      return Error{"camera '" + camera.name() +
+                   "': the world origin lies in the camera's focal plane (P(3,4) = 0), which 11 DLT coefficients "
+                   "cannot express"};
+    }
+    for (int r = 0; r < 11; ++r) coefficients(r, static_cast<Eigen::Index>(c)) = (*dlt)[static_cast<size_t>(r)];
+    any_lens = any_lens || camera.lens().has_value();
+    any_top_left = any_top_left || camera.pixel_frame() == PixelFrame::kTopLeft;
+  }
+  DltFiles files;
+  for (Eigen::Index r = 0; r < 11; ++r) {
+    for (Eigen::Index c = 0; c < coefficients.cols(); ++c) {
+      files.coefficients += (c ? "," : "") + util::FormatDouble(coefficients(r, c));
+    }
+    files.coefficients += "\n";
+  }
+  for (size_t c = 0; any_lens && c < calibration.cameras.size(); ++c) {
+    auto line = ProfileLine(calibration.cameras[c], static_cast<int>(c + 1), notes);
+    if (!line) return line.error();
+    files.profile += *line;
+  }
+  for (size_t c = 0; c < calibration.cameras.size(); ++c) {
+    if (calibration.cameras[c].name() != "cam" + std::to_string(c + 1)) {
+      notes.push_back("a DLT file holds no camera names: the cameras read back as cam1, cam2, ... in this order");
+      break;
+    }
+  }
+  if (any_top_left) notes.push_back("the DLT coefficients act on top-left pixels: read them with --origin top-left");
+  return files;
+}
 
 util::Expected<Calibration> ReadDltCsv(const std::string& path, const std::string& profile_path, ImageSize size) {
   auto text = util::ReadTextFile(path);

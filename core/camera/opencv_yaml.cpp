@@ -1,11 +1,13 @@
 // Reader for OpenCV FileStorage calibration files (YAML or XML), including the
-// ROS camera_info layout and files holding several cameras as top-level maps.
+// ROS camera_info layout and files holding several cameras as top-level maps; and
+// the writer of the several-cameras layout.
 #include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <vector>
 
 #include "core/camera/calibration_formats.h"
+#include "core/camera/pinhole_export.h"
 #include "core/math/rotation.h"
 #include "core/util/natural_sort.h"
 
@@ -139,7 +141,35 @@ Expected<Camera> ReadCamera(const cv::FileNode& node, const std::string& default
   return Camera::Pinhole(name, K3, DistortionCoefficients::FromVector(coefficients), size, cam_from_world);
 }
 
+template <int Rows, int Cols>
+cv::Mat ToMat(const Eigen::Matrix<double, Rows, Cols>& m) {
+  cv::Mat mat(Rows, Cols, CV_64F);
+  for (int r = 0; r < Rows; ++r)
+    for (int c = 0; c < Cols; ++c) mat.at<double>(r, c) = m(r, c);
+  return mat;
+}
+
 }  // namespace
+
+util::Expected<std::string> FormatOpenCvYaml(const Calibration& calibration, bool xml,
+                                             std::vector<std::string>& notes) {
+  cv::FileStorage storage(xml ? ".xml" : ".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  if (calibration.up_to_similarity) storage << "world" << kWorldUpToSimilarity;
+  for (size_t index = 0; index < calibration.cameras.size(); ++index) {
+    const Camera& camera = calibration.cameras[index];
+    const auto pinhole = PinholeForExport(camera, notes);
+    if (!pinhole) return pinhole.error();
+    const Eigen::Matrix<double, 1, 5> distortion = pinhole->distortion.AsVector().transpose();
+    const Eigen::Matrix3d R = pinhole->cam_from_world.linear();
+    const Eigen::Vector3d T = pinhole->cam_from_world.translation();
+    storage << "cam_" + std::to_string(index) << "{";
+    storage << "camera_name" << camera.name() << "image_width" << camera.image_size().width << "image_height"
+            << camera.image_size().height;
+    storage << "camera_matrix" << ToMat(pinhole->K) << "distortion_coefficients" << ToMat(distortion);
+    storage << "R" << ToMat(R) << "T" << ToMat(T) << "}";
+  }
+  return storage.releaseAndGetString();
+}
 
 util::Expected<Calibration> ReadOpenCvYaml(const std::string& path) {
   cv::FileStorage storage;
@@ -150,6 +180,8 @@ util::Expected<Calibration> ReadOpenCvYaml(const std::string& path) {
   }
   Calibration calibration;
   const cv::FileNode root = storage.root();
+  calibration.up_to_similarity =
+      root["world"].isString() && static_cast<std::string>(root["world"]) == kWorldUpToSimilarity;
   const std::string stem = std::filesystem::path(path).stem().string();
   if (HoldsCamera(root)) {
     auto camera = ReadCamera(root, stem, path, "", calibration.notes);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/math/rotation.h"
+#include "tests/support/eigen_matchers.h"
 #include "tests/support/finite_differences.h"
 #include "tests/support/scene.h"
 
@@ -102,6 +103,44 @@ TEST(Camera, ScalingTheWorldKeepsTheImage) {
       EXPECT_LT((dlt_mm.Project(1000 * x) - camera.Project(x)).norm(), 1e-8);
     }
   }
+}
+
+Similarity SomeSimilarity() {
+  return {0.37, Eigen::AngleAxisd(2.1, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix(),
+          Eigen::Vector3d(0.4, -1.5, 2.25)};
+}
+
+TEST(Camera, MovingTheWorldBySimilarityKeepsTheImage) {
+  const Similarity similarity = SomeSimilarity();
+  for (const Camera& camera : test::MakeTestRig(3)) {
+    const Camera dlt = Camera::Dlt("d", *camera.ToDlt11(), camera.lens(), camera.image_size(), PixelFrame::kTopLeft);
+    const Camera projective = Camera::Projective("p", -2.5 * camera.P(), camera.lens(), camera.image_size());
+    for (const Camera& original : {camera, dlt, projective}) {
+      const Camera moved = original.WithWorldTransformed(similarity);
+      EXPECT_THAT(moved.Centre(), test::EigenNear(similarity.Apply(original.Centre()), 1e-9));
+      for (const Eigen::Vector3d& x : test::RandomPointsInVolume(5, 8)) {
+        const Eigen::Vector3d x_moved = similarity.Apply(x);
+        EXPECT_LT((moved.Project(x_moved) - original.Project(x)).norm(), 1e-8);
+        EXPECT_GT(moved.Depth(x_moved) * original.Depth(x), 0) << "a point in front stays in front";
+      }
+    }
+    // A pinhole camera stays one: its K and the lens are unchanged, the pose is a rotation.
+    const auto pinhole = camera.WithWorldTransformed(similarity).Decompose();
+    ASSERT_TRUE(pinhole);
+    EXPECT_THAT(pinhole->K, test::EigenNear(camera.Decompose()->K, 1e-12));
+    EXPECT_NEAR(pinhole->cam_from_world.linear().determinant(), 1, 1e-12);
+  }
+}
+
+TEST(Similarity, AfterAppliesTheFirstThenThis) {
+  const Similarity first = SomeSimilarity();
+  const Similarity second{2.5, Eigen::AngleAxisd(-0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                          Eigen::Vector3d(1, 2, 3)};
+  const Eigen::Vector3d x(0.3, -0.2, 1.1);
+  EXPECT_THAT(second.After(first).Apply(x), test::EigenNear(second.Apply(first.Apply(x)), 1e-12));
+  Eigen::Matrix3Xd points(3, 2);
+  points << x, -x;
+  EXPECT_THAT(first.Apply(points).col(1), test::EigenNear(first.Apply(Eigen::Vector3d(-x)), 1e-12));
 }
 
 }  // namespace

@@ -147,6 +147,18 @@ TEST(ChiroCli, SkeletonInfoAndCalibConvert) {
       EXPECT_LT((read->cameras[k].ProjectLinear(x) - cameras[k].ProjectLinear(x)).norm(), 1e-6);
     }
   }
+  // The output's name picks its format; --out-format overrides it.
+  run = Chiro("calib convert " + dir + "/calibration.toml --out " + dir + "/cameras.yaml", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = Chiro("calib convert " + dir + "/cameras.yaml --out " + dir + "/mcsc --out-format mcsc", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const std::string& path : {dir + "/cameras.yaml", dir + "/mcsc"}) {
+    const auto again = camera::ReadCalibration({path});
+    ASSERT_TRUE(again.ok()) << again.error().message;
+    for (const Eigen::Vector3d& x : test::RandomPointsInVolume(3, 1)) {
+      EXPECT_LT((again->cameras[2].ProjectLinear(x) - cameras[2].ProjectLinear(x)).norm(), 1e-6) << path;
+    }
+  }
 }
 
 // A synthetic flight (6 frames, 3 cameras) in dir/flight and a project over
