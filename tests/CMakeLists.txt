@@ -24,6 +24,8 @@ add_executable(chiro_tests
   camera/epipolar_test.cpp
   camera/calibration_formats_test.cpp
   camera/calibration_writers_test.cpp
+  calib/metric_alignment_test.cpp
+  calib/selfcal_report_test.cpp
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
   io/mocap_amc_test.cpp

@@ -100,6 +100,12 @@ util::Expected<std::string> ExportProject(const session::Project& project, Expor
     if (auto written = util::WriteTextFile(path, run->states_csv); !written) return written.error();
     return "the angles of " + DescribeRun(*run);
   }
+  if (project.calibration().up_to_similarity) {
+    return util::Error{path +
+                       ": the project's calibration is up to a similarity (self-calibrated without a known length), "
+                       "so its 3D points have no unit and TRC and C3D hold millimetres; calibrate with a known "
+                       "length (chiro calib selfcal --wand-length or --camera-centres)"};
+  }
   auto runs = project.Runs(/*with_states=*/false);
   if (!runs) return runs.error();
   const std::string from = choice.from.empty() ? (runs->empty() ? "labels" : "run") : choice.from;

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/export/project_export.h"
 #include "core/synth/camera_rig.h"
 #include "tests/support/label_key.h"
 #include "tests/support/scene.h"
@@ -73,6 +74,24 @@ TEST(Project, CreateAndReopenKeepsCamerasSourcesAndSkeleton) {
     EXPECT_LT((project->calibration().cameras[k].Project(x) - setup.calibration.cameras[k].Project(x)).norm(), 1e-6);
   }
   EXPECT_EQ(project->skeleton().markers().size(), 34u);
+}
+
+TEST(Project, AWorldUpToASimilarityIsKeptAndRefusesMetricExports) {
+  const std::string dir = test::MakeTempDir();
+  ProjectSetup setup = MakeSetup(dir);
+  setup.calibration.up_to_similarity = true;
+  ASSERT_TRUE(Project::Create(dir + "/p.chiro", setup));
+  auto project = Project::Open(dir + "/p.chiro");
+  ASSERT_TRUE(project) << project.error().message;
+  EXPECT_TRUE(project->calibration().up_to_similarity);
+  for (const auto kind : {exporting::ExportKind::kTrc, exporting::ExportKind::kC3d}) {
+    const auto exported = exporting::ExportProject(*project, kind, dir + "/out", {.run = "", .from = "labels"});
+    ASSERT_FALSE(exported.ok());
+    EXPECT_NE(exported.error().message.find("up to a similarity"), std::string::npos) << exported.error().message;
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+  }
+  EXPECT_TRUE(exporting::ExportProject(*project, exporting::ExportKind::kXypts, dir + "/labels.csv").ok())
+      << "pixels have their unit";
 }
 
 TEST(Project, LabelsKeepProvenanceAndTimeAndCanBeReplacedOrRemoved) {
