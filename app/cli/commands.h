@@ -16,6 +16,7 @@ class CommandError : public std::runtime_error {
 
 void AddSkeletonCommand(CLI::App& app);
 void AddCalibCommand(CLI::App& app);
+void AddCalibSelfcalCommand(CLI::App& calib);  // under chiro calib
 void AddTriangulateCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);

@@ -59,5 +59,39 @@ TEST(ChiroCliOptions, ExperimentRefusesNegativePixelNoiseBeforeTracking) {
   ExpectRefused(Chiro("experiment filters --noise-px -1", dir), "--noise-px must be finite and not negative (is -1)");
 }
 
+TEST(ChiroCliOptions, SelfCalRefusesWrongInputCombinationsByFlag) {
+  const std::string dir = test::MakeTempDir();
+  const std::string selfcal = "calib selfcal --out " + dir + "/c.toml ";
+  const std::string mcsc = selfcal + "--points p.dat --idmat i.dat --res r.dat ";
+  ExpectRefused(Chiro(selfcal, dir), "give either --points (with --idmat and --res) or --videos");
+  ExpectRefused(Chiro(mcsc + "--videos a.mp4", dir), "give either --points (with --idmat and --res) or --videos");
+  ExpectRefused(Chiro(selfcal + "--points p.dat --res r.dat", dir),
+                "--points needs --idmat and --res (MultiCamSelfCal's IdMat.dat and Res.dat)");
+  ExpectRefused(Chiro(selfcal + "--videos a.mp4 --rad 1.rad", dir),
+                "--idmat, --res and --rad go with --points, not --videos");
+  ExpectRefused(Chiro(mcsc + "--offsets 0,1", dir), "--offsets go with --videos");
+  ExpectRefused(Chiro(mcsc + "--wand-length 0.5", dir),
+                "--wand-length and --wand-points go together: the length and the frames of its ends");
+  ExpectRefused(Chiro(mcsc + "--wand-length 0.5 --wand-points 3 9 12", dir),
+                "--wand-points takes pairs of frames, the two ends of each length (3 frames given)");
+  ExpectRefused(Chiro(mcsc + "--floor-points 0 4 8", dir), "frames are numbered from 1 (got 0)");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/c.toml"));
+}
+
+TEST(ChiroCliOptions, SelfCalRefusesAnOutputItCannotNameAndBadCentresBeforeSolving) {
+  const std::string dir = test::MakeTempDir();
+  const std::string mcsc = "calib selfcal --points p.dat --idmat i.dat --res r.dat ";
+  ExpectRefused(Chiro(mcsc + "--out " + dir + "/c.json", dir),
+                dir +
+                    "/c.json: cannot tell the calibration format from the name; pass --format "
+                    "anipose|opencv|dlt|mcsc");
+  test::WriteFile(dir + "/centres.dat", "0 0 1\n1 0\n");
+  ExpectRefused(Chiro(mcsc + "--out " + dir + "/c.toml --camera-centres " + dir + "/centres.dat", dir),
+                dir + "/centres.dat:2: expected a camera centre 'X Y Z', found 2 fields");
+  const CliRun plumb = Chiro(mcsc + "--out " + dir + "/c.toml --plumb-line 4", dir);
+  EXPECT_NE(plumb.exit_code, 0);
+  EXPECT_NE(plumb.err.find("--plumb-line"), std::string::npos) << plumb.err;
+}
+
 }  // namespace
 }  // namespace chiro
