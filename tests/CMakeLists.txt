@@ -29,6 +29,9 @@ add_executable(chiro_tests
   calib/bundle_residual_test.cpp
   calib/euclidean_upgrade_test.cpp
   calib/self_calibration_test.cpp
+  camera/calibration_writers_test.cpp
+  calib/metric_alignment_test.cpp
+  calib/selfcal_report_test.cpp
   kinematics/skeleton_test.cpp
   io/dltdv_points_test.cpp
   io/mocap_amc_test.cpp
