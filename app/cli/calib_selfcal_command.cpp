@@ -2,12 +2,15 @@
 // the calibration videos), the solver, then scale and axes (docs/calibration.md).
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <memory>
 
-#include "app/cli/calib_selfcal_stub.h"
 #include "app/cli/cli_support.h"
 #include "core/calib/camera_centres_file.h"
+#include "core/calib/light_detection.h"
+#include "core/calib/mcsc_points.h"
 #include "core/calib/metric_alignment.h"
+#include "core/calib/self_calibration.h"
 #include "core/calib/selfcal_report.h"
 #include "core/session/project_setup.h"
 #include "core/util/text.h"
@@ -36,6 +39,10 @@ void CheckFlags(const SelfCalFlags& f) {
     throw CommandError("--idmat, --res and --rad go with --points, not --videos");
   }
   if (mcsc && !f.offsets.empty()) throw CommandError("--offsets go with --videos");
+  if (!f.rad.empty()) {
+    throw CommandError("--rad: the solver estimates every camera's k1 k2 p1 p2 itself and cannot start from given "
+                       "lenses yet; leave --rad out");
+  }
   if ((f.wand_length > 0) != !f.wand_points.empty()) {
     throw CommandError("--wand-length and --wand-points go together: the length and the frames of its ends");
   }
@@ -50,22 +57,14 @@ void CheckFlags(const SelfCalFlags& f) {
   }
 }
 
-struct LoadedLight {
-  calib::LightPoints points;
-  std::vector<std::optional<camera::LensDistortion>> lenses;
-};
-
-LoadedLight LoadLight(const SelfCalFlags& f) {
-  if (!f.points.empty()) {
-    calib::McscPoints read = OrThrow(calib::ReadMcscPoints(f.points, f.idmat, f.res, f.rad));
-    return {std::move(read.points), std::move(read.lenses)};
-  }
+calib::LightPoints LoadLight(const SelfCalFlags& f) {
+  if (!f.points.empty()) return OrThrow(calib::ReadMcscPoints(f.points, f.idmat, f.res, {})).points;
   auto offsets = session::ParseFrameOffsets(f.offsets);
   if (!offsets) throw CommandError("--offsets " + offsets.error().message);
   calib::LightDetection detection =
       OrThrow(calib::DetectLight(f.videos, *offsets, {}, StderrProgress("finding the light")));
   fmt::print(stderr, "\n");
-  return {std::move(detection.points), {}};
+  return std::move(detection.points);
 }
 
 std::vector<int> FromOne(std::vector<int> frames) {
@@ -116,16 +115,17 @@ calib::SelfCalReport Report(const calib::SelfCalResult& result, const calib::Met
   calib::SelfCalReport report{
       result.mean_px, static_cast<int>(result.points.cols()), result.observations, {}, alignment};
   for (const calib::CameraResidualStats& c : result.cameras) {
-    report.cameras.push_back({c.name, c.points, c.mean_px, c.p95_px, c.dropped});
+    report.cameras.push_back({c.name, c.points, c.mean_px, c.p95_px, c.dropped, c.rejected, c.mean_all_px});
   }
   return report;
 }
 
 void PrintSummary(const calib::SelfCalReport& report) {
-  fmt::print("{:<12} {:>8} {:>9} {:>9}\n", "camera", "points", "mean px", "p95 px");
+  fmt::print("{:<12} {:>8} {:>9} {:>9} {:>9} {:>12}\n", "camera", "points", "mean px", "p95 px", "rejected",
+             "mean all px");
   for (const calib::SelfCalCameraReport& c : report.cameras) {
-    fmt::print("{:<12} {:>8} {:>9.3f} {:>9.3f}{}\n", c.name, c.points, c.mean_px, c.p95_px,
-               c.dropped ? "  dropped" : "");
+    fmt::print("{:<12} {:>8} {:>9.3f} {:>9.3f} {:>9} {:>12.3f}{}\n", c.name, c.points, c.mean_px, c.p95_px, c.rejected,
+               c.mean_all_px, c.dropped ? "  dropped" : "");
   }
   fmt::print("mean {:.3f} px over {} observations of {} points; world {} (axes: {})\n", report.mean_px,
              report.observations, report.points, report.alignment.metric ? "in metres" : "up to a similarity",
@@ -139,13 +139,17 @@ void Run(const SelfCalFlags& f) {
   CheckFlags(f);
   const camera::CalibrationFormat format =
       OrThrow(camera::CalibrationOutputFormat(f.out, *camera::ParseCalibrationFormat(f.format)));
+  for (const std::string& path : {f.out, f.report}) {  // before the long work, not after it
+    const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+    if (!path.empty() && !std::filesystem::is_directory(folder))
+      throw CommandError(path + ": the folder " + folder.string() + " does not exist");
+  }
   const Eigen::Matrix3Xd centres =
       f.camera_centres.empty() ? Eigen::Matrix3Xd() : OrThrow(calib::ReadCameraCentres(f.camera_centres));
-  LoadedLight light = LoadLight(f);
+  const calib::LightPoints light = LoadLight(f);
   calib::SelfCalOptions options;
-  options.drop_above_px = f.drop_above;
-  options.lenses = std::move(light.lenses);
-  calib::SelfCalResult result = OrThrow(calib::SelfCalibrate(light.points, options, StderrProgress("calibrating")));
+  options.drop_cameras_above_px = f.drop_above;
+  calib::SelfCalResult result = OrThrow(calib::SelfCalibrate(light, options, StderrProgress("calibrating")));
   fmt::print(stderr, "\n");
   const calib::MetricAlignment alignment =
       OrThrow(calib::AlignMetric(result.calibration, References(f, result, centres)));

@@ -44,7 +44,8 @@ std::string FormatSelfCalReport(const SelfCalReport& report) {
   json cameras = json::array();
   for (const SelfCalCameraReport& c : report.cameras) {
     cameras.push_back(
-        {{"name", c.name}, {"points", c.points}, {"mean_px", c.mean_px}, {"p95_px", c.p95_px}, {"dropped", c.dropped}});
+        {{"name", c.name}, {"points", c.points}, {"mean_px", c.mean_px}, {"p95_px", c.p95_px}, {"dropped", c.dropped},
+         {"rejected", c.rejected}, {"mean_all_px", c.mean_all_px}});
   }
   const json out = {{"mean_px", report.mean_px},
                     {"points", report.points},

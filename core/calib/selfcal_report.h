@@ -17,6 +17,8 @@ struct SelfCalCameraReport {
   double mean_px = 0;
   double p95_px = 0;
   bool dropped = false;  // left out for a residual above --drop-above
+  int rejected = 0;         // observations left out as outliers
+  double mean_all_px = 0;   // over the used and the rejected ones: MultiCamSelfCal's statistic
 };
 
 struct SelfCalReport {
@@ -27,7 +29,7 @@ struct SelfCalReport {
   MetricAlignment alignment;
 };
 
-// JSON: mean_px, points, observations, cameras [{name, points, mean_px, p95_px, dropped}],
+// JSON: mean_px, points, observations, cameras [{name, points, mean_px, p95_px, dropped, rejected, mean_all_px}],
 // metric, world ("metres" or "up to a similarity") and alignment {axes, scale, rotation
 // (rows), translation, and the wand, floor or camera_centres used}.
 std::string FormatSelfCalReport(const SelfCalReport& report);
