@@ -104,6 +104,7 @@ if(CHIRO_GUI)
     gui/process_test.cpp
     gui/follow_the_bat_test.cpp
     gui/auto_label_test.cpp
+    gui/selfcal_wizard_test.cpp
     widgets/camera_tile_test.cpp
     widgets/skeleton_view_test.cpp
     support/scene.cpp)

@@ -8,7 +8,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore 
 add_library(chiro_widgets STATIC
   image_adjust.cpp marker_style.cpp
   camera_tile.cpp camera_grid.cpp timeline_strip.cpp marker_list.cpp
-  vtk_view.cpp vtk_layers.cpp skeleton_view.cpp latent_view.cpp chart_plot.cpp angle_plot.cpp residual_scatter.cpp residual_strip.cpp)
+  vtk_view.cpp vtk_layers.cpp skeleton_view.cpp latent_view.cpp chart_plot.cpp angle_plot.cpp residual_scatter.cpp residual_strip.cpp
+  light_path_view.cpp camera_residual_chart.cpp)
 add_library(chiro::widgets ALIAS chiro_widgets)
 set_target_properties(chiro_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(chiro_widgets PUBLIC ${CMAKE_SOURCE_DIR})

@@ -40,8 +40,9 @@ void CheckFlags(const SelfCalFlags& f) {
   }
   if (mcsc && !f.offsets.empty()) throw CommandError("--offsets go with --videos");
   if (!f.rad.empty()) {
-    throw CommandError("--rad: the solver estimates every camera's k1 k2 p1 p2 itself and cannot start from given "
-                       "lenses yet; leave --rad out");
+    throw CommandError(
+        "--rad: the solver estimates every camera's k1 k2 p1 p2 itself and cannot start from given "
+        "lenses yet; leave --rad out");
   }
   if ((f.wand_length > 0) != !f.wand_points.empty()) {
     throw CommandError("--wand-length and --wand-points go together: the length and the frames of its ends");
@@ -140,8 +141,9 @@ void Run(const SelfCalFlags& f) {
   const camera::CalibrationFormat format =
       OrThrow(camera::CalibrationOutputFormat(f.out, *camera::ParseCalibrationFormat(f.format)));
   for (const std::string& path : {f.out, f.report}) {  // before the long work, not after it
+    if (path.empty()) continue;
     const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
-    if (!path.empty() && !std::filesystem::is_directory(folder))
+    if (!std::filesystem::is_directory(folder))
       throw CommandError(path + ": the folder " + folder.string() + " does not exist");
   }
   const Eigen::Matrix3Xd centres =

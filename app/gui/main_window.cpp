@@ -205,7 +205,9 @@ void MainWindow::RefreshTileImage(int camera) {
 
 void MainWindow::RefreshOverlays() {
   if (!document_) return;
-  next_click_ = show_.next_click ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
+  // Not while Track forward runs: nobody clicks then, and it costs every frame a few milliseconds.
+  const bool suggest = show_.next_click && !(track_ && track_->running());
+  next_click_ = suggest ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
   std::vector<widgets::TileOverlay> overlays = BuildTileOverlays(*document_, show_, next_click_);
   for (int k = 0; k < grid_->count(); ++k) {
     grid_->tile(k)->SetOverlay(std::move(overlays[static_cast<size_t>(k)]));

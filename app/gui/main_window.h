@@ -38,6 +38,7 @@ class TuningDock;
 class PlotsDock;
 class ComparedRuns;
 class GpdmDock;
+class SelfCalWizard;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow {
   void ZoomOnTheBat(double zoom);
   const BatFollower& follower() const { return follower_; }
   TrackForward* track_forward() const { return track_; }
+  SelfCalWizard* selfcal_wizard() const { return selfcal_; }  // the open one, or null
   // The next-best click the tiles show (nullopt: none, or its toggle is off).
   const std::optional<labelling::ClickSuggestion>& next_click() const { return next_click_; }
   QString status_text() const;  // the status bar's message
@@ -92,6 +94,7 @@ class MainWindow : public QMainWindow {
   void RebuildRecentMenu();
   void ShowShortcuts();
   void ShowSettings();
+  void ShowSelfCalibration();
   void OpenDialog();
   void OpenDemo();
   void StepFrame(int delta);
@@ -120,6 +123,7 @@ class MainWindow : public QMainWindow {
   QAction* play_action_ = nullptr;
   QAction* follow_action_ = nullptr;
   TrackForward* track_ = nullptr;
+  SelfCalWizard* selfcal_ = nullptr;  // File > Calibrate from a moving light, while open
   QProgressBar* track_bar_ = nullptr;  // and Cancel: shown while Track forward runs
   QPushButton* track_cancel_ = nullptr;
   int doubt_cursor_ = -1;  // into this frame's DoubtOrder(), of the proposal N selected last

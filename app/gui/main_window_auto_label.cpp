@@ -47,6 +47,7 @@ void MainWindow::BuildTrackingBar() {
   connect(track_, &TrackForward::finished, this, [this](TrackForward::End, const QString& message) {
     track_bar_->hide();
     track_cancel_->hide();
+    RefreshOverlays();  // the next-best click, held back while it ran
     status_->setText(message);
   });
 }

@@ -19,6 +19,7 @@
 #include "app/gui/demo_builder.h"
 #include "app/gui/main_window.h"
 #include "app/gui/new_project_dialog.h"
+#include "app/gui/selfcal_wizard.h"
 #include "app/gui/skeleton_dock.h"
 #include "widgets/camera_grid.h"
 
@@ -60,6 +61,8 @@ void MainWindow::BuildMenus() {
         QFileDialog::getSaveFileName(this, tr("Save the camera grid"), "grid.png", tr("PNG images (*.png)"));
     if (!path.isEmpty()) SaveGridImage(path);
   });
+  file->addSeparator();
+  file->addAction(tr("&Calibrate from a moving light…"), this, &MainWindow::ShowSelfCalibration);
   file->addSeparator();
   file->addAction(tr("&Settings…"), this, &MainWindow::ShowSettings);
   file->addSeparator();
@@ -224,6 +227,27 @@ bool MainWindow::SaveGridImage(const QString& path) {
   }
   status_->setText(tr("Wrote %1").arg(path));
   return true;
+}
+
+// A window of its own beside the workbench: detection and calibration take minutes, and the grid stays usable.
+void MainWindow::ShowSelfCalibration() {
+  if (!document_) return Report(tr("Calibrate from a moving light"), tr("Open a project first: the calibration is for its cameras."));
+  if (selfcal_) {
+    selfcal_->raise();
+    selfcal_->activateWindow();
+    return;
+  }
+  std::vector<int> offsets;
+  for (const session::CameraSource& source : document_->project().sources()) offsets.push_back(source.frame_offset);
+  selfcal_ = new SelfCalWizard(document_->project().path(), document_->project().calibration(), offsets, this);
+  selfcal_->setAttribute(Qt::WA_DeleteOnClose);
+  connect(selfcal_, &QObject::destroyed, this, [this] { selfcal_ = nullptr; });
+  connect(selfcal_, &SelfCalWizard::saved, this, [this](const QString& path) {
+    selfcal_->close();
+    OpenProject(path);  // every view and the guidance with the new cameras
+    status_->setText(tr("Calibration saved into the project and reopened with it"));
+  });
+  selfcal_->show();
 }
 
 void MainWindow::ShowSettings() {

@@ -30,7 +30,9 @@ void AddSkeleton(const kinematics::Skeleton& skeleton, const Eigen::VectorXd& q,
   }
 }
 
-std::vector<widgets::SceneCamera> SceneCameras(const std::vector<camera::Camera>& cameras) {
+}  // namespace
+
+std::vector<widgets::SceneCamera> SceneCameras(const std::vector<camera::Camera>& cameras, double frustum_depth) {
   std::vector<widgets::SceneCamera> out;
   for (const camera::Camera& camera : cameras) {
     widgets::SceneCamera c{camera.name(), camera.Centre(), {}};
@@ -40,15 +42,13 @@ std::vector<widgets::SceneCamera> SceneCameras(const std::vector<camera::Camera>
       for (const Eigen::Vector2d& corner :
            {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(w, -0.5), Eigen::Vector2d(w, h), Eigen::Vector2d(-0.5, h)}) {
         const camera::Ray ray = camera.BackProject(corner);
-        c.corners.push_back(ray.origin_in_world + kFrustumDepthM * ray.direction_in_world);
+        c.corners.push_back(ray.origin_in_world + frustum_depth * ray.direction_in_world);
       }
     }
     out.push_back(std::move(c));
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<Eigen::Vector3d> FlightTrajectory::Points(const WorkbenchDocument& doc) {
   points_.resize(static_cast<size_t>(doc.num_frames()));
@@ -95,7 +95,7 @@ widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTr
   for (int m = 0; m < doc.num_markers(); ++m)
     if (const auto x = doc.TriangulateLabels(FrameIndex(doc.frame()), MarkerIndex(m))) scene.labelled.push_back(*x);
   scene.trajectory = trajectory.Points(doc);
-  scene.cameras = SceneCameras(doc.cameras());
+  scene.cameras = SceneCameras(doc.cameras(), kFrustumDepthM);
   return scene;
 }
 

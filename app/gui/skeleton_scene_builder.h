@@ -33,6 +33,9 @@ struct OverlaidPose {
   QColor colour;
 };
 
+// The cameras as the 3D view draws them: centres and image corners back-projected to frustum_depth (world units).
+std::vector<widgets::SceneCamera> SceneCameras(const std::vector<camera::Camera>& cameras, double frustum_depth);
+
 widgets::SkeletonScene BuildSkeletonScene(const WorkbenchDocument& doc, FlightTrajectory& trajectory,
                                           const std::vector<OverlaidPose>& overlays = {});
 
