@@ -75,6 +75,7 @@ add_executable(chiro_tests
   cli/chiro_cli_test.cpp
   cli/input_traps_test.cpp
   cli/option_errors_test.cpp
+  cli/selfcal_cli_test.cpp
   cli/smooth_cli_test.cpp
   cli/synth_calibration_video_test.cpp)
 target_include_directories(chiro_tests PRIVATE ${CMAKE_SOURCE_DIR})
