@@ -150,7 +150,11 @@ util::Expected<EuclideanReconstruction> UpgradeToEuclidean(const ProjectiveRecon
   }
   const std::optional<Eigen::Matrix4d> Q = DualQuadric(cameras);
   std::optional<Eigen::Matrix4d> H = Q ? UpgradeHomography(*Q, cameras, centroids) : std::nullopt;
-  if (!H) return util::Error{"the absolute dual quadric is not rank 3 positive semi-definite: no Euclidean upgrade"};
+  // Seen on synthetic recordings whose light covered only a thin curve of the volume (docs/calibration.md).
+  if (!H) {
+    return util::Error{"no Euclidean upgrade (the absolute dual quadric is not rank 3 positive semi-definite): the "
+                       "light's path may sweep too little of the volume; film it longer, through the whole volume"};
+  }
 
   EuclideanReconstruction result;
   const auto build = [&](const Eigen::Matrix4d& h) {
