@@ -152,8 +152,9 @@ util::Expected<EuclideanReconstruction> UpgradeToEuclidean(const ProjectiveRecon
   std::optional<Eigen::Matrix4d> H = Q ? UpgradeHomography(*Q, cameras, centroids) : std::nullopt;
   // Seen on synthetic recordings whose light covered only a thin curve of the volume (docs/calibration.md).
   if (!H) {
-    return util::Error{"no Euclidean upgrade (the absolute dual quadric is not rank 3 positive semi-definite): the "
-                       "light's path may sweep too little of the volume; film it longer, through the whole volume"};
+    return util::Error{
+        "no Euclidean upgrade (the absolute dual quadric is not rank 3 positive semi-definite): the "
+        "light's path may sweep too little of the volume; film it longer, through the whole volume"};
   }
 
   EuclideanReconstruction result;
