@@ -18,8 +18,9 @@ QString DemoFolder() {
   const QByteArray custom = qgetenv("CHIRO_DEMO_DIR");
   if (!custom.isEmpty()) return QString::fromLocal8Bit(custom);
   // The number changes with the demo's content, so an older cached demo is not
-  // reused (2: the videos have a keyframe every 30 frames).
-  return QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/demo-2";
+  // reused (2: the videos have a keyframe every 30 frames; 3: rendered with the
+  // GoPro-like realism, blur, noise, distractors and membranes).
+  return QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/demo-3";
 }
 
 QString EnsureDemoWithProgress(QWidget* parent) {
