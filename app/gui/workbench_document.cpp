@@ -365,17 +365,19 @@ bool WorkbenchDocument::FrameReady() const {
 }
 
 bool WorkbenchDocument::ApplyFrameLabels(const std::vector<FrameEdit>& edits) {
+  for (const FrameEdit& edit : edits)
+    CHIRO_CHECK_EQ(edit.key.frame.value, frame_, "a frame's labels are applied at that frame");
+  const util::Status written = project_.ApplyLabelEdits(edits);
+  if (!written) {  // none stored: the guidance back to the file (auto-labelling put its labels in it already)
+    emit problem(QString::fromStdString(written.error().message));
+    for (const FrameEdit& edit : edits) SyncGuidance(edit.key);
+    ScheduleReplay();
+    emit labelsChanged(frame_);
+    return false;
+  }
   std::vector<labelling::FrameLabel> put;
   std::vector<std::pair<MarkerIndex, CameraIndex>> cleared;
-  size_t applied = 0;
-  for (; applied < edits.size(); ++applied) {
-    const FrameEdit& edit = edits[applied];
-    CHIRO_CHECK_EQ(edit.key.frame.value, frame_, "a frame's labels are applied at that frame");
-    const util::Status written = edit.label ? project_.SetLabel(*edit.label) : project_.RemoveLabel(edit.key);
-    if (!written) {
-      emit problem(QString::fromStdString(written.error().message));
-      break;
-    }
+  for (const FrameEdit& edit : edits) {
     const std::int64_t index = Index(edit.key);
     slots_done_[static_cast<size_t>(frame_)] += (edit.label ? 1 : 0) - (labels_.count(index) > 0 ? 1 : 0);
     flagged_.erase(index);
@@ -384,7 +386,8 @@ bool WorkbenchDocument::ApplyFrameLabels(const std::vector<FrameEdit>& edits) {
       labels_[index] = *edit.label;
       // Auto-labelling put its labels in the guidance already: those need no second refresh.
       const bool known =
-          in_guidance == edit.label->provenance && (guidance_->labels().Get(edit.key) - edit.label->px).norm() == 0;
+          in_guidance == edit.label->provenance && (!camera::HasPixel(edit.label->provenance) ||
+                                                    (guidance_->labels().Get(edit.key) - edit.label->px).norm() == 0);
       if (!known) put.push_back({edit.key.marker, edit.key.camera, edit.label->px, edit.label->provenance});
     } else {
       labels_.erase(index);
@@ -393,10 +396,9 @@ bool WorkbenchDocument::ApplyFrameLabels(const std::vector<FrameEdit>& edits) {
   }
   guidance_->RemoveFrameLabels(cleared);
   guidance_->PutFrameLabels(put);
-  for (size_t i = applied; i < edits.size(); ++i) SyncGuidance(edits[i].key);
   ScheduleReplay();
   emit labelsChanged(frame_);
-  return applied == edits.size();
+  return true;
 }
 
 void WorkbenchDocument::SyncGuidance(const LabelKey& key) {

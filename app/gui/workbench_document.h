@@ -116,11 +116,9 @@ class WorkbenchDocument : public QObject {
 
   // The one write path, for LabelCommand. Returns false (and reports) when the file refused it.
   bool ApplyLabel(const LabelKey& key, const std::optional<session::Label>& label, bool flagged = false);
-  // The same for many labels of the current frame (FrameLabelsCommand), with one refresh of the guidance.
-  struct FrameEdit {
-    LabelKey key;
-    std::optional<session::Label> label;  // nullopt: none
-  };
+  // The same for many labels of the current frame (FrameLabelsCommand): one transaction (all or none stored) and
+  // one refresh of the guidance.
+  using FrameEdit = session::LabelEdit;
   bool ApplyFrameLabels(const std::vector<FrameEdit>& edits);
 
   // A run into the project file (its id), and the project's GPDM (replacing the one before).

@@ -177,7 +177,8 @@ std::string Project::ResolvedPath(const CameraSource& source) const {
 
 int Project::num_frames() const {
   int frames = 0;
-  for (const CameraSource& source : sources_) frames = std::max(frames, source.frame_count - source.frame_offset);  // as FrameLoader decodes them
+  for (const CameraSource& source : sources_)
+    frames = std::max(frames, source.frame_count - source.frame_offset);  // as FrameLoader decodes them
   return frames;
 }
 
@@ -188,31 +189,60 @@ void Project::CheckIndices(const LabelKey& key) const {
               "marker index out of range");
 }
 
+namespace {
+
+constexpr const char* kDeleteLabel = "DELETE FROM labels WHERE frame = ?1 AND camera = ?2 AND marker = ?3";
+
+Statement& BindKey(Statement& statement, const LabelKey& key) {
+  return statement.Bind(1, static_cast<std::int64_t>(key.frame.value))
+      .Bind(2, static_cast<std::int64_t>(key.camera.value))
+      .Bind(3, static_cast<std::int64_t>(key.marker.value));
+}
+
+// kUpsertLabel with the label bound; an error for a pixel label without a finite pixel.
+util::Status RunUpsert(Statement& statement, const Label& label, const std::string& path) {
+  BindKey(statement, label.key).Bind(6, std::string(camera::ProvenanceName(label.provenance)));
+  if (label.provenance == LabelProvenance::kUntrackable) {
+    statement.BindNull(4).BindNull(5);
+  } else {
+    if (!label.px.allFinite()) return Error{path + ": a label needs a finite pixel (mark it untrackable instead)"};
+    statement.Bind(4, label.px.x()).Bind(5, label.px.y());
+  }
+  return statement.Run();
+}
+
+}  // namespace
+
 util::Status Project::SetLabel(const Label& label) {
   CheckIndices(label.key);
   auto statement = db_.Prepare(kUpsertLabel);
   if (!statement) return statement.error();
-  statement->Bind(1, static_cast<std::int64_t>(label.key.frame.value))
-      .Bind(2, static_cast<std::int64_t>(label.key.camera.value))
-      .Bind(3, static_cast<std::int64_t>(label.key.marker.value))
-      .Bind(6, std::string(camera::ProvenanceName(label.provenance)));
-  if (label.provenance == LabelProvenance::kUntrackable) {
-    statement->BindNull(4).BindNull(5);
-  } else {
-    if (!label.px.allFinite()) return Error{path() + ": a label needs a finite pixel (mark it untrackable instead)"};
-    statement->Bind(4, label.px.x()).Bind(5, label.px.y());
-  }
-  return statement->Run();  // autocommit: one edit, one transaction
+  return RunUpsert(*statement, label, path());  // autocommit: one edit, one transaction
 }
 
 util::Status Project::RemoveLabel(const LabelKey& key) {
   CheckIndices(key);
-  auto statement = db_.Prepare("DELETE FROM labels WHERE frame = ?1 AND camera = ?2 AND marker = ?3");
+  auto statement = db_.Prepare(kDeleteLabel);
   if (!statement) return statement.error();
-  return statement->Bind(1, static_cast<std::int64_t>(key.frame.value))
-      .Bind(2, static_cast<std::int64_t>(key.camera.value))
-      .Bind(3, static_cast<std::int64_t>(key.marker.value))
-      .Run();
+  return BindKey(*statement, key).Run();
+}
+
+util::Status Project::ApplyLabelEdits(const std::vector<LabelEdit>& edits) {
+  for (const LabelEdit& edit : edits) {
+    CheckIndices(edit.key);
+    CHIRO_CHECK(!edit.label || edit.label->key == edit.key, "an edit's label is of its own slot");
+  }
+  Transaction transaction(db_);
+  if (!transaction.begun()) return transaction.begun().error();
+  auto upsert = db_.Prepare(kUpsertLabel);
+  if (!upsert) return upsert.error();
+  auto remove = db_.Prepare(kDeleteLabel);
+  if (!remove) return remove.error();
+  for (const LabelEdit& edit : edits) {
+    const util::Status status = edit.label ? RunUpsert(*upsert, *edit.label, path()) : BindKey(*remove, edit.key).Run();
+    if (!status) return status.error();
+  }
+  return transaction.Commit();
 }
 
 util::Expected<std::vector<Label>> Project::LabelsInFrame(int frame) const {

@@ -2,8 +2,9 @@
 // calibration, each camera's video or image sequence, the skeleton, the labels
 // with provenance and time of edit, estimator settings and saved runs.
 //
-// Crash safety: WAL journal; every edit is its own transaction, so a crash
-// loses at most the edit in flight. Schema: PRAGMA user_version, upgraded by
+// Crash safety: WAL journal; every edit is its own transaction (a frame's
+// auto labels one transaction together), so a crash loses at most the edit
+// in flight. Schema: PRAGMA user_version, upgraded by
 // the migrations in project_schema.cpp; a file from a newer ChiroTrack is
 // refused. The format is documented in docs/project-format.md.
 #pragma once
@@ -51,6 +52,12 @@ struct Label {
   std::string edited_at;  // UTC, ISO 8601, set by the store
 };
 
+// One slot's edit: store the label, or remove the slot's label (nullopt).
+struct LabelEdit {
+  camera::LabelKey key;
+  std::optional<Label> label;
+};
+
 struct SavedRun {
   std::int64_t id = 0;
   std::string name, method;
@@ -83,6 +90,9 @@ class Project {
 
   util::Status SetLabel(const Label& label);
   util::Status RemoveLabel(const camera::LabelKey& key);
+  // Many edits in one transaction (a frame's auto labels): all of them stored, or none and the error. One
+  // transaction and one prepared statement each, not one per label: 200 labels took 40 ms one by one.
+  util::Status ApplyLabelEdits(const std::vector<LabelEdit>& edits);
   util::Expected<std::vector<Label>> LabelsInFrame(int frame) const;
   util::Expected<int> CountLabels() const;
   // Every label as point tracks over num_frames() (NaN where none or untrackable).

@@ -154,6 +154,36 @@ TEST(Project, LabelsKeepProvenanceAndTimeAndCanBeReplacedOrRemoved) {
   EXPECT_FALSE(project->SetLabel({Key(3, 0, 0), {NAN, 1}, LabelProvenance::kManual, ""}));
 }
 
+TEST(Project, AppliesAFramesEditsInOneTransactionAllOrNone) {
+  const std::string dir = test::MakeTempDir();
+  auto project = Project::Create(dir + "/p.chiro", MakeSetup(dir));
+  ASSERT_TRUE(project) << project.error().message;
+  ASSERT_TRUE(project->SetLabel({Key(1, 3, 0), {5, 6}, LabelProvenance::kManual, ""}));
+  const std::vector<LabelEdit> edits = {
+      {Key(1, 0, 0), Label{Key(1, 0, 0), {10, 20}, LabelProvenance::kAuto, ""}},
+      {Key(1, 0, 1), Label{Key(1, 0, 1), {}, LabelProvenance::kUntrackable, ""}},
+      {Key(1, 3, 0), std::nullopt},  // removed
+  };
+  ASSERT_TRUE(project->ApplyLabelEdits(edits));
+  std::vector<Label> labels = *project->LabelsInFrame(1);
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_EQ(labels[0].px, Eigen::Vector2d(10, 20));
+  EXPECT_EQ(labels[0].provenance, LabelProvenance::kAuto);
+  EXPECT_EQ(labels[1].provenance, LabelProvenance::kUntrackable);
+
+  // One bad edit (a pixel label without a pixel) after a good one and a removal: nothing of the batch is stored.
+  const util::Status refused = project->ApplyLabelEdits({
+      {Key(1, 5, 2), Label{Key(1, 5, 2), {1, 1}, LabelProvenance::kAuto, ""}},
+      {Key(1, 0, 0), std::nullopt},
+      {Key(1, 6, 2), Label{Key(1, 6, 2), {NAN, 1}, LabelProvenance::kAuto, ""}},
+  });
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("finite pixel"), std::string::npos) << refused.error().message;
+  labels = *project->LabelsInFrame(1);
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_EQ(labels[0].key, Key(1, 0, 0));
+}
+
 TEST(Project, ImportsPointTracksInOneTransactionAndStoresRuns) {
   const std::string dir = test::MakeTempDir();
   auto project = Project::Create(dir + "/p.chiro", MakeSetup(dir));
