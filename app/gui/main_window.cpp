@@ -172,6 +172,12 @@ void MainWindow::ShowFrame(int frame) {
   timeline_->SetCurrentFrame(frame);
   decoded_tiles_.clear();
   doubt_cursor_ = -1;
+  if (track_ && track_->running()) {
+    // Its auto labels follow in this turn of the event loop when the frame is decoded, and rebuild the overlays
+    // then (labelsChanged): building them for the bare predictions too cost every tracked frame 10-15 ms.
+    for (int k = 0; k < grid_->count(); ++k) RefreshTileImage(k);
+    return;
+  }
   RefreshOverlays();  // and every tile's image
   RefreshMarkerStatus();
 }
