@@ -54,10 +54,12 @@ Levels MeasureLevels(const Window& w, const Eigen::Vector2d& centre, const Eigen
   Levels levels;
   // The symmetric part, as MahalanobisSquared takes it; positive definite (checked by the caller).
   const Eigen::Matrix2d information = (0.5 * (cov + cov.transpose())).inverse();
+  const double ixx = information(0, 0), ixy = information(0, 1) + information(1, 0), iyy = information(1, 1);
   for (int y = 0; y < w.height; ++y) {
+    const double dy = w.y0 + y - centre.y();
     for (int x = 0; x < w.width; ++x) {
-      const Eigen::Vector2d d(w.x0 + x - centre.x(), w.y0 + y - centre.y());
-      if (d.dot(information * d) > chi2) continue;
+      const double dx = w.x0 + x - centre.x();
+      if (dx * (ixx * dx + ixy * dy) + iyy * dy * dy > chi2) continue;
       ++levels.in_gate;
       levels.peak = std::max(levels.peak, double(w.At(x, y)));
     }
@@ -104,17 +106,19 @@ struct Component {
   }
 };
 
-// The 8-connected components of the window's eligible pixels above the threshold.
-std::vector<Component> LabelComponents(const Window& w, const std::vector<unsigned char>& eligible, double threshold) {
-  std::vector<unsigned char> above(w.grey.size());
-  for (size_t i = 0; i < w.grey.size(); ++i) above[i] = eligible[i] && w.grey[i] > threshold;
+// The 8-connected components of the candidate pixels (window indices) above the threshold, in the order of their
+// first candidate. Only the candidates are visited: a higher level searches the pixels of the blobs it splits, not
+// the window again. mask: the window's size, all zero, and left all zero.
+std::vector<Component> LabelComponents(const Window& w, const std::vector<int>& candidates, double threshold,
+                                       std::vector<unsigned char>& mask) {
+  for (int i : candidates) mask[static_cast<size_t>(i)] = w.grey[static_cast<size_t>(i)] > threshold;
   std::vector<Component> components;
   std::vector<int> stack;
-  for (size_t start = 0; start < above.size(); ++start) {
-    if (!above[start]) continue;
+  for (int start : candidates) {
+    if (!mask[static_cast<size_t>(start)]) continue;
     Component component;
-    above[start] = 0;
-    stack.assign(1, static_cast<int>(start));
+    mask[static_cast<size_t>(start)] = 0;
+    stack.assign(1, start);
     while (!stack.empty()) {
       const int i = stack.back();
       stack.pop_back();
@@ -125,8 +129,8 @@ std::vector<Component> LabelComponents(const Window& w, const std::vector<unsign
       for (int ny = std::max(0, y - 1); ny <= std::min(w.height - 1, y + 1); ++ny) {
         for (int nx = std::max(0, x - 1); nx <= std::min(w.width - 1, x + 1); ++nx) {
           const size_t n = w.Index(nx, ny);
-          if (!above[n]) continue;
-          above[n] = 0;
+          if (!mask[n]) continue;
+          mask[n] = 0;
           stack.push_back(static_cast<int>(n));
         }
       }
@@ -134,6 +138,14 @@ std::vector<Component> LabelComponents(const Window& w, const std::vector<unsign
     components.push_back(std::move(component));
   }
   return components;
+}
+
+// The window's pixels above the threshold, ascending.
+std::vector<int> PixelsAbove(const Window& w, double threshold) {
+  std::vector<int> above;
+  for (size_t i = 0; i < w.grey.size(); ++i)
+    if (w.grey[i] > threshold) above.push_back(static_cast<int>(i));
+  return above;
 }
 
 BlobVerdict Judge(const BlobCandidate& blob, bool touches_edge, const BlobOptions& options) {
@@ -204,22 +216,20 @@ std::vector<BlobCandidate> FindBlobs(const cv::Mat& bgr, const Eigen::Vector2d& 
   };
   const double gate_radius = std::sqrt(chi2);
   std::vector<BlobCandidate> candidates;
-  std::vector<unsigned char> eligible(window.grey.size(), 1), next(window.grey.size());
-  bool search = true;
-  for (int level = 0; search && level < options.threshold_levels; ++level) {
-    std::fill(next.begin(), next.end(), 0);
-    search = false;
+  std::vector<unsigned char> mask(window.grey.size(), 0);
+  std::vector<int> pixels = PixelsAbove(window, threshold(0));
+  for (int level = 0; !pixels.empty() && level < options.threshold_levels; ++level) {
     const bool last = level + 1 == options.threshold_levels;
-    for (const Component& component : LabelComponents(window, eligible, threshold(level))) {
+    std::vector<int> split;  // the pixels of the blobs searched again, higher
+    for (const Component& component : LabelComponents(window, pixels, threshold(level), mask)) {
       const BlobCandidate blob = Measure(component, window, levels, centre_px, gate_cov_px2, options);
       if (!last && MaySplit(blob.verdict) && component.peak > threshold(level + 1)) {
-        for (int i : component.pixels) next[static_cast<size_t>(i)] = 1;  // searched again, higher
-        search = true;
+        split.insert(split.end(), component.pixels.begin(), component.pixels.end());
       } else if (blob.mahalanobis <= gate_radius) {
         candidates.push_back(blob);
       }
     }
-    eligible.swap(next);
+    pixels.swap(split);
   }
   std::sort(candidates.begin(), candidates.end(),
             [](const BlobCandidate& a, const BlobCandidate& b) { return a.mahalanobis < b.mahalanobis; });
