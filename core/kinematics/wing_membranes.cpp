@@ -40,14 +40,20 @@ bool MarkerOnSide(const Skeleton& skeleton, Eigen::Index marker, const std::stri
   return name.size() > side.size() && name.compare(name.size() - side.size() - 1, std::string::npos, "_" + side) == 0;
 }
 
-std::vector<Eigen::Vector3d> WingMembrane(const Skeleton& skeleton, const Eigen::Matrix3Xd& marker_positions,
-                                          const std::string& side) {
-  std::vector<Eigen::Vector3d> outline;
+std::vector<Eigen::Index> WingMembraneMarkers(const Skeleton& skeleton, const std::string& side) {
+  std::vector<Eigen::Index> markers;
   for (const std::string& name : WingMembraneOutline(side)) {
     const std::optional<int> m = skeleton.FindMarker(name);
     if (!m) return {};
-    outline.push_back(marker_positions.col(*m));
+    markers.push_back(*m);
   }
+  return markers;
+}
+
+std::vector<Eigen::Vector3d> WingMembrane(const Skeleton& skeleton, const Eigen::Matrix3Xd& marker_positions,
+                                          const std::string& side) {
+  std::vector<Eigen::Vector3d> outline;
+  for (Eigen::Index m : WingMembraneMarkers(skeleton, side)) outline.push_back(marker_positions.col(m));
   return outline;
 }
 

@@ -22,6 +22,8 @@ std::string Sided(const std::string& name, const std::string& side);    // "wris
 std::vector<std::string> WingMembraneOutline(const std::string& side);  // marker names, in order round the edge
 bool MarkerOnSide(const Skeleton& skeleton, Eigen::Index marker, const std::string& side);  // its name ends in _side
 
+// The outline's marker indices, in order; empty when the skeleton lacks one of its markers.
+std::vector<Eigen::Index> WingMembraneMarkers(const Skeleton& skeleton, const std::string& side);
 // The outline's 3D points, in order; empty when the skeleton lacks one of its markers.
 std::vector<Eigen::Vector3d> WingMembrane(const Skeleton& skeleton, const Eigen::Matrix3Xd& marker_positions,
                                           const std::string& side);

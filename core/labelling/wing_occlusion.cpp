@@ -1,5 +1,9 @@
 #include "core/labelling/wing_occlusion.h"
 
+#include <array>
+#include <iterator>
+#include <optional>
+
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/wing_membranes.h"
 
@@ -23,16 +27,31 @@ bool InsidePolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vec
   return inside;
 }
 
+// The wings' outline markers and which markers lie on each wing, looked up by name once: per sigma point and
+// camera that took most of the hidden proposals' time.
+struct WingModel {
+  explicit WingModel(const kinematics::Skeleton& skeleton) {
+    for (size_t s = 0; s < std::size(kinematics::kWingSides); ++s) {
+      outline[s] = kinematics::WingMembraneMarkers(skeleton, kinematics::kWingSides[s]);
+      for (Eigen::Index m = 0; m < static_cast<Eigen::Index>(skeleton.markers().size()); ++m)
+        on_side[s].push_back(kinematics::MarkerOnSide(skeleton, m, kinematics::kWingSides[s]));
+    }
+  }
+  std::array<std::vector<Eigen::Index>, std::size(kinematics::kWingSides)> outline;
+  std::array<std::vector<bool>, std::size(kinematics::kWingSides)> on_side;
+};
+
 struct WingInView {
   std::vector<Eigen::Vector3d> outline_m;
   std::vector<Eigen::Vector2d> outline_px;  // empty when part of it is behind the camera
 };
 
-std::vector<WingInView> WingsInView(const kinematics::Skeleton& skeleton, const camera::Camera& camera,
+std::vector<WingInView> WingsInView(const WingModel& model, const camera::Camera& camera,
                                     const Eigen::Matrix3Xd& positions) {
   std::vector<WingInView> wings;
-  for (const char* side : kinematics::kWingSides) {
-    WingInView wing{kinematics::WingMembrane(skeleton, positions, side), {}};
+  for (const std::vector<Eigen::Index>& outline : model.outline) {
+    WingInView wing;
+    for (Eigen::Index m : outline) wing.outline_m.push_back(positions.col(m));
     bool in_front = !wing.outline_m.empty();
     for (const Eigen::Vector3d& x : wing.outline_m) in_front = in_front && camera.Depth(x) > 0;
     if (in_front)
@@ -42,13 +61,13 @@ std::vector<WingInView> WingsInView(const kinematics::Skeleton& skeleton, const 
   return wings;
 }
 
-bool Behind(const kinematics::Skeleton& skeleton, const camera::Camera& camera, const std::vector<WingInView>& wings,
+bool Behind(const WingModel& model, const camera::Camera& camera, const std::vector<WingInView>& wings,
             const Eigen::Matrix3Xd& positions, Eigen::Index marker) {
   const Eigen::Vector3d x = positions.col(marker);
   if (camera.Depth(x) <= 0) return false;
   for (size_t s = 0; s < wings.size(); ++s) {
     const WingInView& wing = wings[s];
-    if (wing.outline_px.empty() || kinematics::MarkerOnSide(skeleton, marker, kinematics::kWingSides[s])) continue;
+    if (wing.outline_px.empty() || model.on_side[s][static_cast<size_t>(marker)]) continue;
     if (InsidePolygon(wing.outline_px, camera.Project(x)) &&
         kinematics::MembraneHides(wing.outline_m, camera.Centre(), x, kDecisiveMarginM))
       return true;
@@ -60,10 +79,11 @@ bool Behind(const kinematics::Skeleton& skeleton, const camera::Camera& camera, 
 
 std::vector<bool> BehindWing(const kinematics::Skeleton& skeleton, const camera::Camera& camera,
                              const Eigen::Matrix3Xd& positions) {
-  const std::vector<WingInView> wings = WingsInView(skeleton, camera, positions);
+  const WingModel model(skeleton);
+  const std::vector<WingInView> wings = WingsInView(model, camera, positions);
   std::vector<bool> behind(static_cast<size_t>(positions.cols()));
   for (Eigen::Index m = 0; m < positions.cols(); ++m)
-    behind[static_cast<size_t>(m)] = Behind(skeleton, camera, wings, positions, m);
+    behind[static_cast<size_t>(m)] = Behind(model, camera, wings, positions, m);
   return behind;
 }
 
@@ -72,13 +92,16 @@ std::vector<double> ShareBehindWing(const kinematics::Skeleton& skeleton, const 
                                     const std::vector<std::pair<camera::MarkerIndex, camera::CameraIndex>>& slots) {
   std::vector<double> share(slots.size(), 0);
   if (slots.empty()) return share;
+  const WingModel model(skeleton);
   const Eigen::Index n = sigma_points.points.cols();
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Matrix3Xd positions =
         kinematics::MarkerPositions(skeleton, Eigen::VectorXd(sigma_points.points.col(i)));
+    std::vector<std::optional<std::vector<WingInView>>> in_camera(cameras.size());  // the wings, once per camera
     for (size_t j = 0; j < slots.size(); ++j) {
-      const camera::Camera& camera = cameras[static_cast<size_t>(slots[j].second.value)];
-      share[j] += Behind(skeleton, camera, WingsInView(skeleton, camera, positions), positions, slots[j].first.value);
+      const auto k = static_cast<size_t>(slots[j].second.value);
+      if (!in_camera[k]) in_camera[k] = WingsInView(model, cameras[k], positions);
+      share[j] += Behind(model, cameras[k], *in_camera[k], positions, slots[j].first.value);
     }
   }
   for (double& s : share) s /= static_cast<double>(n);
