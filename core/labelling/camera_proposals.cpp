@@ -119,20 +119,19 @@ bool Merged(const Blob& blob, MarkerIndex own, const std::vector<MarkerInView>& 
   return false;
 }
 
-// The best group assignment's total cost, and how much worse the best one without pair (r, c) is.
-double PenaltyOfLosing(const Eigen::MatrixXd& cost, const math::Assignment& best, size_t r, int c,
+// How much worse the group's best assignment without pair (r, c) is, and whether another gate takes blob c then.
+double PenaltyOfLosing(const Eigen::MatrixXd& cost, const math::AssignmentAlternatives& solved, size_t r, int c,
                        bool& blob_taken_by_other) {
   if (cost.size() == 1) {  // one gate, one blob: without the pair, the gate has none
     blob_taken_by_other = false;
-    return kMissPenalty - best.total_cost;
+    return kMissPenalty - solved.best.total_cost;
   }
-  Eigen::MatrixXd without = cost;
-  without(static_cast<Eigen::Index>(r), c) = math::kForbidden;
-  const math::Assignment alternative = math::SolveAssignment(without, kMissPenalty);
+  const math::Assignment& alternative = solved.without_pair[r];
   blob_taken_by_other = std::find(alternative.column_of_row.begin(), alternative.column_of_row.end(), c) !=
                         alternative.column_of_row.end();
-  return alternative.total_cost - best.total_cost;
+  return alternative.total_cost - solved.best.total_cost;
 }
+
 // One group's gates (rows) against its blobs (columns): assign, then score every kept pair.
 void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, double chi2,
                  const std::vector<MarkerInView>& markers, double median_elongation, const AutoLabelOptions& options,
@@ -149,10 +148,10 @@ void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, d
       cost(static_cast<Eigen::Index>(r), c) = 0.5 * (hit.d2 - chi2);
     }
   }
-  const math::Assignment best = math::SolveAssignment(cost, kMissPenalty);
+  const math::AssignmentAlternatives solved = math::SolveAssignmentWithAlternatives(cost, kMissPenalty);
   for (size_t r = 0; r < rows.size(); ++r) {
     Proposal& p = out[static_cast<size_t>(rows[r])];
-    const int c = best.column_of_row[r];
+    const int c = solved.best.column_of_row[r];
     if (c < 0) {
       p.reason = evidence.hits[static_cast<size_t>(rows[r])].empty() ? p.reason : ProposalReason::kBlobTaken;
       continue;
@@ -165,7 +164,7 @@ void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, d
     }
     bool blob_taken_by_other = false;
     p.px = blob.px;
-    p.confidence = Logistic(PenaltyOfLosing(cost, best, r, c, blob_taken_by_other));
+    p.confidence = Logistic(PenaltyOfLosing(cost, solved, r, c, blob_taken_by_other));
     const bool confident = p.confidence >= options.min_confidence;
     p.status = confident ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
     p.reason = confident             ? ProposalReason::kClearBlob

@@ -27,4 +27,13 @@ struct Assignment {
 // otherwise (aborts with a message). Of equal totals, one is returned.
 Assignment SolveAssignment(const Eigen::MatrixXd& cost, double unassigned_cost);
 
+// The best assignment, and for each row the best assignment without that row's pair in it (the pair forbidden;
+// for a row the best leaves unassigned, the best itself): how much worse each pair's loss is, and who takes its
+// column then. Each alternative is one augmenting path from the best one's potentials, O(n^2), not a new solve.
+struct AssignmentAlternatives {
+  Assignment best;
+  std::vector<Assignment> without_pair;  // per row
+};
+AssignmentAlternatives SolveAssignmentWithAlternatives(const Eigen::MatrixXd& cost, double unassigned_cost);
+
 }  // namespace chiro::math

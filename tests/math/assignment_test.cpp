@@ -125,6 +125,44 @@ TEST(SolveAssignment, NoRowsOrNoColumns) {
   EXPECT_DOUBLE_EQ(a.total_cost, 2 * kNone);
 }
 
+// Each alternative against an independent solve of the matrix with that pair forbidden, up to 12 x 12 (where a
+// 2-row group of gates shares blobs, and larger ones like a body's cluster in a far view).
+TEST(SolveAssignmentWithAlternatives, EachAlternativeIsTheBestWithThatPairForbidden) {
+  std::mt19937 rng(16);
+  std::uniform_int_distribution<int> size(0, 12);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  int alternatives = 0, column_taken_by_other = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int rows = size(rng), cols = size(rng);
+    const double forbid_share = 0.6 * uniform(rng);
+    Eigen::MatrixXd cost(rows, cols);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) cost(r, c) = uniform(rng) < forbid_share ? kForbidden : 10 * uniform(rng) - 4;
+    }
+    const double unassigned = 6 * uniform(rng) - 1;
+    const AssignmentAlternatives found = SolveAssignmentWithAlternatives(cost, unassigned);
+    SCOPED_TRACE(testing::Message() << "trial " << trial << ", " << rows << "x" << cols << "\n" << cost);
+    EXPECT_NEAR(found.best.total_cost, SolveAssignment(cost, unassigned).total_cost, 1e-9);
+    ASSERT_EQ(found.without_pair.size(), static_cast<size_t>(rows));
+    for (int r = 0; r < rows; ++r) {
+      const int c = found.best.column_of_row[static_cast<size_t>(r)];
+      if (c < 0) {
+        EXPECT_EQ(found.without_pair[static_cast<size_t>(r)].column_of_row, found.best.column_of_row);
+        continue;
+      }
+      Eigen::MatrixXd without = cost;
+      without(r, c) = kForbidden;
+      const Assignment& alternative = found.without_pair[static_cast<size_t>(r)];
+      ExpectConsistent(without, unassigned, alternative);
+      EXPECT_NEAR(alternative.total_cost, SolveAssignment(without, unassigned).total_cost, 1e-9) << "row " << r;
+      ++alternatives;
+      column_taken_by_other += std::count(alternative.column_of_row.begin(), alternative.column_of_row.end(), c) > 0;
+    }
+  }
+  EXPECT_GT(alternatives, 2000);
+  EXPECT_GT(column_taken_by_other, 500) << "the cases where another row takes the freed column are exercised";
+}
+
 TEST(SolveAssignmentDeathTest, ANanCostIsTheCallersBug) {
   Eigen::MatrixXd cost(1, 1);
   cost << std::nan("");
