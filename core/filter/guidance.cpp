@@ -2,6 +2,7 @@
 
 #include "core/filter/joint_limits.h"
 #include "core/kinematics/forward_kinematics.h"
+#include "core/util/parallel_for.h"
 
 namespace chiro::filter {
 
@@ -18,30 +19,28 @@ PixelPredictions PredictMarkerPixels(const kinematics::Skeleton& skeleton, const
   const SigmaPoints s = GuidanceSigmaPoints(skeleton, prediction, sigma, joint_limits);
   const size_t markers = skeleton.markers().size();
   const Eigen::Index L = s.points.cols();
-  // Pixels of every sigma point: [marker][camera] -> 2 x L.
-  std::vector<std::vector<Eigen::Matrix2Xd>> pixels(
-      markers, std::vector<Eigen::Matrix2Xd>(cameras.size(), Eigen::Matrix2Xd(2, L)));
+  // The markers of every sigma point, then each camera's pixels and moments on a thread of their own (a prediction
+  // refresh is on the path of every click and of every auto-labelling round: about 3 ms on one core).
+  std::vector<Eigen::Matrix3Xd> positions(static_cast<size_t>(L));
+  util::ParallelFor(positions.size(), 0, [&](size_t c) {
+    positions[c] = kinematics::MarkerPositions(skeleton, Eigen::VectorXd(s.points.col(static_cast<Eigen::Index>(c))));
+  });
   PixelPredictions out(markers, std::vector<PixelPrediction>(cameras.size()));
-  for (auto& row : out)
-    for (PixelPrediction& p : row) p.in_front = true;
-  for (Eigen::Index c = 0; c < L; ++c) {
-    const Eigen::Matrix3Xd x = kinematics::MarkerPositions(skeleton, Eigen::VectorXd(s.points.col(c)));
+  util::ParallelFor(cameras.size(), 0, [&](size_t k) {
+    Eigen::Matrix2Xd pixels(2, L);
     for (size_t m = 0; m < markers; ++m) {
-      for (size_t k = 0; k < cameras.size(); ++k) {
-        const Eigen::Vector3d point = x.col(static_cast<Eigen::Index>(m));
-        if (cameras[k].Depth(point) <= 0) out[m][k].in_front = false;
-        pixels[m][k].col(c) = cameras[k].Project(point);
-      }
-    }
-  }
-  for (size_t m = 0; m < markers; ++m) {
-    for (size_t k = 0; k < cameras.size(); ++k) {
       PixelPrediction& p = out[m][k];
-      p.mean_px = pixels[m][k] * s.wm;
-      const Eigen::Matrix2Xd d = pixels[m][k].colwise() - p.mean_px;
+      p.in_front = true;
+      for (Eigen::Index c = 0; c < L; ++c) {
+        const Eigen::Vector3d point = positions[static_cast<size_t>(c)].col(static_cast<Eigen::Index>(m));
+        if (cameras[k].Depth(point) <= 0) p.in_front = false;
+        pixels.col(c) = cameras[k].Project(point);
+      }
+      p.mean_px = pixels * s.wm;
+      const Eigen::Matrix2Xd d = pixels.colwise() - p.mean_px;
       p.cov_px2 = d * s.wc.asDiagonal() * d.transpose();
     }
-  }
+  });
   return out;
 }
 
