@@ -236,6 +236,8 @@ util::Status AutoLabelOptions::Check() const {
       {"cross_view_probability", InOpenUnit(cross_view_probability), "must be in (0, 1)", cross_view_probability},
       {"min_confidence", min_confidence >= 0 && min_confidence <= 1, "must be in [0, 1]", min_confidence},
       {"min_hidden_share", min_hidden_share >= 0 && min_hidden_share <= 1, "must be in [0, 1]", min_hidden_share},
+      {"max_confident_mahalanobis", max_confident_mahalanobis > 0 && std::isfinite(max_confident_mahalanobis),
+       "must be positive", max_confident_mahalanobis},
       {"final_rounds", final_rounds >= 0, "must be at least 0", final_rounds},
       {"threads", threads >= 0, "must be at least 0", threads},
       {"settle_frames", settle_frames >= 0, "must be at least 0", settle_frames},
@@ -259,6 +261,7 @@ const char* ProposalReasonText(ProposalReason reason) {
     case ProposalReason::kClearBlob: return "one clear blob";
     case ProposalReason::kSharedBlob: return "another marker's gate holds the same blob";
     case ProposalReason::kCrowdedGate: return "another blob in the gate is nearly as likely";
+    case ProposalReason::kFarInGate: return "the blob lies far out in the gate, not where the marker is expected";
     case ProposalReason::kMergedBlob: return "the blob is two dots merged: its centre belongs to neither";
     case ProposalReason::kCrossViewOutlier: return "the other cameras see the marker elsewhere";
     case ProposalReason::kFilterSettling: return "the filter has only just started: check its first proposals";

@@ -11,10 +11,10 @@
 //      chi-square on cross_view_noise_px, is dropped, again until the rest agree;
 //   5. the confidence of a kept proposal: its likelihood against every other explanation of the same evidence
 //      (another blob in its gate, another marker's gate holding its blob), so two markers sharing one blob, or
-//      one gate holding two, are doubtful. The markers not searched in a round compete for the blobs found, so an
-//      inner marker does not take a wing marker's blob unopposed. A blob with another marker's label or
-//      prediction inside it, or much more elongated than one dot, is two dots merged, with a centroid between
-//      them: no proposal (kMergedBlob), the prediction stands;
+//      one gate holding two, are doubtful; so is a blob further out in its gate than max_confident_mahalanobis. The
+//      markers not searched in a round compete for the blobs found, so an inner marker does not take a wing marker's
+//      blob unopposed. A blob with another marker's label or prediction inside it, or much more elongated than one dot,
+//      is two dots merged, with a centroid between them: no proposal (kMergedBlob), the prediction stands;
 //   6. the filter corrects the frame with the confident proposals (provenance kAuto, one PutFrameLabels), and the
 //      search runs again for the markers still unlabelled whose gates moved (by a quarter of their standard
 //      deviation, or shrunk by a third in area).
@@ -48,8 +48,12 @@ struct AutoLabelOptions {
   double cross_view_noise_px = 1.0;       // a centroid's residual against the point the other views see
   double cross_view_probability = 0.999;  // beyond it a camera is an outlier
   double min_confidence = 0.9;            // below it a proposal is doubtful
-  int final_rounds = 1;                   // searches of every group after the group-by-group rounds
-  int threads = 0;                        // cameras searched at once; 0: one per core
+  // A kept blob further out in its gate than this (Mahalanobis, standard deviations) is doubtful: the gates are
+  // wide, and on realistic frames (bench annotate --video, GPDM, seeds 1-3) 112 of the 219 kept blobs beyond 2
+  // were wrong, against 49 of the other 63061.
+  double max_confident_mahalanobis = 2.0;
+  int final_rounds = 1;  // searches of every group after the group-by-group rounds
+  int threads = 0;       // cameras searched at once; 0: one per core
   // Frames after the filter's start whose proposals are all doubtful: its first predictions come from one pose
   // without a velocity, and a wing marker may take a neighbour's blob in every camera alike, which no check sees
   // (on the default flight, 42 of 43 wrong kept proposals of 36 frames were on the first frame after the start).
@@ -62,9 +66,8 @@ struct AutoLabelOptions {
   bool wings_hide_markers = true;
   video::BlobOptions blobs;
 
-  // Probabilities in (0, 1), positive noises and gate, min_confidence and min_hidden_share in [0, 1], final_rounds,
-  // threads and
-  // settle_frames >= 0, the blobs' own.
+  // Probabilities in (0, 1), positive noises and gate, min_confidence and min_hidden_share in [0, 1], a positive
+  // max_confident_mahalanobis, final_rounds, threads and settle_frames >= 0, the blobs' own.
   util::Status Check() const;
 };
 
@@ -80,6 +83,7 @@ enum class ProposalReason {
   kClearBlob,         // one blob, nothing else explains it
   kSharedBlob,        // another marker's gate holds the same blob
   kCrowdedGate,       // another blob in the gate is nearly as likely
+  kFarInGate,         // the blob lies far out in the gate (max_confident_mahalanobis): likely not the marker
   kMergedBlob,        // the blob is two dots merged (dropped: its centroid is neither's)
   kCrossViewOutlier,  // the other views put the marker elsewhere
   kFilterSettling,    // a clear blob, but the filter has only just started (settle_frames)

@@ -165,11 +165,12 @@ void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, d
     bool blob_taken_by_other = false;
     p.px = blob.px;
     p.confidence = Logistic(PenaltyOfLosing(cost, solved, r, c, blob_taken_by_other));
-    const bool confident = p.confidence >= options.min_confidence;
-    p.status = confident ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
-    p.reason = confident             ? ProposalReason::kClearBlob
-               : blob_taken_by_other ? ProposalReason::kSharedBlob
-                                     : ProposalReason::kCrowdedGate;
+    const bool likely = p.confidence >= options.min_confidence;
+    const bool near = p.mahalanobis <= options.max_confident_mahalanobis;
+    p.status = likely && near ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
+    p.reason = !likely ? (blob_taken_by_other ? ProposalReason::kSharedBlob : ProposalReason::kCrowdedGate)
+               : !near ? ProposalReason::kFarInGate
+                       : ProposalReason::kClearBlob;
   }
 }
 

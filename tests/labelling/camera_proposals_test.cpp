@@ -38,6 +38,20 @@ TEST(CameraProposals, ALoneBlobInItsGateIsLabelledAtItsCentroid) {
   EXPECT_GT(out[0].confidence, 0.99);
 }
 
+TEST(CameraProposals, ALoneBlobFarOutInItsGateIsDoubtful) {
+  // 2.5 standard deviations out (the 99% gate reaches 3.03): found and kept, but not trusted.
+  const std::vector<Proposal> far =
+      ProposeInCamera(Frame({{407.5, 300}}), CameraIndex(0), {Gate(0, {400, 300}, 3)}, {}, {}, 1);
+  EXPECT_EQ(far[0].status, ProposalStatus::kDoubtful);
+  EXPECT_EQ(far[0].reason, ProposalReason::kFarInGate);
+  EXPECT_NEAR(far[0].mahalanobis, 2.5, 0.05);
+  EXPECT_GT(far[0].confidence, 0.9) << "nothing else explains it: only its distance makes it doubtful";
+  AutoLabelOptions wider;
+  wider.max_confident_mahalanobis = 3;
+  EXPECT_EQ(ProposeInCamera(Frame({{407.5, 300}}), CameraIndex(0), {Gate(0, {400, 300}, 3)}, {}, wider, 1)[0].status,
+            ProposalStatus::kLabelled);
+}
+
 TEST(CameraProposals, AnEmptyGateIsDroppedAndSaysSo) {
   const std::vector<Proposal> out =
       ProposeInCamera(Frame({{800, 300}}), CameraIndex(0), {Gate(0, {400, 300}, 3)}, {}, {}, 1);
