@@ -120,12 +120,7 @@ bool Merged(const Blob& blob, MarkerIndex own, const std::vector<MarkerInView>& 
 }
 
 // How much worse the group's best assignment without pair (r, c) is, and whether another gate takes blob c then.
-double PenaltyOfLosing(const Eigen::MatrixXd& cost, const math::AssignmentAlternatives& solved, size_t r, int c,
-                       bool& blob_taken_by_other) {
-  if (cost.size() == 1) {  // one gate, one blob: without the pair, the gate has none
-    blob_taken_by_other = false;
-    return kMissPenalty - solved.best.total_cost;
-  }
+double PenaltyOfLosing(const math::AssignmentAlternatives& solved, size_t r, int c, bool& blob_taken_by_other) {
   const math::Assignment& alternative = solved.without_pair[r];
   blob_taken_by_other = std::find(alternative.column_of_row.begin(), alternative.column_of_row.end(), c) !=
                         alternative.column_of_row.end();
@@ -164,7 +159,7 @@ void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, d
     }
     bool blob_taken_by_other = false;
     p.px = blob.px;
-    p.confidence = Logistic(PenaltyOfLosing(cost, solved, r, c, blob_taken_by_other));
+    p.confidence = Logistic(PenaltyOfLosing(solved, r, c, blob_taken_by_other));
     const bool likely = p.confidence >= options.min_confidence;
     const bool near = p.mahalanobis <= options.max_confident_mahalanobis;
     p.status = likely && near ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
