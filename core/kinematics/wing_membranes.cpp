@@ -50,13 +50,6 @@ std::vector<Eigen::Index> WingMembraneMarkers(const Skeleton& skeleton, const st
   return markers;
 }
 
-std::vector<Eigen::Vector3d> WingMembrane(const Skeleton& skeleton, const Eigen::Matrix3Xd& marker_positions,
-                                          const std::string& side) {
-  std::vector<Eigen::Vector3d> outline;
-  for (Eigen::Index m : WingMembraneMarkers(skeleton, side)) outline.push_back(marker_positions.col(m));
-  return outline;
-}
-
 bool MembraneHides(const std::vector<Eigen::Vector3d>& outline, const Eigen::Vector3d& eye,
                    const Eigen::Vector3d& point, double margin_m) {
   if (outline.size() < 3) return false;

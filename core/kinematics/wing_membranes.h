@@ -24,9 +24,6 @@ bool MarkerOnSide(const Skeleton& skeleton, Eigen::Index marker, const std::stri
 
 // The outline's marker indices, in order; empty when the skeleton lacks one of its markers.
 std::vector<Eigen::Index> WingMembraneMarkers(const Skeleton& skeleton, const std::string& side);
-// The outline's 3D points, in order; empty when the skeleton lacks one of its markers.
-std::vector<Eigen::Vector3d> WingMembrane(const Skeleton& skeleton, const Eigen::Matrix3Xd& marker_positions,
-                                          const std::string& side);
 
 // The ray from eye to point crosses the fan of `outline` more than margin_m before the point.
 bool MembraneHides(const std::vector<Eigen::Vector3d>& outline, const Eigen::Vector3d& eye,

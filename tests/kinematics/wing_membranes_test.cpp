@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 
 namespace chiro::kinematics {
@@ -32,12 +31,11 @@ TEST(WingMembranes, APointWithinTheMarginOfTheSurfaceIsNotHidden) {
 
 TEST(WingMembranes, TheBatHasAnOutlinePerWingAndItsMarkersKnowTheirSide) {
   const Skeleton& bat = BuiltinBat();
-  const Eigen::Matrix3Xd x = MarkerPositions(bat, Eigen::VectorXd::Zero(bat.num_dof()));
   for (const char* side : kWingSides) {
-    const std::vector<Eigen::Vector3d> outline = WingMembrane(bat, x, side);
+    const std::vector<Eigen::Index> outline = WingMembraneMarkers(bat, side);
     ASSERT_EQ(outline.size(), WingMembraneOutline(side).size()) << side;
     const int wrist = *bat.FindMarker(Sided("wrist", side));
-    EXPECT_EQ(outline[2], Eigen::Vector3d(x.col(wrist)));
+    EXPECT_EQ(outline[2], wrist);
     EXPECT_TRUE(MarkerOnSide(bat, wrist, side));
   }
   EXPECT_FALSE(MarkerOnSide(bat, *bat.FindMarker("wrist_R"), "L"));
