@@ -6,7 +6,6 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <opencv2/videoio.hpp>
 
 #include "core/kinematics/skeleton_file.h"
 #include "core/labelling/auto_label.h"
@@ -15,6 +14,7 @@
 #include "core/synth/flight_video.h"
 #include "core/synth/observations.h"
 #include "core/util/check.h"
+#include "core/video/frame_source.h"
 #include "tests/support/labelling.h"
 
 namespace chiro {
@@ -31,11 +31,12 @@ std::vector<std::vector<cv::Mat>> DecodedDemoFrames(const kinematics::Skeleton& 
   for (const camera::Camera& camera : cameras) {
     const std::string path = (folder / (camera.name() + ".mp4")).string();
     CHIRO_CHECK(synth::WriteFlightVideo(bat, flight, camera, fps, path), "the demo's video is written");
-    cv::VideoCapture video(path);
-    for (std::vector<cv::Mat>& frame : frames) {
+    auto video = video::VideoFileSource::Open(path);
+    CHIRO_CHECK(video.ok(), "the demo's video opens");
+    for (size_t f = 0; f < frames.size(); ++f) {
       cv::Mat image;
-      CHIRO_CHECK(video.read(image), "the demo's video decodes");
-      frame.push_back(image.clone());  // the decoder reuses its buffer
+      CHIRO_CHECK((*video)->ReadInto(static_cast<int>(f), image).ok(), "the demo's video decodes");
+      frames[f].push_back(image);
     }
   }
   std::filesystem::remove_all(folder);
