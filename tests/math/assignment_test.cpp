@@ -43,6 +43,16 @@ void ExpectConsistent(const Eigen::MatrixXd& cost, double unassigned, const Assi
   EXPECT_NEAR(total, a.total_cost, 1e-9);
 }
 
+// A rows x cols matrix of costs uniform in [lowest, lowest + 10), each pair forbidden with probability forbid_share.
+Eigen::MatrixXd RandomCosts(std::mt19937& rng, int rows, int cols, double forbid_share, double lowest) {
+  std::uniform_real_distribution<double> uniform(0, 1);
+  Eigen::MatrixXd cost(rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) cost(r, c) = uniform(rng) < forbid_share ? kForbidden : 10 * uniform(rng) + lowest;
+  }
+  return cost;
+}
+
 TEST(SolveAssignment, MatchesBruteForceOnRandomMatricesUpTo6x6) {
   std::mt19937 rng(15);
   std::uniform_int_distribution<int> size(0, 6);
@@ -51,10 +61,7 @@ TEST(SolveAssignment, MatchesBruteForceOnRandomMatricesUpTo6x6) {
   for (int trial = 0; trial < 2000; ++trial) {
     const int rows = size(rng), cols = size(rng);
     const double forbid_share = 0.5 * uniform(rng);
-    Eigen::MatrixXd cost(rows, cols);
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < cols; ++c) cost(r, c) = uniform(rng) < forbid_share ? kForbidden : 10 * uniform(rng) - 1;
-    }
+    const Eigen::MatrixXd cost = RandomCosts(rng, rows, cols, forbid_share, -1);
     const double unassigned = 8 * uniform(rng) - 0.5;
     const Assignment a = SolveAssignment(cost, unassigned);
     SCOPED_TRACE(testing::Message() << "trial " << trial << ", " << rows << "x" << cols << "\n" << cost);
@@ -135,10 +142,7 @@ TEST(SolveAssignmentWithAlternatives, EachAlternativeIsTheBestWithThatPairForbid
   for (int trial = 0; trial < 1000; ++trial) {
     const int rows = size(rng), cols = size(rng);
     const double forbid_share = 0.6 * uniform(rng);
-    Eigen::MatrixXd cost(rows, cols);
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < cols; ++c) cost(r, c) = uniform(rng) < forbid_share ? kForbidden : 10 * uniform(rng) - 4;
-    }
+    const Eigen::MatrixXd cost = RandomCosts(rng, rows, cols, forbid_share, -4);
     const double unassigned = 6 * uniform(rng) - 1;
     const AssignmentAlternatives found = SolveAssignmentWithAlternatives(cost, unassigned);
     SCOPED_TRACE(testing::Message() << "trial " << trial << ", " << rows << "x" << cols << "\n" << cost);
