@@ -5,7 +5,8 @@
 //      2 degrees of freedom); a reprojected prediction (no covariance yet) gets a disc of reprojection_gate_px;
 //   2. the evidence: the bright blobs inside it (video::FindBlobs); a blob seen from several gates is one blob;
 //   3. contention inside a camera: one global assignment of predictions to blobs on squared Mahalanobis cost
-//      (math::SolveAssignment), "no blob" costing the gate itself;
+//      plus, between gates claiming the same blobs, the log of their areas (d^2 + ln|S|: a sharp prediction's
+//      marker is likelier than a wide one's at the same distance), with "no blob" costing the gate itself;
 //   4. the cross-view check: per marker, the cameras' centroids (and its labels) are triangulated, and the camera
 //      whose centroid lies furthest from the point seen by the others, beyond cross_view_probability of
 //      chi-square on cross_view_noise_px, is dropped, again until the rest agree;

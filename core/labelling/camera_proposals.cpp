@@ -127,20 +127,33 @@ double PenaltyOfLosing(const math::AssignmentAlternatives& solved, size_t r, int
   return alternative.total_cost - solved.best.total_cost;
 }
 
+// Per row: half the log of its gate's area over the group's narrowest gate's. Between gates claiming the same blobs
+// the likelihood's normalisation counts (the global-nearest-neighbour cost d^2 + ln|S|): at the same Mahalanobis
+// distance a blob is far likelier the narrow gate's marker, and a wide gate then gives up a blob sooner (its miss
+// is cheaper). A lone gate is its own narrowest: a visible marker rarely makes no blob, however wide its gate.
+std::vector<double> WiderThanNarrowest(const std::vector<int>& rows, const std::vector<ProposalGate>& gates) {
+  std::vector<double> log_det;
+  for (int g : rows) log_det.push_back(std::log(gates[static_cast<size_t>(g)].cov_px2.determinant()));
+  const double narrowest = *std::min_element(log_det.begin(), log_det.end());
+  for (double& l : log_det) l = 0.5 * (l - narrowest);
+  return log_det;
+}
+
 // One group's gates (rows) against its blobs (columns): assign, then score every kept pair.
-void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, double chi2,
-                 const std::vector<MarkerInView>& markers, double median_elongation, const AutoLabelOptions& options,
-                 std::vector<Proposal>& out) {
+void SettleGroup(const std::vector<int>& rows, const std::vector<ProposalGate>& gates, const CameraEvidence& evidence,
+                 double chi2, const std::vector<MarkerInView>& markers, double median_elongation,
+                 const AutoLabelOptions& options, std::vector<Proposal>& out) {
   std::vector<int> columns;
   for (int g : rows)
     for (const Hit& hit : evidence.hits[static_cast<size_t>(g)])
       if (std::find(columns.begin(), columns.end(), hit.blob) == columns.end()) columns.push_back(hit.blob);
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(rows.size()),
                                                    static_cast<Eigen::Index>(columns.size()), math::kForbidden);
+  const std::vector<double> wider = WiderThanNarrowest(rows, gates);
   for (size_t r = 0; r < rows.size(); ++r) {
     for (const Hit& hit : evidence.hits[static_cast<size_t>(rows[r])]) {
       const auto c = std::find(columns.begin(), columns.end(), hit.blob) - columns.begin();
-      cost(static_cast<Eigen::Index>(r), c) = 0.5 * (hit.d2 - chi2);
+      cost(static_cast<Eigen::Index>(r), c) = 0.5 * (hit.d2 - chi2) + wider[r];
     }
   }
   const math::AssignmentAlternatives solved = math::SolveAssignmentWithAlternatives(cost, kMissPenalty);
@@ -152,7 +165,7 @@ void SettleGroup(const std::vector<int>& rows, const CameraEvidence& evidence, d
       continue;
     }
     const Blob& blob = evidence.blobs[static_cast<size_t>(columns[static_cast<size_t>(c)])];
-    p.mahalanobis = std::sqrt(std::max(0.0, 2 * cost(static_cast<Eigen::Index>(r), c) + chi2));
+    p.mahalanobis = std::sqrt(std::max(0.0, 2 * (cost(static_cast<Eigen::Index>(r), c) - wider[r]) + chi2));
     if (Merged(blob, p.marker, markers, median_elongation)) {
       p.reason = ProposalReason::kMergedBlob;
       continue;
@@ -194,7 +207,7 @@ std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, co
     std::vector<int> rows;
     for (size_t h = 0; h < gates.size(); ++h)
       if (group[h] == static_cast<int>(g)) rows.push_back(static_cast<int>(h));
-    SettleGroup(rows, evidence, chi2, markers, median_elongation, options, out);
+    SettleGroup(rows, gates, evidence, chi2, markers, median_elongation, options, out);
   }
   std::vector<Proposal> searched;
   for (size_t g = 0; g < gates.size(); ++g)

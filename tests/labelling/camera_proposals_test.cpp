@@ -71,6 +71,18 @@ TEST(CameraProposals, TwoPredictionsSharingOneBlobGiveItToTheNearerAndDoubtIt) {
   EXPECT_LT((out[1].px - Eigen::Vector2d(500, 400)).norm(), 0.05);
 }
 
+TEST(CameraProposals, ANarrowGateWinsASharedBlobFromAWideOneNearerInMahalanobisTerms) {
+  // Marker 0's prediction is sharp (0.7 px) and 1.7 sigma off; marker 1's is wide (10 px) and 1 sigma off. Per
+  // pixel the blob is about 200 times likelier marker 0's (d^2 + ln|S|), so it is marker 0's without doubt.
+  const std::vector<Proposal> out = ProposeInCamera(Frame({{500, 400}}), CameraIndex(0),
+                                                    {Gate(0, {501.2, 400}, 0.7), Gate(1, {510, 400}, 10)}, {}, {}, 1);
+  EXPECT_EQ(out[0].status, ProposalStatus::kLabelled);
+  EXPECT_EQ(out[0].reason, ProposalReason::kClearBlob);
+  EXPECT_NEAR(out[0].mahalanobis, 1.2 / 0.7, 0.05) << "the distance reported is the gate's own";
+  EXPECT_EQ(out[1].status, ProposalStatus::kDropped);
+  EXPECT_EQ(out[1].reason, ProposalReason::kBlobTaken);
+}
+
 TEST(CameraProposals, OneGateHoldingTwoBlobsTakesTheLikelierAndDoubtsIt) {
   const std::vector<Proposal> out =
       ProposeInCamera(Frame({{500, 400}, {512, 400}}), CameraIndex(0), {Gate(0, {505, 400}, 5)}, {}, {}, 1);
