@@ -73,7 +73,7 @@ TEST(CameraProposals, TwoPredictionsSharingOneBlobGiveItToTheNearerAndDoubtIt) {
 
 TEST(CameraProposals, ANarrowGateWinsASharedBlobFromAWideOneNearerInMahalanobisTerms) {
   // Marker 0's prediction is sharp (0.7 px) and 1.7 sigma off; marker 1's is wide (10 px) and 1 sigma off. Per
-  // pixel the blob is about 200 times likelier marker 0's (d^2 + ln|S|), so it is marker 0's without doubt.
+  // pixel the blob is about 80 times likelier marker 0's (d^2 + ln|S|), so it is marker 0's without doubt.
   const std::vector<Proposal> out = ProposeInCamera(Frame({{500, 400}}), CameraIndex(0),
                                                     {Gate(0, {501.2, 400}, 0.7), Gate(1, {510, 400}, 10)}, {}, {}, 1);
   EXPECT_EQ(out[0].status, ProposalStatus::kLabelled);
