@@ -248,7 +248,8 @@ void CameraTile::DrawOverlay(QPainter& painter) {
       painter.setPen(QPen(kDoubtColour, current ? 3 : 2, Qt::DashLine));
       painter.setBrush(Qt::NoBrush);
       painter.drawEllipse(at, 10, 10);
-      painter.drawText(at + QPointF(11, -9), "?");
+      if (doubt.hidden) painter.drawText(at + QPointF(11, 15), tr("hidden?"));  // below: the residual sits above
+      else painter.drawText(at + QPointF(11, -9), QStringLiteral("?"));
     }
   }
   if (o.show.next_click && o.next_click) DrawNextClick(painter, *o.next_click);

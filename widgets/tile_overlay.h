@@ -33,7 +33,8 @@ struct PredictionMark {
 struct DoubtMark {
   int marker = 0;
   Eigen::Vector2d px = Eigen::Vector2d::Zero();
-  QString reason;  // the status bar's words
+  QString reason;       // the status bar's words
+  bool hidden = false;  // proposed hidden: drawn on its prediction, marked "hidden?"
 };
 
 // The next-best click (core/labelling/next_best_click.h): the unlabelled slot whose click would tell most about

@@ -50,7 +50,9 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
     }
     for (const labelling::Proposal& p : document.proposals().proposals) {
       if (p.camera.value != camera || !document.DoubtfulAt(p.marker, p.camera)) continue;
-      overlay.doubtful.push_back({p.marker.value, p.px, QString::fromUtf8(labelling::ProposalReasonText(p.reason))});
+      overlay.doubtful.push_back({p.marker.value, labelling::ShownAt(p),
+                                  QString::fromUtf8(labelling::ProposalReasonText(p.reason)),
+                                  labelling::ProposesHidden(p)});
     }
     if (next_click && next_click->camera.value == camera) {
       const labelling::Prediction& p = document.PredictionAt(next_click->marker, next_click->camera);

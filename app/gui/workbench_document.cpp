@@ -293,8 +293,13 @@ void WorkbenchDocument::MarkUntrackable(MarkerIndex marker, CameraIndex camera) 
 bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera) {
   const LabelKey key = Here(marker, camera);
   if (const labelling::Proposal* doubtful = DoubtfulAt(marker, camera)) {
-    PushEdit(key, session::Label{key, doubtful->px, camera::LabelProvenance::kAuto, {}},
-             tr("Accept the proposal for %1").arg(MarkerName(marker.value)));
+    if (labelling::ProposesHidden(*doubtful)) {
+      PushEdit(key, session::Label{key, Eigen::Vector2d::Zero(), camera::LabelProvenance::kUntrackable, {}},
+               tr("Accept %1 as hidden").arg(MarkerName(marker.value)));
+    } else {
+      PushEdit(key, session::Label{key, doubtful->px, camera::LabelProvenance::kAuto, {}},
+               tr("Accept the proposal for %1").arg(MarkerName(marker.value)));
+    }
     return true;
   }
   const labelling::Prediction prediction = PredictionAt(marker, camera);

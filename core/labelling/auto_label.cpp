@@ -213,8 +213,13 @@ void ProposeHidden(LabellingSession& session, std::vector<std::optional<Proposal
   std::vector<FrameLabel> hidden;
   for (size_t i = 0; i < candidates.size(); ++i) {
     if (share[i] < options.min_hidden_share) continue;
-    candidates[i]->status = ProposalStatus::kHidden;
     candidates[i]->reason = ProposalReason::kBehindWing;
+    candidates[i]->confidence = share[i];
+    if (share[i] < options.min_sure_hidden_share) {
+      candidates[i]->status = ProposalStatus::kDoubtful;
+      continue;
+    }
+    candidates[i]->status = ProposalStatus::kHidden;
     hidden.push_back({candidates[i]->marker, candidates[i]->camera,
                       Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()),
                       LabelProvenance::kUntrackable});
@@ -236,6 +241,8 @@ util::Status AutoLabelOptions::Check() const {
       {"cross_view_probability", InOpenUnit(cross_view_probability), "must be in (0, 1)", cross_view_probability},
       {"min_confidence", min_confidence >= 0 && min_confidence <= 1, "must be in [0, 1]", min_confidence},
       {"min_hidden_share", min_hidden_share >= 0 && min_hidden_share <= 1, "must be in [0, 1]", min_hidden_share},
+      {"min_sure_hidden_share", min_sure_hidden_share >= min_hidden_share && min_sure_hidden_share <= 1,
+       "must be in [min_hidden_share, 1]", min_sure_hidden_share},
       {"max_confident_mahalanobis", max_confident_mahalanobis > 0 && std::isfinite(max_confident_mahalanobis),
        "must be positive", max_confident_mahalanobis},
       {"final_rounds", final_rounds >= 0, "must be at least 0", final_rounds},
@@ -272,6 +279,13 @@ const char* ProposalReasonText(ProposalReason reason) {
   }
   return "?";
 }
+
+bool ProposesHidden(const Proposal& p) {
+  return p.status == ProposalStatus::kHidden ||
+         (p.status == ProposalStatus::kDoubtful && p.reason == ProposalReason::kBehindWing);
+}
+
+Eigen::Vector2d ShownAt(const Proposal& p) { return ProposesHidden(p) ? p.predicted_px : p.px; }
 
 std::vector<const Proposal*> AutoLabelResult::DoubtOrder() const {
   std::vector<const Proposal*> order;

@@ -26,8 +26,9 @@
 // final_rounds more over every group, while the last one labelled something.
 // After the rounds, a marker the filter's pose puts behind the other wing's membrane (wing_occlusion.h) whose
 // gate holds no blob of its own (none, none that passed the checks, or only other markers') is proposed hidden
-// (kHidden, stored as kUntrackable) when min_hidden_share of the prediction's sigma points agree: otherwise its shown
-// prediction would be accepted with the rest.
+// (kHidden, stored as kUntrackable) when min_sure_hidden_share of the prediction's sigma points agree: otherwise its
+// shown prediction would be accepted with the rest. When only min_hidden_share of them agree, the proposal is
+// doubtful (kBehindWing, no pixel): a person accepts it as hidden or labels the dot.
 // Doubtful proposals are not labels: the caller shows them apart and a person accepts (Put kAuto) or corrects them.
 #pragma once
 
@@ -60,14 +61,19 @@ struct AutoLabelOptions {
   // (on the default flight, 42 of 43 wrong kept proposals of 36 frames were on the first frame after the start).
   int settle_frames = 2;
   // A marker is proposed hidden when at least this share of the prediction's sigma points put it behind the
-  // other wing (and its gate holds no blob of its own).
+  // other wing (and its gate holds no blob of its own); doubtful below min_sure_hidden_share. On the realistic
+  // rendering (bench annotate --video, GPDM, seeds 1 and 2), the visible markers proposed hidden at 0.9 were 63
+  // of 1440 (most with a share below 0.99: the filter too sure of the other wing's pose), against 13 of 956 at
+  // 0.99.
   double min_hidden_share = 0.9;
+  double min_sure_hidden_share = 0.99;
   // false: footage where markers show through the membranes (or are painted on both sides): nothing is proposed
   // hidden, and a wrong hidden proposal would cost a click each.
   bool wings_hide_markers = true;
   video::BlobOptions blobs;
 
-  // Probabilities in (0, 1), positive noises and gate, min_confidence and min_hidden_share in [0, 1], a positive
+  // Probabilities in (0, 1), positive noises and gate, min_confidence and min_hidden_share in [0, 1],
+  // min_sure_hidden_share in [min_hidden_share, 1], a positive
   // max_confident_mahalanobis, final_rounds, threads and settle_frames >= 0, the blobs' own.
   util::Status Check() const;
 };
@@ -91,7 +97,7 @@ enum class ProposalReason {
   kNoBlob,            // no blob in the gate
   kBlobRejected,      // the gate's blobs all failed a check (blob_verdict says which)
   kBlobTaken,         // the gate's blobs went to other markers
-  kBehindWing,        // the filter's pose puts it behind the other wing: hidden (no blob) or doubtful (a blob)
+  kBehindWing,        // the filter's pose puts it behind the other wing: hidden, or doubtful (ProposesHidden)
 };
 const char* ProposalReasonText(ProposalReason reason);  // a phrase for the status bar: "another marker's gate ..."
 
@@ -108,6 +114,12 @@ struct Proposal {
   video::BlobVerdict blob_verdict = video::BlobVerdict::kAccepted;  // with kBlobRejected: the nearest blob's
   int round = 1;                                                    // the search that made it
 };
+
+// Whether the proposal is that the marker does not show: kHidden, or doubtful with reason kBehindWing (no pixel;
+// its prediction at predicted_px). Accepting it marks the slot untrackable.
+bool ProposesHidden(const Proposal& p);
+// Where a proposal is shown: its blob, or its prediction when it proposes the marker hidden.
+Eigen::Vector2d ShownAt(const Proposal& p);
 
 struct AutoLabelResult {
   // One per (marker, camera) searched, its last search's outcome, by marker then camera.

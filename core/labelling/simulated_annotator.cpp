@@ -234,14 +234,16 @@ class Annotator {
         if (Visible(m, k)) Correct(m, k);
         continue;
       }
-      const bool wrong = !Visible(m, k) || (p.px - Truth(m, k)).norm() > options_.tolerance_px;
+      const bool hidden = ProposesHidden(p);  // doubtful here: kHidden was handled above
+      const bool wrong = hidden ? Visible(m, k) : !Visible(m, k) || (p.px - Truth(m, k)).norm() > options_.tolerance_px;
       ++tally.proposals;
       tally.doubtful += p.status == ProposalStatus::kDoubtful;
       tally.wrong += wrong;
       tally.wrong_unflagged += wrong && p.status == ProposalStatus::kLabelled;
       if (wrong) Correct(m, k);
       else if (p.status == ProposalStatus::kDoubtful)
-        right_doubtful.push_back({p.marker, p.camera, p.px, LabelProvenance::kAuto});
+        right_doubtful.push_back(
+            {p.marker, p.camera, p.px, hidden ? LabelProvenance::kUntrackable : LabelProvenance::kAuto});
     }
     session_.PutFrameLabels(right_doubtful);
     return static_cast<int>(right_doubtful.size());

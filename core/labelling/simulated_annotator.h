@@ -78,7 +78,7 @@ struct AutoLabelTally {
   int doubtful = 0;
   int wrong = 0;            // beyond the tolerance from the truth, or where the marker is not visible
   int wrong_unflagged = 0;  // of those, kept without doubt: accepted unseen by a trusting person
-  int hidden = 0;           // proposed hidden (the wing hides the marker, no blob of its own)
+  int hidden = 0;           // proposed hidden (the wing hides the marker, no blob of its own); doubtful ones not
   int wrong_hidden = 0;     // of those, visible after all (counted in wrong and wrong_unflagged too)
   std::vector<double> ms;   // per auto-labelled frame
   double wrong_share() const { return proposals ? static_cast<double>(wrong) / proposals : 0; }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <QTest>
+#include <algorithm>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
@@ -137,7 +138,7 @@ TEST_F(AutoLabelling, TrackForwardLabelsFrameAfterFrameStopsAtTheFirstDoubtAndOn
   const labelling::Proposal* doubt = doc_->proposals().DoubtOrder().front();
   window_.ShowCameraAlone(doubt->camera.value);
   ASSERT_TRUE(WaitUntil([&] { return window_.VisibleFramesShown(); }));
-  tile(doubt->camera.value)->ZoomAt(8, doubt->px);
+  tile(doubt->camera.value)->ZoomAt(8, labelling::ShownAt(*doubt));
   Save("doubtful.png", tile(doubt->camera.value));
   window_.ShowCameraAlone(-1);
 
@@ -155,11 +156,55 @@ TEST_F(AutoLabelling, TrackForwardLabelsFrameAfterFrameStopsAtTheFirstDoubtAndOn
   EXPECT_EQ(selected, doc_->proposals().DoubtOrder().front()) << "the most doubtful first";
   EXPECT_TRUE(window_.status_text().startsWith("Doubtful")) << window_.status_text().toStdString();
   const Eigen::Vector2d px = selected->px;
+  const bool hidden = labelling::ProposesHidden(*selected);
   QTest::keyClick(&window_, Qt::Key_A);
   const auto accepted = doc_->LabelAt(Key(stopped, m, k));
   ASSERT_TRUE(accepted);
-  EXPECT_EQ(accepted->provenance, camera::LabelProvenance::kAuto);
-  EXPECT_EQ(accepted->px, px);
+  if (hidden) {
+    EXPECT_EQ(accepted->provenance, camera::LabelProvenance::kUntrackable) << "a doubtful hidden proposal, accepted";
+  } else {
+    EXPECT_EQ(accepted->provenance, camera::LabelProvenance::kAuto);
+    EXPECT_EQ(accepted->px, px);
+  }
+}
+
+// A hidden verdict the filter is not sure of (auto_label.h, min_sure_hidden_share) is doubtful: drawn on its
+// prediction, reached with N, and A marks the marker hidden (untrackable), one undo step.
+TEST_F(AutoLabelling, ADoubtfulHiddenProposalIsDrawnOnItsPredictionAndAMarksItHidden) {
+  const labelling::Proposal* hidden = nullptr;
+  for (int f = kKeptFrames; f < doc_->num_frames() && !hidden; ++f) {
+    doc_->SetFrame(f);
+    ASSERT_TRUE(WaitUntil([&] { return window_.VisibleFramesShown() && doc_->FrameReady(); }));
+    QTest::keyClick(&window_, Qt::Key_L, Qt::ControlModifier);
+    for (const labelling::Proposal* p : doc_->proposals().DoubtOrder())
+      if (labelling::ProposesHidden(*p)) hidden = p;
+  }
+  ASSERT_TRUE(hidden) << "the demo's membranes leave some hidden verdict unsure";
+  const int frame = doc_->frame(), m = hidden->marker.value, k = hidden->camera.value;
+  std::printf("frame %d: %s doubtful hidden in camera %d (share %.2f)\n", frame,
+              doc_->skeleton().markers()[static_cast<size_t>(m)].name.c_str(), k, hidden->confidence);
+  const auto& drawn = tile(k)->overlay().doubtful;
+  EXPECT_TRUE(std::any_of(drawn.begin(), drawn.end(), [&](const widgets::DoubtMark& d) {
+    return d.marker == m && d.px == hidden->predicted_px && d.hidden;
+  })) << "drawn where the marker is predicted, as hidden";
+  window_.ShowCameraAlone(k);
+  ASSERT_TRUE(WaitUntil([&] { return window_.VisibleFramesShown(); }));
+  tile(k)->ZoomAt(6, hidden->predicted_px);
+  Save("doubtful-hidden.png", tile(k));
+  window_.ShowCameraAlone(-1);
+  bool selected = false;
+  for (size_t i = 0; i < doc_->proposals().DoubtOrder().size() && !selected; ++i) {
+    QTest::keyClick(&window_, Qt::Key_N);
+    selected = doc_->current_marker() == m && window_.ActiveCamera() == k;
+  }
+  ASSERT_TRUE(selected) << "N reaches it";
+  EXPECT_TRUE(window_.status_text().contains("the other wing hides it")) << window_.status_text().toStdString();
+  QTest::keyClick(&window_, Qt::Key_A);
+  const auto label = doc_->LabelAt(Key(frame, m, k));
+  ASSERT_TRUE(label);
+  EXPECT_EQ(label->provenance, camera::LabelProvenance::kUntrackable);
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(doc_->LabelAt(Key(frame, m, k))) << "one undo";
 }
 
 // The next-best click (core/labelling/next_best_click.h) in one tile, G to go there, and a click that labels it.

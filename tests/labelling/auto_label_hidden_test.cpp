@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "core/labelling/auto_label.h"
 #include "core/synth/flight_video.h"
@@ -40,7 +41,7 @@ struct HiddenScene {
 
 TEST(AutoLabelHidden, MarkersTheWingHidesAreProposedHiddenAndStoredUntrackable) {
   HiddenScene s;
-  int right = 0, wrong = 0, missed = 0;
+  int right = 0, wrong = 0, doubtful = 0, missed = 0;
   for (int f = 5; f < s.truth.num_frames(); ++f) {
     s.session.BeginFrame(f);
     const AutoLabelResult result = AutoLabelFrame(s.session, s.Render(f));
@@ -50,6 +51,8 @@ TEST(AutoLabelHidden, MarkersTheWingHidesAreProposedHiddenAndStoredUntrackable) 
         (seen ? wrong : right) += 1;
         EXPECT_EQ(s.session.provenance(p.marker, p.camera), LabelProvenance::kUntrackable);
         EXPECT_EQ(p.reason, ProposalReason::kBehindWing);
+      } else if (ProposesHidden(p)) {
+        ++doubtful;  // shown to the person as likely hidden
       } else if (!seen && s.session.prediction(p.marker, p.camera).shown) {
         ++missed;  // hidden, but left to be marked by hand
       }
@@ -58,11 +61,53 @@ TEST(AutoLabelHidden, MarkersTheWingHidesAreProposedHiddenAndStoredUntrackable) 
                                            [](const Proposal& p) { return p.status == ProposalStatus::kHidden; }));
     s.session.EndFrame();
   }
-  std::printf("hidden proposals: %d right, %d wrong; %d hidden views left to the person\n", right, wrong, missed);
-  // Measured: 54 right, 1 wrong (a marker a few millimetres from the membrane's edge), 17 left.
+  std::printf("hidden proposals: %d right, %d wrong, %d doubtful; %d hidden views left to the person\n", right, wrong,
+              doubtful, missed);
+  // Measured: 20 right, 0 wrong, 33 doubtful (the filter is five frames old), 19 left. With every verdict sure
+  // (before min_sure_hidden_share): 54 right, 1 wrong (a marker a few millimetres from the membrane's edge), 17 left.
   EXPECT_GT(right, 0);
   EXPECT_LE(wrong * 10, right);
-  EXPECT_GT(right, 2 * missed);
+  EXPECT_GT(right + doubtful, 2 * missed);
+}
+
+// The same frames, the same session before each: the sure threshold only splits the hidden verdicts. Those that
+// fewer than min_sure_hidden_share of the sigma points share are doubtful, without a pixel, and not stored.
+TEST(AutoLabelHidden, AHiddenVerdictNotEverySigmaPointSharesIsDoubtfulAndNotStored) {
+  HiddenScene s;
+  AutoLabelOptions never_doubtful;
+  never_doubtful.min_sure_hidden_share = never_doubtful.min_hidden_share;
+  int doubtful = 0, sure = 0;
+  for (int f = 5; f < s.truth.num_frames(); ++f) {
+    s.session.BeginFrame(f);
+    LabellingSession all_sure = s.session;
+    const std::vector<cv::Mat> images = s.Render(f);
+    const AutoLabelResult result = AutoLabelFrame(s.session, images);
+    const AutoLabelResult without_doubt = AutoLabelFrame(all_sure, images, never_doubtful);
+    ASSERT_EQ(result.proposals.size(), without_doubt.proposals.size());
+    for (size_t i = 0; i < result.proposals.size(); ++i) {
+      const Proposal& p = result.proposals[i];
+      ASSERT_EQ(ProposesHidden(p), ProposesHidden(without_doubt.proposals[i])) << "frame " << f;
+      if (!ProposesHidden(p)) continue;
+      EXPECT_EQ(without_doubt.proposals[i].status, ProposalStatus::kHidden);
+      EXPECT_EQ(all_sure.provenance(p.marker, p.camera), LabelProvenance::kUntrackable);
+      if (p.status == ProposalStatus::kHidden) {
+        ++sure;
+        EXPECT_GE(p.confidence, AutoLabelOptions{}.min_sure_hidden_share);
+        continue;
+      }
+      ++doubtful;
+      EXPECT_EQ(p.reason, ProposalReason::kBehindWing);
+      EXPECT_FALSE(p.px.allFinite());
+      EXPECT_EQ(ShownAt(p), p.predicted_px);
+      EXPECT_GE(p.confidence, AutoLabelOptions{}.min_hidden_share);
+      EXPECT_LT(p.confidence, AutoLabelOptions{}.min_sure_hidden_share);
+      EXPECT_FALSE(s.session.provenance(p.marker, p.camera)) << "doubtful: left for a person";
+    }
+    s.session.EndFrame();
+  }
+  std::printf("hidden verdicts: %d sure, %d doubtful\n", sure, doubtful);
+  EXPECT_GT(sure, 0);
+  EXPECT_GT(doubtful, 0);
 }
 
 TEST(AutoLabelHidden, NothingIsProposedHiddenWhenTheWingsDoNotHideMarkers) {
