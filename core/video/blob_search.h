@@ -24,7 +24,7 @@ namespace chiro::video {
 struct BlobOptions {
   double fraction = 0.5;     // of the way from the background to the gate's peak: the threshold
   double min_contrast = 20;  // grey levels between a blob's peak and the window's median
-  int min_area_px = 2;       // pixels above the threshold
+  int min_area_px = 3;       // pixels above the threshold; 2 let sensor noise through (docs/video.md)
   int max_area_px = 200;
   double max_elongation = 6;  // ratio of the blob's second-moment eigenvalues (a 2:1 ellipse has 4)
   int threshold_levels = 4;   // 1: the first threshold only

@@ -238,8 +238,26 @@ TEST(FindBlobs, AFaintDotHasTooLittleContrast) {
   EXPECT_EQ(CountAccepted(FindBlobs(image, Eigen::Vector2d(60, 45), kGate, kChi2, lenient)), 1);
 }
 
+// In a gate only a pixel or so wide the threshold follows the gate's own peak, so two noisy pixels on a membrane
+// pass the contrast check: too small to be a dot (docs/video.md, min_area_px).
+TEST(FindBlobs, TwoBrightPixelsInANarrowGateAreTooSmall) {
+  const cv::Mat image =
+      Canvas(0).Dot(Eigen::Vector2d(60, 45), 0.25, 30).Dot(Eigen::Vector2d(61, 45), 0.25, 30).Bgr();
+  const Eigen::Matrix2d narrow = 0.36 * Eigen::Matrix2d::Identity();
+  const std::vector<BlobCandidate> blobs = FindBlobs(image, Eigen::Vector2d(60.5, 45), narrow, kChi2);
+  ASSERT_EQ(blobs.size(), 1u);
+  EXPECT_EQ(blobs[0].area_px, 2);
+  EXPECT_GE(blobs[0].contrast, BlobOptions{}.min_contrast);
+  EXPECT_EQ(blobs[0].verdict, BlobVerdict::kTooSmall) << BlobVerdictName(blobs[0].verdict);
+  BlobOptions two_pixels;
+  two_pixels.min_area_px = 2;
+  EXPECT_EQ(CountAccepted(FindBlobs(image, Eigen::Vector2d(60.5, 45), narrow, kChi2, two_pixels)), 1);
+}
+
 TEST(FindBlobs, ADotCutByTheImageEdgeIsCutOff) {
-  const cv::Mat image = Canvas(3).Dot(Eigen::Vector2d(0.5, 30), 1.5).Bgr();
+  // Sigma 2.5: searched up to the highest threshold (a cut-off blob may split), half a dot of 1.5 px is smaller
+  // than min_area_px there, and too small is judged first.
+  const cv::Mat image = Canvas(3).Dot(Eigen::Vector2d(0.5, 30), 2.5).Bgr();
   const std::vector<BlobCandidate> blobs = FindBlobs(image, Eigen::Vector2d(2, 30), kGate, kChi2);
   ASSERT_EQ(blobs.size(), 1u);
   EXPECT_EQ(blobs[0].verdict, BlobVerdict::kCutOff) << BlobVerdictName(blobs[0].verdict);
