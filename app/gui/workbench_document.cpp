@@ -294,8 +294,7 @@ bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera)
   const LabelKey key = Here(marker, camera);
   if (const labelling::Proposal* doubtful = DoubtfulAt(marker, camera)) {
     if (labelling::ProposesHidden(*doubtful)) {
-      PushEdit(key, session::Label{key, Eigen::Vector2d::Zero(), camera::LabelProvenance::kUntrackable, {}},
-               tr("Accept %1 as hidden").arg(MarkerName(marker.value)));
+      MarkUntrackable(marker, camera);
     } else {
       PushEdit(key, session::Label{key, doubtful->px, camera::LabelProvenance::kAuto, {}},
                tr("Accept the proposal for %1").arg(MarkerName(marker.value)));
