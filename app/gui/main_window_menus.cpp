@@ -82,6 +82,14 @@ void MainWindow::BuildMenus() {
   edit->addAction(tr("Accept prediction in &all cameras"), QKeySequence(Qt::SHIFT | Qt::Key_A), this, [this] {
     if (document_) document_->AcceptPredictionEverywhere(document_->current_marker());
   });
+  // After N through the doubtful proposals, the one step that takes the rest, as the annotator counts it.
+  edit->addAction(tr("Accept the &rest of the frame"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), this, [this] {
+    if (!document_) return;
+    const int accepted = document_->AcceptTheRest();
+    status_->setText(tr("Accepted %1 labels: every doubtful proposal and shown prediction left in frame %2")
+                         .arg(accepted)
+                         .arg(document_->frame()));
+  });
   edit->addAction(tr("&Delete label (this camera)"), QKeySequence::Delete, this, [this] {
     if (document_) document_->DeleteLabel(MarkerIndex(document_->current_marker()), CameraIndex(ActiveCamera()));
   });

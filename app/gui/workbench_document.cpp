@@ -16,6 +16,16 @@
 namespace chiro::gui {
 namespace {
 
+session::Label Untrackable(const LabelKey& key) {
+  return {key, Eigen::Vector2d::Zero(), camera::LabelProvenance::kUntrackable, {}};
+}
+
+// The label a proposal stands for: its blob (auto), or untrackable when it proposes the marker hidden.
+session::Label LabelOf(const LabelKey& key, const labelling::Proposal& proposal) {
+  return labelling::ProposesHidden(proposal) ? Untrackable(key)
+                                             : session::Label{key, proposal.px, camera::LabelProvenance::kAuto, {}};
+}
+
 // A camera whose video cannot be read: every frame is an error, the tile stays
 // empty, and the rest of the project works.
 class MissingSource final : public video::FrameSource {
@@ -286,19 +296,14 @@ void WorkbenchDocument::DeleteLabel(MarkerIndex marker, CameraIndex camera) {
 
 void WorkbenchDocument::MarkUntrackable(MarkerIndex marker, CameraIndex camera) {
   const LabelKey key = Here(marker, camera);
-  const session::Label label{key, Eigen::Vector2d::Zero(), camera::LabelProvenance::kUntrackable, {}};
-  PushEdit(key, label, tr("Mark %1 untrackable").arg(MarkerName(marker.value)));
+  PushEdit(key, Untrackable(key), tr("Mark %1 untrackable").arg(MarkerName(marker.value)));
 }
 
 bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera) {
   const LabelKey key = Here(marker, camera);
   if (const labelling::Proposal* doubtful = DoubtfulAt(marker, camera)) {
-    if (labelling::ProposesHidden(*doubtful)) {
-      MarkUntrackable(marker, camera);
-    } else {
-      PushEdit(key, session::Label{key, doubtful->px, camera::LabelProvenance::kAuto, {}},
-               tr("Accept the proposal for %1").arg(MarkerName(marker.value)));
-    }
+    if (labelling::ProposesHidden(*doubtful)) MarkUntrackable(marker, camera);
+    else PushEdit(key, LabelOf(key, *doubtful), tr("Accept the proposal for %1").arg(MarkerName(marker.value)));
     return true;
   }
   const labelling::Prediction prediction = PredictionAt(marker, camera);
@@ -328,6 +333,31 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   return static_cast<int>(shown.size());
 }
 
+int WorkbenchDocument::AcceptTheRest() {
+  // As A would take each, but with the predictions as they stand before any of them corrects the filter.
+  std::vector<FrameEdit> before, after;
+  for (int m = 0; m < num_markers(); ++m) {
+    for (int k = 0; k < num_cameras(); ++k) {
+      const LabelKey key = Here(MarkerIndex(m), CameraIndex(k));
+      if (LabelAt(key)) continue;
+      if (const labelling::Proposal* doubtful = DoubtfulAt(key.marker, key.camera)) {
+        after.push_back({key, LabelOf(key, *doubtful)});
+      } else {
+        const labelling::Prediction& prediction = PredictionAt(key.marker, key.camera);
+        if (!labelling::Acceptable(prediction, guidance_->provenance(key.marker, key.camera))) continue;
+        after.push_back(
+            {key, NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction)});
+      }
+      before.push_back({key, std::nullopt});
+    }
+  }
+  if (after.empty()) return 0;
+  const int accepted = static_cast<int>(after.size());
+  undo_.push(new FrameLabelsCommand(this, frame_, std::move(before), std::move(after),
+                                    tr("Accept the rest of frame %1 (%2 labels)").arg(frame_).arg(accepted)));
+  return accepted;
+}
+
 const labelling::AutoLabelResult& WorkbenchDocument::AutoLabel() {
   std::vector<cv::Mat> images(static_cast<size_t>(num_cameras()));
   for (int k = 0; k < num_cameras(); ++k)
@@ -340,10 +370,7 @@ const labelling::AutoLabelResult& WorkbenchDocument::AutoLabel() {
     if (p.status != labelling::ProposalStatus::kLabelled && !hidden) continue;
     const LabelKey key = Here(p.marker, p.camera);
     before.push_back({key, LabelAt(key)});
-    const session::Label label =
-        hidden ? session::Label{key, Eigen::Vector2d::Zero(), camera::LabelProvenance::kUntrackable, {}}
-               : session::Label{key, p.px, camera::LabelProvenance::kAuto, {}};
-    after.push_back({key, label});
+    after.push_back({key, LabelOf(key, p)});
   }
   if (after.empty()) {
     emit labelsChanged(frame_);  // the doubtful proposals to show

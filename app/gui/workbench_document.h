@@ -103,6 +103,9 @@ class WorkbenchDocument : public QObject {
   // A doubtful proposal of this slot is taken as its kAuto label; else the shown prediction (kAcceptedPrediction).
   bool AcceptPrediction(MarkerIndex marker, CameraIndex camera);
   int AcceptPredictionEverywhere(int marker);
+  // Every slot of the frame still without a label, as A would take it: its doubtful proposal, else its shown
+  // prediction. One undo step; returns how many. The annotator's one "accept the rest" (docs/labelling.md).
+  int AcceptTheRest();
 
   // Auto-label frame: every unlabelled marker searched for in the current frame's decoded images
   // (core/labelling/auto_label.h); the labelled proposals become kAuto labels as one undo step. The outcome,

@@ -207,6 +207,59 @@ TEST_F(AutoLabelling, ADoubtfulHiddenProposalIsDrawnOnItsPredictionAndAMarksItHi
   EXPECT_FALSE(doc_->LabelAt(Key(frame, m, k))) << "one undo";
 }
 
+// After N through the doubtful proposals, Ctrl+Shift+A takes the rest of the frame as A would take each slot: its
+// doubtful proposal, else its shown prediction; one undo step. The simulated annotator counts it as one action.
+TEST_F(AutoLabelling, CtrlShiftAAcceptsEveryDoubtfulProposalAndShownPredictionLeftAsOneUndoStep) {
+  for (int f = kKeptFrames; f < doc_->num_frames() && doc_->proposals().doubtful == 0; ++f) {
+    doc_->SetFrame(f);
+    ASSERT_TRUE(WaitUntil([&] { return window_.VisibleFramesShown() && doc_->FrameReady(); }));
+    QTest::keyClick(&window_, Qt::Key_L, Qt::ControlModifier);
+  }
+  const int frame = doc_->frame();
+  ASSERT_GT(doc_->proposals().doubtful, 0) << "the demo has doubtful proposals";
+  struct Expected {
+    int m, k;
+    camera::LabelProvenance provenance;
+    Eigen::Vector2d px;
+  };
+  std::vector<Expected> expected;
+  for (int m = 0; m < doc_->num_markers(); ++m) {
+    for (int k = 0; k < doc_->num_cameras(); ++k) {
+      if (doc_->LabelAt(Key(frame, m, k))) continue;
+      if (const labelling::Proposal* p = doc_->DoubtfulAt(MarkerIndex(m), CameraIndex(k))) {
+        expected.push_back(
+            {m, k,
+             labelling::ProposesHidden(*p) ? camera::LabelProvenance::kUntrackable : camera::LabelProvenance::kAuto,
+             p->px});
+      } else if (doc_->PredictionAt(MarkerIndex(m), CameraIndex(k)).shown) {
+        expected.push_back({m, k, camera::LabelProvenance::kAcceptedPrediction,
+                            doc_->PredictionAt(MarkerIndex(m), CameraIndex(k)).mean_px});
+      }
+    }
+  }
+  const int done_before = doc_->DoneSlots(frame);
+  const int undo_index = doc_->undo_stack()->index();
+  QTest::keyClick(&window_, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(doc_->undo_stack()->index(), undo_index + 1) << "one undo step";
+  EXPECT_EQ(doc_->DoneSlots(frame), done_before + static_cast<int>(expected.size()));
+  for (const Expected& e : expected) {
+    const auto label = doc_->LabelAt(Key(frame, e.m, e.k));
+    ASSERT_TRUE(label) << "marker " << e.m << " camera " << e.k;
+    if (e.provenance == camera::LabelProvenance::kAcceptedPrediction) {
+      EXPECT_TRUE(label->provenance == e.provenance || label->provenance == camera::LabelProvenance::kSnapped)
+          << "marker " << e.m << " camera " << e.k;
+      if (label->provenance == e.provenance) EXPECT_EQ(label->px, e.px);
+    } else {
+      EXPECT_EQ(label->provenance, e.provenance) << "marker " << e.m << " camera " << e.k;
+      if (e.provenance == camera::LabelProvenance::kAuto) EXPECT_EQ(label->px, e.px);
+    }
+  }
+  EXPECT_TRUE(window_.status_text().startsWith(QString("Accepted %1 labels").arg(expected.size())))
+      << window_.status_text().toStdString();
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(doc_->DoneSlots(frame), done_before) << "one undo takes them all back";
+}
+
 // The next-best click (core/labelling/next_best_click.h) in one tile, G to go there, and a click that labels it.
 TEST_F(AutoLabelling, TheNextBestClickIsDrawnInOneTileAndGGoesThere) {
   ASSERT_TRUE(WaitUntil([&] { return window_.next_click().has_value(); })) << "the filter guides the frame";
