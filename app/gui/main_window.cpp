@@ -93,6 +93,11 @@ bool MainWindow::OpenProject(const QString& path) {
   track_->Stop();                      // it steps the old document
   tuning_dock_->SetDocument(nullptr);  // its run's finishing step writes to the old document
   gpdm_dock_->SetDocument(nullptr, nullptr);
+  // And every view of it: the compared runs' change (ConnectDocument) reached the plots while they still held
+  // the old document, after it was destroyed.
+  skeleton_dock_->SetDocument(nullptr, nullptr);
+  plots_dock_->SetDocument(nullptr, nullptr);
+  compared_runs_->SetDocument(nullptr);
   document_ = std::move(*opened);
   document_->SetAutoAdvance(QSettings().value("label/auto_advance", false).toBool());
   document_->SetSnap(QSettings().value("label/snap", false).toBool());
