@@ -1,6 +1,6 @@
 // Auto-labelling in the real window, driven by keys: Auto-label frame (Ctrl+L) and its one undo step, the
-// doubtful proposals (N, A), the next-best click (G), and Track forward (T) stopping at the first frame with
-// doubtful proposals.
+// doubtful proposals (N, A), accepting the rest (Ctrl+Shift+A), the next-best click (G), and Track forward (T)
+// stopping at the first frame with doubtful proposals.
 // The demo is built with every frame imported from the truth, which the test keeps and then removes from
 // frame 2 on, so the auto labels can be checked against the truth.
 #include <gtest/gtest.h>
