@@ -20,6 +20,7 @@ add_executable(chiro_tests
   options/options_check_test.cpp
   camera/lens_distortion_test.cpp
   camera/camera_test.cpp
+  camera/batch_projector_test.cpp
   camera/triangulation_test.cpp
   camera/epipolar_test.cpp
   camera/calibration_formats_test.cpp

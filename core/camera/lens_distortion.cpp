@@ -17,14 +17,6 @@ DistortionCoefficients DistortionCoefficients::FromVector(const Eigen::Matrix<do
   return {v(0), v(1), v(2), v(3), v(4)};
 }
 
-Eigen::Vector2d DistortNormalized(const DistortionCoefficients& c, const Eigen::Vector2d& n) {
-  const double x = n.x(), y = n.y();
-  const double r2 = x * x + y * y;
-  const double radial = 1 + r2 * (c.k1 + r2 * (c.k2 + r2 * c.k3));
-  return {x * radial + 2 * c.p1 * x * y + c.p2 * (r2 + 2 * x * x),
-          y * radial + c.p1 * (r2 + 2 * y * y) + 2 * c.p2 * x * y};
-}
-
 Eigen::Matrix2d DistortNormalizedJacobian(const DistortionCoefficients& c, const Eigen::Vector2d& n) {
   const double x = n.x(), y = n.y();
   const double r2 = x * x + y * y;

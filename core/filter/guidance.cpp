@@ -1,5 +1,6 @@
 #include "core/filter/guidance.h"
 
+#include "core/camera/batch_projector.h"
 #include "core/filter/joint_limits.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/util/parallel_for.h"
@@ -20,22 +21,22 @@ PixelPredictions PredictMarkerPixels(const kinematics::Skeleton& skeleton, const
   const size_t markers = skeleton.markers().size();
   const Eigen::Index L = s.points.cols();
   // The markers of every sigma point, then each camera's pixels and moments on a thread of their own (a prediction
-  // refresh is on the path of every click and of every auto-labelling round: about 3 ms on one core).
+  // refresh is on the path of every click and of every auto-labelling round).
   std::vector<Eigen::Matrix3Xd> positions(static_cast<size_t>(L));
   util::ParallelFor(positions.size(), 0, [&](size_t c) {
     positions[c] = kinematics::MarkerPositions(skeleton, Eigen::VectorXd(s.points.col(static_cast<Eigen::Index>(c))));
   });
+  std::vector<Eigen::Matrix3Xd> sigma_points_of_marker(markers, Eigen::Matrix3Xd(3, L));
+  for (size_t m = 0; m < markers; ++m)
+    for (Eigen::Index c = 0; c < L; ++c)
+      sigma_points_of_marker[m].col(c) = positions[static_cast<size_t>(c)].col(static_cast<Eigen::Index>(m));
   PixelPredictions out(markers, std::vector<PixelPrediction>(cameras.size()));
   util::ParallelFor(cameras.size(), 0, [&](size_t k) {
+    const camera::BatchProjector projector(cameras[k]);
     Eigen::Matrix2Xd pixels(2, L);
     for (size_t m = 0; m < markers; ++m) {
       PixelPrediction& p = out[m][k];
-      p.in_front = true;
-      for (Eigen::Index c = 0; c < L; ++c) {
-        const Eigen::Vector3d point = positions[static_cast<size_t>(c)].col(static_cast<Eigen::Index>(m));
-        if (cameras[k].Depth(point) <= 0) p.in_front = false;
-        pixels.col(c) = cameras[k].Project(point);
-      }
+      p.in_front = projector.Project(sigma_points_of_marker[m], pixels);
       p.mean_px = pixels * s.wm;
       const Eigen::Matrix2Xd d = pixels.colwise() - p.mean_px;
       p.cov_px2 = d * s.wc.asDiagonal() * d.transpose();

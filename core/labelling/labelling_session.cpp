@@ -61,6 +61,16 @@ bool InsideImage(const camera::Camera& camera, const Eigen::Vector2d& px) {
   return px.x() >= 0 && px.y() >= 0 && px.x() < size.width && px.y() < size.height;
 }
 
+bool SameMeasurements(const filter::FrameMeasurements& a, const filter::FrameMeasurements& b) {
+  if (a.rows.size() != b.rows.size() || a.z != b.z) return false;
+  for (size_t r = 0; r < a.rows.size(); ++r) {
+    if (a.rows[r].marker != b.rows[r].marker || a.rows[r].camera != b.rows[r].camera ||
+        a.rows[r].noise_scale != b.rows[r].noise_scale)
+      return false;
+  }
+  return true;
+}
+
 class Stopwatch {
  public:
   explicit Stopwatch(double& total_ms) : total_ms_(total_ms), start_(std::chrono::steady_clock::now()) {}
@@ -137,13 +147,18 @@ void LabellingSession::Remove(const LabelKey& key) {
 
 void LabellingSession::PutFrameLabels(const std::vector<FrameLabel>& labels) {
   CHIRO_CHECK(frame_ >= 0, "BeginFrame first");
+  bool measurements_change = false;
   for (const FrameLabel& label : labels) {
     const bool has_pixel = camera::HasPixel(label.provenance);
     CHIRO_CHECK(!has_pixel || label.px.allFinite(), "a label must be a finite pixel");
+    const std::optional<LabelProvenance>& before = Slot(frame_, label.marker.value, label.camera.value);
+    measurements_change = measurements_change || has_pixel || (before && camera::HasPixel(*before));
     Store(label.marker.value, label.camera.value,
           has_pixel ? label.px : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()), label.provenance);
   }
-  if (!labels.empty()) Refresh();
+  // Labels without a pixel over slots without one (auto-labelling's hidden markers) leave the filter's
+  // measurements as they were, and so its estimate and predictions: a refresh would only repeat them.
+  if (measurements_change) Refresh();
 }
 
 void LabellingSession::RemoveFrameLabels(const std::vector<std::pair<MarkerIndex, CameraIndex>>& slots) {
@@ -212,6 +227,7 @@ bool LabellingSession::ContinueReplay(int frames) {
 }
 
 void LabellingSession::Restore(const filter::SkeletonEstimator::State& state) {
+  stepped_with_.reset();
   estimator_.Restore(state);
   // A state saved before the last SetRotationPrior holds the prior before it.
   if (state.prior != rotation_prior_) ApplyRotationPrior();
@@ -222,6 +238,7 @@ bool LabellingSession::JointLimits() const {
 }
 
 void LabellingSession::ApplyRotationPrior() {
+  stepped_with_.reset();
   estimator_.SetRotationPrior(rotation_prior_);
   estimator_.SetJointLimits(JointLimits());
 }
@@ -280,6 +297,7 @@ filter::FrameMeasurements LabellingSession::FrameLabels() const {
 
 void LabellingSession::Refresh() {
   Stopwatch watch(guidance_ms_);
+  stepped_with_.reset();
   for (Prediction& p : predictions_) p = Prediction{};
   pose_.reset();
   previous_pose_.reset();
@@ -291,7 +309,9 @@ void LabellingSession::Refresh() {
       committed_frame_ == frame_ - 1) {
     Restore(committed_);
     previous_pose_ = committed_.mean;
-    const filter::FrameEstimate estimate = estimator_.Step(frame_, FrameLabels());
+    filter::FrameMeasurements labels = FrameLabels();
+    const filter::FrameEstimate estimate = estimator_.Step(frame_, labels);
+    stepped_with_ = std::move(labels);
     pose_ = estimate.mean;
     next_pose_ = estimator_.PredictNext().mean;
     PredictFromFilter(estimate);
@@ -417,8 +437,12 @@ void LabellingSession::EndFrame() {
   }
   if (!CatchUp(ReplayLimit())) return;         // the replay goes on in ContinueReplay
   if (committed_frame_ != frame_ - 1) return;  // at or before the start frame
-  Restore(committed_);
-  estimator_.Step(frame_, FrameLabels());
+  const filter::FrameMeasurements labels = FrameLabels();
+  // The last refresh stepped to this frame with the same labels (Track forward's frames): its posterior stands.
+  if (!stepped_with_ || !SameMeasurements(*stepped_with_, labels)) {
+    Restore(committed_);
+    estimator_.Step(frame_, labels);
+  }
   Commit(frame_);
 }
 

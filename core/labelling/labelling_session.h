@@ -114,7 +114,8 @@ class LabellingSession {
   // every other provenance with a pixel counts as a click.
   void Put(const LabelKey& key, const Eigen::Vector2d& px, LabelProvenance provenance);
   void Remove(const LabelKey& key);
-  // Many labels of the current frame with one refresh of the guidance (auto-labelling puts a frame's blobs at once).
+  // Many labels of the current frame with one refresh of the guidance (auto-labelling puts a frame's blobs at once);
+  // none when no label gives or takes a pixel (untrackable over unlabelled or untrackable): the filter sees the same.
   void PutFrameLabels(const std::vector<FrameLabel>& labels);
   // Clears many labels of the current frame with one refresh (undoing a frame's auto labels).
   void RemoveFrameLabels(const std::vector<std::pair<MarkerIndex, CameraIndex>>& slots);
@@ -188,6 +189,9 @@ class LabellingSession {
   int committed_frame_ = -1;
   std::optional<Eigen::VectorXd> pose_, previous_pose_, next_pose_;
   std::optional<filter::FrameEstimate> estimate_;
+  // The labels of frame_ whose posterior the estimator holds, stepped to by the last Refresh; reset by whatever
+  // moves the estimator since (Restore, a new prior). EndFrame then commits that posterior without a second Step.
+  std::optional<filter::FrameMeasurements> stepped_with_;
   // Posteriors every kCheckpointEvery frames from the start, so a jump back or
   // an edit replays at most that many frames (a state per frame would cost
   // ~80 KB each on long videos).

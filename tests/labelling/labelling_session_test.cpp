@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/skeleton_file.h"
 #include "core/labelling/simulated_annotator.h"
@@ -136,6 +138,47 @@ TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
   EXPECT_LT((clicked.prediction(m, k).mean_px - loaded.prediction(m, k).mean_px).norm(), 1e-9);
 }
 
+// EndFrame commits the posterior of the frame's last refresh when the labels are the same, and the hidden markers
+// auto-labelling marks after its last round need no refresh: the next frame must be predicted as a replay of the
+// stored labels predicts it. Marker 5 in camera 2 loses its pixel to "hidden": that one changes what the filter sees.
+TEST(LabellingSession, HiddenMarkersPutAfterTheLastRefreshAreCommittedAsAReplayWould) {
+  const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
+  LabellingSession tracked(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
+  LabelFrameFromTruth(tracked, scene, 0);
+  LabelFrameFromTruth(tracked, scene, 1);
+  tracked.BeginFrame(2);
+  std::vector<FrameLabel> seen;
+  for (int m = 0; m < 12; ++m)
+    for (int k = 0; k < 6; ++k)
+      seen.push_back({MarkerIndex(m), CameraIndex(k), scene.tracks.Get(Key(2, m, k)), LabelProvenance::kAuto});
+  tracked.PutFrameLabels(seen);
+  const Prediction before = tracked.prediction(MarkerIndex(20), CameraIndex(3));
+  const Eigen::Vector2d none = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  tracked.PutFrameLabels({{MarkerIndex(20), CameraIndex(3), none, LabelProvenance::kUntrackable}});
+  EXPECT_EQ(tracked.prediction(MarkerIndex(20), CameraIndex(3)).mean_px, before.mean_px);
+  tracked.PutFrameLabels({{MarkerIndex(5), CameraIndex(2), none, LabelProvenance::kUntrackable}});
+  EXPECT_NE(tracked.prediction(MarkerIndex(20), CameraIndex(3)).mean_px, before.mean_px) << "a pixel less";
+  tracked.EndFrame();
+  tracked.BeginFrame(3);
+
+  LabellingSession loaded(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
+  PutFrameFromTruth(loaded, scene, 0);
+  PutFrameFromTruth(loaded, scene, 1);
+  for (const FrameLabel& label : seen)
+    loaded.Put(Key(2, label.marker.value, label.camera.value), label.px, label.provenance);
+  loaded.Put(Key(2, 20, 3), none, LabelProvenance::kUntrackable);
+  loaded.Put(Key(2, 5, 2), none, LabelProvenance::kUntrackable);
+  ASSERT_EQ(loaded.StartFilterFromLabels(), 0);
+  loaded.BeginFrame(3);
+  for (int m : {0, 20, 30}) {
+    const Prediction& a = tracked.prediction(MarkerIndex(m), CameraIndex(1));
+    const Prediction& b = loaded.prediction(MarkerIndex(m), CameraIndex(1));
+    ASSERT_TRUE(a.shown && b.shown);
+    EXPECT_LT((a.mean_px - b.mean_px).norm(), 1e-9) << "marker " << m;
+    EXPECT_LT((a.cov_px2 - b.cov_px2).norm(), 1e-9) << "marker " << m;
+  }
+}
+
 TEST(LabellingSession, AFramesLabelsPutAndRemovedAtOncePredictAsOneByOne) {
   const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
   LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
@@ -161,7 +204,8 @@ TEST(LabellingSession, AFramesLabelsPutAndRemovedAtOncePredictAsOneByOne) {
   EXPECT_FALSE(session.labels().Get(Key(2, 0, 3)).allFinite());
   EXPECT_LT((session.prediction(watched, here).mean_px - before.mean_px).norm(), 1e-9);
   EXPECT_LT((session.prediction(watched, here).cov_px2 - before.cov_px2).norm(), 1e-9);
-  for (const FrameLabel& label : labels) session.Put(Key(2, label.marker.value, label.camera.value), label.px, label.provenance);
+  for (const FrameLabel& label : labels)
+    session.Put(Key(2, label.marker.value, label.camera.value), label.px, label.provenance);
   EXPECT_LT((session.prediction(watched, here).mean_px - put.mean_px).norm(), 1e-9) << "one by one, the same";
 }
 
