@@ -22,14 +22,14 @@ PixelPredictions PredictMarkerPixels(const kinematics::Skeleton& skeleton, const
   const Eigen::Index L = s.points.cols();
   // The markers of every sigma point, then each camera's pixels and moments on a thread of their own (a prediction
   // refresh is on the path of every click and of every auto-labelling round).
-  std::vector<Eigen::Matrix3Xd> positions(static_cast<size_t>(L));
-  util::ParallelFor(positions.size(), 0, [&](size_t c) {
-    positions[c] = kinematics::MarkerPositions(skeleton, Eigen::VectorXd(s.points.col(static_cast<Eigen::Index>(c))));
-  });
+  // Stored per marker (3 x L), as the projector takes them; each thread writes its own sigma points' columns.
   std::vector<Eigen::Matrix3Xd> sigma_points_of_marker(markers, Eigen::Matrix3Xd(3, L));
-  for (size_t m = 0; m < markers; ++m)
-    for (Eigen::Index c = 0; c < L; ++c)
-      sigma_points_of_marker[m].col(c) = positions[static_cast<size_t>(c)].col(static_cast<Eigen::Index>(m));
+  util::ParallelFor(static_cast<size_t>(L), 0, [&](size_t c) {
+    const auto column = static_cast<Eigen::Index>(c);
+    const Eigen::Matrix3Xd positions = kinematics::MarkerPositions(skeleton, Eigen::VectorXd(s.points.col(column)));
+    for (size_t m = 0; m < markers; ++m)
+      sigma_points_of_marker[m].col(column) = positions.col(static_cast<Eigen::Index>(m));
+  });
   PixelPredictions out(markers, std::vector<PixelPrediction>(cameras.size()));
   util::ParallelFor(cameras.size(), 0, [&](size_t k) {
     const camera::BatchProjector projector(cameras[k]);
