@@ -22,6 +22,8 @@ struct MeasurementRow {
   int marker = 0;
   int camera = 0;
   double noise_scale = 1;  // this label's pixel noise in units of the estimator's (e.g. accepted predictions)
+
+  bool operator==(const MeasurementRow&) const = default;
 };
 
 // One frame's labels, undistorted: rows and the stacked measurement z (2 per row).

@@ -61,14 +61,9 @@ bool InsideImage(const camera::Camera& camera, const Eigen::Vector2d& px) {
   return px.x() >= 0 && px.y() >= 0 && px.x() < size.width && px.y() < size.height;
 }
 
+// Equal rows first: then z has the same size (2 per row), which Eigen's == needs.
 bool SameMeasurements(const filter::FrameMeasurements& a, const filter::FrameMeasurements& b) {
-  if (a.rows.size() != b.rows.size() || a.z != b.z) return false;
-  for (size_t r = 0; r < a.rows.size(); ++r) {
-    if (a.rows[r].marker != b.rows[r].marker || a.rows[r].camera != b.rows[r].camera ||
-        a.rows[r].noise_scale != b.rows[r].noise_scale)
-      return false;
-  }
-  return true;
+  return a.rows == b.rows && a.z == b.z;
 }
 
 class Stopwatch {
