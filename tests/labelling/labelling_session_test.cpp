@@ -26,6 +26,15 @@ LabellingOptions Options(Guidance guidance) {
   return options;
 }
 
+// Filter guidance with frames 0 and 1 labelled from the truth, at frame 2.
+LabellingSession AtFrameTwo(const FlightScene& scene) {
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
+  LabelFrameFromTruth(session, scene, 0);
+  LabelFrameFromTruth(session, scene, 1);
+  session.BeginFrame(2);
+  return session;
+}
+
 TEST(LabellingSession, ReprojectsAMarkerClickedInTwoCamerasAndAcceptsIt) {
   const FlightScene scene = MakeFlightScene({.cameras = 4, .seconds = 0.05, .distance_m = 6});
   LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kReproject));
@@ -101,10 +110,7 @@ TEST(LabellingSession, ThePosesOfThisFrameTheOneBeforeAndTheNextFollowTheTruth) 
 
 TEST(LabellingSession, JumpingBackReplaysTheFilterToTheSamePrediction) {
   const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
-  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
-  LabelFrameFromTruth(session, scene, 0);
-  LabelFrameFromTruth(session, scene, 1);
-  session.BeginFrame(2);
+  LabellingSession session = AtFrameTwo(scene);
   const Prediction first = session.prediction(MarkerIndex(33), CameraIndex(4));
   session.BeginFrame(0);
   session.BeginFrame(2);
@@ -123,10 +129,7 @@ void PutFrameFromTruth(LabellingSession& session, const FlightScene& scene, int 
 
 TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
   const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
-  LabellingSession clicked(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
-  LabelFrameFromTruth(clicked, scene, 0);
-  LabelFrameFromTruth(clicked, scene, 1);
-  clicked.BeginFrame(2);
+  LabellingSession clicked = AtFrameTwo(scene);
   LabellingSession loaded(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
   PutFrameFromTruth(loaded, scene, 0);
   PutFrameFromTruth(loaded, scene, 1);
@@ -143,10 +146,7 @@ TEST(LabellingSession, LoadedLabelsPredictAsClickedOnesDo) {
 // stored labels predicts it. Marker 5 in camera 2 loses its pixel to "hidden": that one changes what the filter sees.
 TEST(LabellingSession, HiddenMarkersPutAfterTheLastRefreshAreCommittedAsAReplayWould) {
   const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
-  LabellingSession tracked(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
-  LabelFrameFromTruth(tracked, scene, 0);
-  LabelFrameFromTruth(tracked, scene, 1);
-  tracked.BeginFrame(2);
+  LabellingSession tracked = AtFrameTwo(scene);
   std::vector<FrameLabel> seen;
   for (int m = 0; m < 12; ++m)
     for (int k = 0; k < 6; ++k)
@@ -181,10 +181,7 @@ TEST(LabellingSession, HiddenMarkersPutAfterTheLastRefreshAreCommittedAsAReplayW
 
 TEST(LabellingSession, AFramesLabelsPutAndRemovedAtOncePredictAsOneByOne) {
   const FlightScene scene = MakeFlightScene({.cameras = 6, .seconds = 0.05});
-  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), Options(Guidance::kFilter));
-  LabelFrameFromTruth(session, scene, 0);
-  LabelFrameFromTruth(session, scene, 1);
-  session.BeginFrame(2);
+  LabellingSession session = AtFrameTwo(scene);
   const MarkerIndex watched(20);
   const CameraIndex here(3);
   const Prediction before = session.prediction(watched, here);
