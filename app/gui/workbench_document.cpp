@@ -248,6 +248,12 @@ void WorkbenchDocument::PushEdit(const LabelKey& key, std::optional<session::Lab
   undo_.push(new LabelCommand(this, key, {LabelAt(key), Flagged(key)}, {std::move(after), flagged}, text));
 }
 
+std::optional<session::Label> WorkbenchDocument::AcceptedPredictionLabel(const LabelKey& key) {
+  const labelling::Prediction& prediction = PredictionAt(key.marker, key.camera);
+  if (!labelling::Acceptable(prediction, guidance_->provenance(key.marker, key.camera))) return std::nullopt;
+  return NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction);
+}
+
 std::optional<Eigen::Vector2d> WorkbenchDocument::Snap(CameraIndex camera, const Eigen::Vector2d& px,
                                                        const labelling::Prediction& prediction) {
   const auto image = loader_->Get(camera.value, frame_);
@@ -306,31 +312,27 @@ bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera)
     else PushEdit(key, LabelOf(key, *doubtful), tr("Accept the proposal for %1").arg(MarkerName(marker.value)));
     return true;
   }
-  const labelling::Prediction prediction = PredictionAt(marker, camera);
-  if (!labelling::Acceptable(prediction, guidance_->provenance(marker, camera))) return false;
-  PushEdit(key, NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction),
-           tr("Accept %1").arg(MarkerName(marker.value)));
+  std::optional<session::Label> accepted = AcceptedPredictionLabel(key);
+  if (!accepted) return false;
+  PushEdit(key, std::move(accepted), tr("Accept %1").arg(MarkerName(marker.value)));
   return true;
 }
 
 int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
-  // The predictions are taken as they stand before any of them corrects the filter.
-  std::vector<std::pair<LabelKey, labelling::Prediction>> shown;
+  // The predictions are taken as they stand before any of them corrects the filter, and applied with one refresh.
+  std::vector<FrameEdit> before, after;
   for (int k = 0; k < num_cameras(); ++k) {
     const LabelKey key = Here(MarkerIndex(marker), CameraIndex(k));
-    const labelling::Prediction& prediction = PredictionAt(key.marker, key.camera);
-    if (labelling::Acceptable(prediction, guidance_->provenance(key.marker, key.camera)))
-      shown.emplace_back(key, prediction);
+    std::optional<session::Label> accepted = AcceptedPredictionLabel(key);
+    if (!accepted) continue;
+    before.push_back({key, std::nullopt});
+    after.push_back({key, std::move(accepted)});
   }
-  if (shown.empty()) return 0;
-  auto* all = new QUndoCommand(tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(shown.size()));
-  for (const auto& [key, prediction] : shown) {
-    new LabelCommand(this, key, {},
-                     {NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction)},
-                     QString(), all);
-  }
-  undo_.push(all);
-  return static_cast<int>(shown.size());
+  if (after.empty()) return 0;
+  const int accepted = static_cast<int>(after.size());
+  undo_.push(new FrameLabelsCommand(this, frame_, std::move(before), std::move(after),
+                                    tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(accepted)));
+  return accepted;
 }
 
 int WorkbenchDocument::AcceptTheRest() {
@@ -340,15 +342,11 @@ int WorkbenchDocument::AcceptTheRest() {
     for (int k = 0; k < num_cameras(); ++k) {
       const LabelKey key = Here(MarkerIndex(m), CameraIndex(k));
       if (LabelAt(key)) continue;
-      if (const labelling::Proposal* doubtful = DoubtfulAt(key.marker, key.camera)) {
-        after.push_back({key, LabelOf(key, *doubtful)});
-      } else {
-        const labelling::Prediction& prediction = PredictionAt(key.marker, key.camera);
-        if (!labelling::Acceptable(prediction, guidance_->provenance(key.marker, key.camera))) continue;
-        after.push_back(
-            {key, NewLabel(key, prediction.mean_px, camera::LabelProvenance::kAcceptedPrediction, prediction)});
-      }
+      const labelling::Proposal* doubtful = DoubtfulAt(key.marker, key.camera);
+      std::optional<session::Label> accepted = doubtful ? LabelOf(key, *doubtful) : AcceptedPredictionLabel(key);
+      if (!accepted) continue;
       before.push_back({key, std::nullopt});
+      after.push_back({key, std::move(accepted)});
     }
   }
   if (after.empty()) return 0;

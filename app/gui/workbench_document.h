@@ -145,6 +145,8 @@ class WorkbenchDocument : public QObject {
   // A label of this frame at px, snapped to the blob (provenance "snapped") when snapping is on and finds one.
   session::Label NewLabel(const LabelKey& key, const Eigen::Vector2d& px, camera::LabelProvenance provenance,
                           const labelling::Prediction& prediction);
+  // Accepting the slot's shown prediction: its label, or none when the prediction may not be accepted there.
+  std::optional<session::Label> AcceptedPredictionLabel(const LabelKey& key);
   QString MarkerName(int marker) const;
   void Advance();
   void ScheduleReplay();  // continues a pending filter replay between events
