@@ -40,6 +40,7 @@ struct AnnotateOptions {
   std::string gpdm_model;
   int prior_after_frames = labelling::OnlinePriorOptions{}.first_fit_frames;
   int prior_every_frames = labelling::OnlinePriorOptions{}.refit_every_frames;
+  int prior_validation_frames = labelling::OnlinePriorOptions{}.validation_frames;
   bool no_joint_limits = false;
   bool limits_before_prior = false;
   std::string process_noise;
@@ -182,6 +183,7 @@ void SetRotationModel(const AnnotateOptions& o, const kinematics::Skeleton& bat,
   online.fps = o.fps;
   online.first_fit_frames = o.prior_after_frames;
   online.refit_every_frames = o.prior_every_frames;
+  online.validation_frames = o.prior_validation_frames;
   annotator.online_prior = online;
 }
 
@@ -223,7 +225,8 @@ void Run(const AnnotateOptions& o) {
   OrThrowFlags(annotator.Check(), {{"tolerance_px", "--tolerance-px"},
                                    {"click_noise_px", "--click-noise-px"},
                                    {"online_prior.first_fit_frames", "--prior-after-frames"},
-                                   {"online_prior.refit_every_frames", "--prior-every-frames"}});
+                                   {"online_prior.refit_every_frames", "--prior-every-frames"},
+                                   {"online_prior.validation_frames", "--prior-validation-frames"}});
 
   const std::vector<camera::Camera> cameras = MakeCheckedRig({.num_cameras = o.cameras});
   const synth::Flight flight = synth::SynthesiseFlight(bat, flight_options);
@@ -332,6 +335,11 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate->add_option("--prior-after-frames", o->prior_after_frames, "Labelled frames before the prior's first fit")
       ->capture_default_str();
   annotate->add_option("--prior-every-frames", o->prior_every_frames, "Labelled frames more before each refit")
+      ->capture_default_str();
+  annotate
+      ->add_option("--prior-validation-frames", o->prior_validation_frames,
+                   "Latest labelled frames a fit must predict, fitted without them, no worse than twice constant "
+                   "velocity's error (0: no check)")
       ->capture_default_str();
   annotate->add_flag("--no-joint-limits", o->no_joint_limits, "Let the guidance filter ignore the joint limits");
   annotate->add_flag("--limits-before-prior", o->limits_before_prior,

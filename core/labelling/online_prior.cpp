@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "core/filter/gpdm_prior_training.h"
@@ -19,10 +20,42 @@ util::Status OnlinePriorOptions::Check() const {
           {"first_fit_frames", first_fit_frames >= 2, "must be at least 2", first_fit_frames},
           {"refit_every_frames", refit_every_frames >= 1, "must be at least 1", refit_every_frames},
           {"max_fit_frames", max_fit_frames >= first_fit_frames, "must be at least first_fit_frames", max_fit_frames},
+          {"validation_frames", validation_frames >= 0, "must be at least 0", validation_frames},
+          {"max_validation_error_ratio", max_validation_error_ratio > 0 && std::isfinite(max_validation_error_ratio),
+           "must be finite and positive", max_validation_error_ratio},
       });
       !fields)
     return fields;
   return util::CheckMember("training", training.Check());
+}
+
+OneFrameAheadErrors PredictionErrors(const filter::RotationPrior& prior, const FilteredPoses& poses, int first) {
+  OneFrameAheadErrors errors;
+  if (poses.frames.empty()) return errors;
+  const std::vector<int>& dofs = prior.dofs();
+  double prior_sum = 0, velocity_sum = 0;
+  Eigen::VectorXd state = prior.InitialState(poses.frames[0], poses.poses.row(0).transpose());
+  for (size_t i = 0; i + 1 < poses.frames.size(); ++i) {
+    const Eigen::VectorXd q = poses.poses.row(static_cast<Eigen::Index>(i)).transpose();
+    filter::PriorPrediction predicted = prior.Predict(poses.frames[i], q, state);
+    state = std::move(predicted.state);
+    const bool consecutive =
+        i >= 1 && poses.frames[i + 1] == poses.frames[i] + 1 && poses.frames[i] == poses.frames[i - 1] + 1;
+    if (static_cast<int>(i) + 1 < first || !consecutive) continue;
+    const Eigen::VectorXd before = poses.poses.row(static_cast<Eigen::Index>(i) - 1).transpose();
+    const Eigen::VectorXd next = poses.poses.row(static_cast<Eigen::Index>(i) + 1).transpose();
+    for (size_t j = 0; j < dofs.size(); ++j) {
+      const int d = dofs[j];
+      prior_sum += std::pow(predicted.rotations(static_cast<Eigen::Index>(j)) - next(d), 2);
+      velocity_sum += std::pow(2 * q(d) - before(d) - next(d), 2);
+    }
+    ++errors.predictions;
+  }
+  if (errors.predictions == 0 || dofs.empty()) return errors;
+  const double n = static_cast<double>(errors.predictions) * static_cast<double>(dofs.size());
+  errors.prior_rms = std::sqrt(prior_sum / n);
+  errors.constant_velocity_rms = std::sqrt(velocity_sum / n);
+  return errors;
 }
 
 FilteredPoses LatestPoses(const FilteredPoses& poses, int frames) {
@@ -55,13 +88,49 @@ util::Expected<std::shared_ptr<const filter::RotationPrior>> Fit(
   return std::shared_ptr<const filter::RotationPrior>(*prior);
 }
 
+// The poses without their latest `frames` rows.
+FilteredPoses WithoutLatest(const FilteredPoses& poses, int frames) {
+  const int kept = static_cast<int>(poses.frames.size()) - frames;
+  FilteredPoses out;
+  out.frames.assign(poses.frames.begin(), poses.frames.begin() + kept);
+  out.poses = poses.poses.topRows(kept);
+  for (int s : poses.segments)
+    if (s < kept) out.segments.push_back(s);
+  return out;
+}
+
+// Fitted without the latest validation_frames, the prior must predict them with at most max_validation_error_ratio
+// times the RMS error of constant velocity.
+util::Status Validate(const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options,
+                      const filter::ProcessNoiseOptions& process, const FilteredPoses& poses,
+                      const util::CancelToken* cancel) {
+  const int rows = static_cast<int>(poses.frames.size());
+  if (options.validation_frames == 0) return util::Ok{};
+  const std::string validating = "validated on the latest " + std::to_string(options.validation_frames) + " of " +
+                                 std::to_string(rows) + " frames: ";
+  if (rows - options.validation_frames < 2) return util::Error{validating + "too few frames left to fit"};
+  auto trial = Fit(skeleton, options, process, WithoutLatest(poses, options.validation_frames), {}, cancel);
+  if (!trial) return util::Error{validating + trial.error().message};
+  const OneFrameAheadErrors errors = PredictionErrors(**trial, poses, rows - options.validation_frames);
+  if (errors.predictions == 0 || errors.prior_rms <= options.max_validation_error_ratio * errors.constant_velocity_rms)
+    return util::Ok{};
+  char rms[128];
+  std::snprintf(rms, sizeof rms, "%.3f against %.3f rad RMS, a frame ahead; at most %g times is taken",
+                errors.prior_rms, errors.constant_velocity_rms, options.max_validation_error_ratio);
+  return util::Error{validating + (*trial)->Describe() + ", fitted without them, predicts them worse than constant " +
+                     "velocity (" + rms + ")"};
+}
+
 }  // namespace
 
 FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options,
                                  const filter::ProcessNoiseOptions& process, const FilteredPoses& all_poses,
                                  const util::ProgressCallback& progress, const util::CancelToken* cancel) {
   const auto start = std::chrono::steady_clock::now();
-  auto prior = Fit(skeleton, options, process, LatestPoses(all_poses, options.max_fit_frames), progress, cancel);
+  const FilteredPoses poses = LatestPoses(all_poses, options.max_fit_frames);
+  const util::Status valid = Validate(skeleton, options, process, poses, cancel);
+  auto prior = valid ? Fit(skeleton, options, process, poses, progress, cancel)
+                     : util::Expected<std::shared_ptr<const filter::RotationPrior>>(valid.error());
   FittedOnlinePrior out;
   out.fit.labelled_frames = static_cast<int>(all_poses.frames.size());
   out.fit.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -24,15 +24,24 @@ namespace chiro::labelling {
 struct OnlinePriorOptions {
   filter::RotationModel model = filter::RotationModel::kPeriodic;  // kPeriodic or kGpdm
   double fps = 120;                                                // the periodic prior's time base
-  int first_fit_frames = 30;    // labelled frames before the first fit: two wingbeats at 8 Hz and 120 fps
+  // Labelled frames before the first fit: 30 to fit (two wingbeats at 8 Hz and 120 fps) and validation_frames.
+  int first_fit_frames = 38;
   int refit_every_frames = 10;  // labelled frames more before the next (10 against 30: 6-7 actions a frame against 7-9)
   // A fit sees at most the latest this many labelled frames: a GPDM's training grows with the cube of its
   // frames (120 frames: 2 s on this machine), and the periodic prior fits a window of its own.
   int max_fit_frames = 150;
+  // A fit is tried first without its latest validation_frames, and must predict them, a frame ahead from the
+  // filter's poses, with an RMS error at most max_validation_error_ratio times constant velocity's; otherwise it
+  // is refused. A GPDM fitted to the first 30 frames of the demo's Track forward predicted its own frames 3 times
+  // better than constant velocity and the next 8 frames 4.6 times worse, and lost the wing; one that predicted
+  // them 1.2 times worse still helped the annotator (docs/labelling.md, "A learned prior that extrapolates
+  // badly"). validation_frames 0: no check.
+  int validation_frames = 8;
+  double max_validation_error_ratio = 2;
   gpdm::TrainOptions training{};
 
   // model periodic or gpdm, fps finite and positive, first_fit_frames >= 2, refit_every_frames >= 1,
-  // max_fit_frames >= first_fit_frames, training's.
+  // max_fit_frames >= first_fit_frames, validation_frames >= 0, max_validation_error_ratio > 0, training's.
   util::Status Check() const;
 };
 
@@ -51,8 +60,17 @@ struct FittedOnlinePrior {
   OnlinePriorFit fit;
 };
 
-// Fitted to LatestPoses(poses, options.max_fit_frames), timed. process: the guidance estimator's, whose
-// ProcessSigma is the periodic prior's least process noise per DOF.
+// The RMS error (rad, over the prior's DOFs) of one-frame-ahead predictions of the poses' rows from `first` on,
+// each from the row before: the prior's (its state followed from row 0) and constant velocity's. Only rows with
+// the two frames before them in the poses count.
+struct OneFrameAheadErrors {
+  double prior_rms = 0, constant_velocity_rms = 0;
+  int predictions = 0;
+};
+OneFrameAheadErrors PredictionErrors(const filter::RotationPrior& prior, const FilteredPoses& poses, int first);
+
+// Fitted to LatestPoses(poses, options.max_fit_frames) after its validation (validation_frames), timed.
+// process: the guidance estimator's, whose ProcessSigma is the periodic prior's least process noise per DOF.
 FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options,
                                  const filter::ProcessNoiseOptions& process, const FilteredPoses& poses,
                                  const util::ProgressCallback& progress = {},

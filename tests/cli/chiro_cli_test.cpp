@@ -352,7 +352,7 @@ TEST(ChiroCli, BenchAnnotateLearnsThePriorWhileLabelling) {
   const std::string dir = test::MakeTempDir();
   const CliRun run = Chiro(
       "bench annotate --cameras 6 --seconds 0.3 --rotation gpdm --prior-after-frames 12 "
-      "--prior-every-frames 6 --json " +
+      "--prior-every-frames 6 --prior-validation-frames 0 --json " +
           dir + "/gpdm.json",
       dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -376,6 +376,9 @@ TEST(ChiroCli, BenchAnnotateLearnsThePriorWhileLabelling) {
   const CliRun early = Chiro("bench annotate --rotation periodic --prior-after-frames 1", dir);
   EXPECT_EQ(early.exit_code, 1);
   EXPECT_NE(early.err.find("--prior-after-frames must be at least 2"), std::string::npos) << early.err;
+  const CliRun unchecked = Chiro("bench annotate --rotation periodic --prior-validation-frames -1", dir);
+  EXPECT_EQ(unchecked.exit_code, 1);
+  EXPECT_NE(unchecked.err.find("--prior-validation-frames must be at least 0"), std::string::npos) << unchecked.err;
 }
 
 TEST(ChiroCli, BenchAnnotateOnPixelsReportsWhatAutoLabellingProposed) {

@@ -1,6 +1,6 @@
 // The labelling guidance's flapping prior in the real window, as a person meets it: a GPDM learned in the
-// background once 30 frames are labelled takes over the grid's predictions, the dock says which prior guides,
-// and a GPDM file trained on another trial is loaded through the file dialog.
+// background once 38 frames are labelled (30 to fit, 8 to validate the fit) takes over the grid's predictions, the dock
+// says which prior guides, and a GPDM file trained on another trial is loaded through the file dialog.
 #include <gtest/gtest.h>
 
 #include <QAbstractItemView>
@@ -52,17 +52,17 @@ void AnswerFileDialog(const std::string& path) {
   poll->start(50);
 }
 
-TEST(GuidancePrior, AGpdmLearnedInTheBackgroundGuidesOnceThirtyFramesAreLabelled) {
+TEST(GuidancePrior, AGpdmLearnedInTheBackgroundGuidesOnceThirtyEightFramesAreLabelled) {
   const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo", 4, 0.4, 40);
   MainWindow window;
   TuningDock& dock = test::ShowTuningDock(window, project);
   const GuidancePriorBox& box = *dock.guidance_prior_box();
   EXPECT_EQ(box.choice()->currentText(), "GPDM, learned while labelling") << "the workbench's default";
-  EXPECT_NE(StatusOf(box).find("constant velocity until 30 frames are labelled"), std::string::npos) << StatusOf(box);
-  for (int f = 2; f < 32; ++f) QTest::keyClick(&window, Qt::Key_Right);  // frames 0-31 looked at and left
-  ASSERT_EQ(window.document()->frame(), 32);
+  EXPECT_NE(StatusOf(box).find("constant velocity until 38 frames are labelled"), std::string::npos) << StatusOf(box);
+  for (int f = 2; f < 40; ++f) QTest::keyClick(&window, Qt::Key_Right);  // frames 0-39 looked at and left
+  ASSERT_EQ(window.document()->frame(), 40);
   ASSERT_TRUE(test::WaitUntil([&] { return StatusOf(box).find("Guiding: gpdm:") == 0; }, 60000)) << StatusOf(box);
-  EXPECT_NE(StatusOf(box).find("30 training frames, 48 DOFs, learned while labelling (fit 1, to the frames up to 29)"),
+  EXPECT_NE(StatusOf(box).find("38 training frames, 48 DOFs, learned while labelling (fit 1, to the frames up to 37)"),
             std::string::npos)
       << StatusOf(box);
   ASSERT_TRUE(window.document()->guidance().rotation_prior());

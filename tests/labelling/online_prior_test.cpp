@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "core/labelling/simulated_annotator.h"
@@ -146,11 +147,82 @@ TEST(OnlinePrior, RefusesBadOptionsByName) {
   EXPECT_FALSE(OnlinePriorOptions{.refit_every_frames = 0}.Check().ok());
   EXPECT_FALSE(OnlinePriorOptions{.fps = 0}.Check().ok());
   EXPECT_FALSE((OnlinePriorOptions{.first_fit_frames = 40, .max_fit_frames = 39}.Check().ok()));
+  EXPECT_FALSE(OnlinePriorOptions{.validation_frames = -1}.Check().ok());
+  EXPECT_FALSE(OnlinePriorOptions{.max_validation_error_ratio = 0}.Check().ok());
 }
 
-// The annotator learns a GPDM after 30 frames, as the workbench would, and the wing's first look improves.
+// Predicts every rotation to move on as it did from the frame before: constant velocity, as a prior.
+class VelocityPrior : public filter::RotationPrior {
+ public:
+  explicit VelocityPrior(std::vector<int> dofs) : dofs_(std::move(dofs)) {}
+  std::string Describe() const override { return "velocity"; }
+  const std::vector<int>& dofs() const override { return dofs_; }
+  Eigen::VectorXd InitialState(int, const Eigen::VectorXd& q) const override { return q; }
+  filter::PriorPrediction Predict(int, const Eigen::VectorXd& q, const Eigen::VectorXd& before) const override {
+    const auto n = static_cast<Eigen::Index>(dofs_.size());
+    Eigen::VectorXd next(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int d = dofs_[static_cast<size_t>(i)];
+      next(i) = 2 * q(d) - before(d);
+    }
+    return {next, Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd::Constant(n, 1e-6), q};
+  }
+
+ private:
+  std::vector<int> dofs_;
+};
+
+FilteredPoses TruePoses(const FlightScene& scene) {
+  FilteredPoses poses{.poses = scene.flight.q, .segments = {0}};
+  for (int f = 0; f < scene.flight.q.rows(); ++f) poses.frames.push_back(f);
+  return poses;
+}
+
+TEST(OnlinePrior, PredictionErrorsAreZeroForTheTruthAndEqualForConstantVelocity) {
+  const FlightScene scene = MakeFlightScene({.cameras = 2, .seconds = 0.2});
+  FilteredPoses poses = TruePoses(scene);
+  const OraclePrior oracle(scene);
+  const OneFrameAheadErrors exact = PredictionErrors(oracle, poses, 10);
+  EXPECT_EQ(exact.predictions, static_cast<int>(poses.frames.size()) - 10);
+  EXPECT_LT(exact.prior_rms, 1e-12);
+  EXPECT_GT(exact.constant_velocity_rms, 1e-3) << "the wing accelerates";
+  const OneFrameAheadErrors same = PredictionErrors(VelocityPrior(oracle.dofs()), poses, 2);
+  EXPECT_NEAR(same.prior_rms, same.constant_velocity_rms, 1e-12);
+  // A gap: the two frames after it have no two frames before them.
+  const Eigen::MatrixXd all = poses.poses;
+  const Eigen::Index rows = all.rows();
+  poses.frames.erase(poses.frames.begin() + 12);
+  poses.poses = Eigen::MatrixXd(rows - 1, all.cols());
+  poses.poses << all.topRows(12), all.bottomRows(rows - 13);
+  poses.segments = {0, 12};
+  EXPECT_EQ(PredictionErrors(oracle, poses, 10).predictions, static_cast<int>(poses.frames.size()) - 10 - 2);
+}
+
+// A wing that stops flapping in the last frames: the periodic prior fitted before it would keep flapping.
+TEST(OnlinePrior, RefusesAPriorThatPredictsTheLatestFramesWorseThanConstantVelocity) {
+  const FlightScene scene = MakeFlightScene({.cameras = 2, .seconds = 0.5});
+  const OnlinePriorOptions options{.first_fit_frames = 50, .max_fit_frames = 60};
+  const filter::ProcessNoiseOptions process;
+  const FilteredPoses flapping = TruePoses(scene);
+  const FittedOnlinePrior kept = FitOnlinePrior(scene.bat, options, process, flapping);
+  ASSERT_TRUE(kept.prior) << kept.fit.description;
+  FilteredPoses stopping = flapping;
+  const Eigen::Index rows = stopping.poses.rows();
+  for (Eigen::Index f = rows - options.validation_frames; f < rows; ++f)
+    stopping.poses.row(f) = stopping.poses.row(rows - options.validation_frames - 1);
+  const FittedOnlinePrior refused = FitOnlinePrior(scene.bat, options, process, stopping);
+  EXPECT_FALSE(refused.prior);
+  EXPECT_EQ(refused.fit.first_frame, -1);
+  EXPECT_NE(refused.fit.description.find("worse than constant velocity"), std::string::npos) << refused.fit.description;
+  OnlinePriorOptions unchecked = options;
+  unchecked.validation_frames = 0;
+  EXPECT_TRUE(FitOnlinePrior(scene.bat, unchecked, process, stopping).prior) << "without the check it is taken";
+}
+
+// The annotator learns a GPDM after 38 frames (30 to fit, 8 to validate the fit), as the workbench would, and the
+// wing's first look improves.
 TEST(SimulatedAnnotator, AGpdmLearnedWhileLabellingPredictsTheWingBetterThanConstantVelocity) {
-  const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.4});
+  const FlightScene scene = MakeFlightScene({.cameras = 8, .seconds = 0.6});
   AnnotationResult results[2];
   for (int i = 0; i < 2; ++i) {
     LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), {});
@@ -162,8 +234,9 @@ TEST(SimulatedAnnotator, AGpdmLearnedWhileLabellingPredictsTheWingBetterThanCons
   }
   const AnnotationResult& learned = results[1];
   ASSERT_FALSE(learned.prior_fits.empty());
-  EXPECT_EQ(learned.prior_fits.front().labelled_frames, 30);
-  EXPECT_EQ(learned.prior_fits.front().first_frame, 30) << learned.prior_fits.front().description;
+  const int first_fit = OnlinePriorOptions{}.first_fit_frames;
+  EXPECT_EQ(learned.prior_fits.front().labelled_frames, first_fit);
+  EXPECT_EQ(learned.prior_fits.front().first_frame, first_fit) << learned.prior_fits.front().description;
   EXPECT_GE(learned.prior_fits.size(), 2u) << "refitted every 10 frames more";
   auto wing_first_look_after = [](const AnnotationResult& r, int from) {
     std::vector<double> errors;
@@ -173,7 +246,9 @@ TEST(SimulatedAnnotator, AGpdmLearnedWhileLabellingPredictsTheWingBetterThanCons
     std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
     return errors[errors.size() / 2];
   };
-  EXPECT_LT(wing_first_look_after(learned, 30), 0.8 * wing_first_look_after(results[0], 30));
+  std::printf("wing first look from frame %d: %.3f px learned, %.3f px constant velocity\n", first_fit,
+              wing_first_look_after(learned, first_fit), wing_first_look_after(results[0], first_fit));
+  EXPECT_LT(wing_first_look_after(learned, first_fit), 0.8 * wing_first_look_after(results[0], first_fit));
   EXPECT_EQ(learned.share_beyond_tolerance, 0);
   EXPECT_EQ(learned.missed, 0);
 }
