@@ -38,7 +38,8 @@ RenderedCamera RenderCamera() {
 }
 
 // One gate per iteration, cycling through the camera's markers; the argument is the prediction's standard
-// deviation in pixels (the 99% gate is 3 times that in radius).
+// deviation in pixels (the 99% gate is 3 times that in radius; 20 and 60 are the filter unsure, as on its first
+// frames or when it loses the wing).
 void BM_FindBlobs(benchmark::State& state) {
   const RenderedCamera rendered = RenderCamera();
   const double sigma = static_cast<double>(state.range(0));
@@ -54,7 +55,7 @@ void BM_FindBlobs(benchmark::State& state) {
   state.counters["markers"] = static_cast<double>(rendered.predictions.size());
   state.counters["blobs_per_gate"] = static_cast<double>(found) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_FindBlobs)->Arg(2)->Arg(5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FindBlobs)->Arg(2)->Arg(5)->Arg(20)->Arg(60)->Unit(benchmark::kMicrosecond);
 
 // Every marker's gate searched, the accepted blobs pooled, and one assignment on Mahalanobis cost.
 void BM_SettleCamera(benchmark::State& state) {
