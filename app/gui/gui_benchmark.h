@@ -22,7 +22,7 @@ struct GuiBenchmarkOptions {
   int steps = 40;
   int jumps = 10;
   int clicks = 20;
-  int tracked_frames = 20;
+  int tracked_frames = 60;  // past the flapping prior's first fit (38 labelled frames), which once lost the wing
   unsigned seed = 1;
 };
 
