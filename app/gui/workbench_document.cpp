@@ -61,12 +61,24 @@ WorkbenchDocument::WorkbenchDocument(session::Project project) : project_(std::m
   // would otherwise share them and a jump would show its frames later.
   replay_timer_.setInterval(10);
   connect(&replay_timer_, &QTimer::timeout, this, [this] {
-    for (int k = 0; k < num_cameras(); ++k)
-      if (!loader_->IsSettled(k, frame_)) return;
+    if (!FrameSettled()) return;
     if (!guidance_->ContinueReplay(kReplayFramesPerEvent)) return;
     replay_timer_.stop();
     emit labelsChanged(frame_);
   });
+  // Until the shown frame is settled in every camera, its images pushed out of the cache before the tiles took
+  // them are asked for again: the tiles, the replay and Track forward would wait for them for ever.
+  settle_timer_.setInterval(100);
+  connect(&settle_timer_, &QTimer::timeout, this, [this] {
+    if (FrameSettled()) return settle_timer_.stop();
+    loader_->RequestUnsettled(frame_);
+  });
+}
+
+bool WorkbenchDocument::FrameSettled() const {
+  for (int k = 0; k < num_cameras(); ++k)
+    if (!loader_->IsSettled(k, frame_)) return false;
+  return true;
 }
 
 void WorkbenchDocument::ScheduleReplay() {
@@ -170,6 +182,7 @@ void WorkbenchDocument::SetFrame(int frame) {
   shown_frame_ = frame;
   proposals_ = {};
   loader_->SetCurrentFrame(frame);
+  settle_timer_.start();
   guidance_->BeginFrame(frame);
   ScheduleReplay();
   emit frameChanged(frame);
@@ -387,11 +400,7 @@ const labelling::Proposal* WorkbenchDocument::DoubtfulAt(MarkerIndex marker, Cam
   return nullptr;
 }
 
-bool WorkbenchDocument::FrameReady() const {
-  for (int k = 0; k < num_cameras(); ++k)
-    if (!loader_->IsSettled(k, frame_)) return false;
-  return !guidance_->replay_pending();
-}
+bool WorkbenchDocument::FrameReady() const { return FrameSettled() && !guidance_->replay_pending(); }
 
 bool WorkbenchDocument::ApplyFrameLabels(const std::vector<FrameEdit>& edits) {
   for (const FrameEdit& edit : edits)

@@ -150,6 +150,7 @@ class WorkbenchDocument : public QObject {
   QString MarkerName(int marker) const;
   void Advance();
   void ScheduleReplay();  // continues a pending filter replay between events
+  bool FrameSettled() const;  // every camera's image of the current frame decoded, failed or not filmed
   // The guidance's label of a slot of the current frame made to agree with memory's (after a refused write).
   void SyncGuidance(const LabelKey& key);
 
@@ -167,6 +168,7 @@ class WorkbenchDocument : public QObject {
   labelling::AutoLabelResult proposals_;  // of the current frame
   QUndoStack undo_;
   QTimer replay_timer_;
+  QTimer settle_timer_;  // asks again for the current frame's images pushed out of the cache
   std::unique_ptr<labelling::LabellingSession> guidance_;
   std::unique_ptr<GuidancePrior> guidance_prior_;  // after guidance_: its fit stops before the session goes
   std::unique_ptr<video::FrameLoader> loader_;     // last: its threads stop before the rest goes

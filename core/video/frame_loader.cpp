@@ -103,6 +103,21 @@ bool FrameLoader::Settled(int camera, int frame) const {
   return c.failed[static_cast<size_t>(source_frame)] || cache_.Contains(camera, frame);
 }
 
+void FrameLoader::RequestUnsettledLocked(int frame) {
+  for (int k = 0; k < num_cameras(); ++k) {
+    Camera& camera = cameras_[static_cast<size_t>(k)];
+    if (!Settled(k, frame) && !camera.busy && (camera.pending.empty() || camera.pending.front() != frame)) {
+      camera.pending.push_front(frame);
+    }
+  }
+  work_.notify_all();
+}
+
+void FrameLoader::RequestUnsettled(int frame) {
+  std::lock_guard lock(mutex_);
+  RequestUnsettledLocked(frame);
+}
+
 void FrameLoader::WaitForFrame(int frame) {
   SetCurrentFrame(frame);
   std::unique_lock lock(mutex_);
@@ -111,17 +126,7 @@ void FrameLoader::WaitForFrame(int frame) {
       if (!Settled(k, frame)) return false;
     return true;
   };
-  while (!done_.wait_for(lock, std::chrono::milliseconds(100), settled)) {
-    // A frame decoded and pushed out again before every camera had its own
-    // (a cache smaller than the cameras' windows): ask for it again.
-    for (int k = 0; k < num_cameras(); ++k) {
-      Camera& camera = cameras_[static_cast<size_t>(k)];
-      if (!Settled(k, frame) && !camera.busy && (camera.pending.empty() || camera.pending.front() != frame)) {
-        camera.pending.push_front(frame);
-      }
-    }
-    work_.notify_all();
-  }
+  while (!done_.wait_for(lock, std::chrono::milliseconds(100), settled)) RequestUnsettledLocked(frame);
 }
 
 std::vector<std::string> FrameLoader::errors() const {

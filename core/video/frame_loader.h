@@ -57,6 +57,11 @@ class FrameLoader {
   std::optional<cv::Mat> Get(int camera, int frame);
   // Decoded, failed, or outside the camera's video: nothing more will come for it.
   bool IsSettled(int camera, int frame) const;
+  // Asks again for the frame of every camera that neither has it nor is
+  // decoding it: a frame decoded and pushed out of the cache again before every
+  // camera had its own (the cameras' windows filling the cache) is not asked
+  // for again by itself. For whoever waits on IsSettled; never blocks.
+  void RequestUnsettled(int frame);
   // Makes the frame current and blocks until every camera has it (or failed
   // on it); for scripted screenshots and benchmarks, not for the UI thread.
   void WaitForFrame(int frame);
@@ -76,6 +81,7 @@ class FrameLoader {
   void Work();
   bool Settled(int camera, int frame) const;  // decoded, failed or not filmed; mutex_ held
   void PlanLocked();                          // the current frame and its prefetch window, per camera; mutex_ held
+  void RequestUnsettledLocked(int frame);     // mutex_ held
   // The camera's own frame index of a project frame, or -1 when it did not film it.
   static int SourceFrame(const Camera& camera, int frame);
 

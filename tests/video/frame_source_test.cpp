@@ -186,5 +186,40 @@ TEST(FrameLoader, SettlesWhenTheCacheHoldsLessThanTheWholePrefetch) {
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(loader.Get(k, 29));
 }
 
+// As the workbench waits: it never blocks, it polls IsSettled and asks again for what was pushed out.
+TEST(FrameLoader, AFramePushedOutBeforeEveryCameraHadItIsAskedForAgain) {
+  const std::string dir = test::MakeTempDir();
+  std::vector<std::unique_ptr<FrameSource>> sources;
+  for (int k = 0; k < 3; ++k) {
+    const std::string path =
+        WriteVideo(dir, "c" + std::to_string(k) + ".mp4", 30, cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
+    sources.push_back(VideoFileSource::Open(path).value());
+  }
+  LoaderOptions options;
+  // 24 frames, and jumps back and forth: a frame already cached when it became current can be pushed out before
+  // the tiles take it, and is not asked for again by itself (without RequestUnsettled, frame 4 never settled).
+  options.cache_budget_bytes = 24 * 160 * 96 * 3;
+  FrameLoader loader(std::move(sources), options);
+  const auto settled = [&](int f) {
+    for (int k = 0; k < loader.num_cameras(); ++k)
+      if (!loader.IsSettled(k, f)) return false;
+    return true;
+  };
+  std::vector<int> visits;
+  for (int f = 0; f < 10; ++f) visits.push_back(f);
+  for (int f : {25, 4, 19, 8}) visits.push_back(f);
+  for (int f = 9; f < 30; ++f) visits.push_back(f);
+  for (int f : visits) {
+    loader.SetCurrentFrame(f);
+    int polls = 0;
+    for (; !settled(f) && polls < 6000; ++polls) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (polls % 10 == 9) loader.RequestUnsettled(f);
+    }
+    ASSERT_LT(polls, 6000) << "frame " << f << " never settled";
+    for (int k = 0; k < loader.num_cameras(); ++k) (void)loader.Get(k, f);  // the tiles show it
+  }
+}
+
 }  // namespace
 }  // namespace chiro::video
