@@ -164,7 +164,7 @@ TEST(FrameLoader, FrameOffsetsMapProjectFramesToEachCamerasOwn) {
   EXPECT_FALSE(loader.Get(1, 18));
 }
 
-TEST(FrameLoader, SettlesWhenTheCacheHoldsLessThanTheWholePrefetch) {
+std::vector<std::unique_ptr<FrameSource>> ThreeVideosOf30Frames() {
   const std::string dir = test::MakeTempDir();
   std::vector<std::unique_ptr<FrameSource>> sources;
   for (int k = 0; k < 3; ++k) {
@@ -172,6 +172,11 @@ TEST(FrameLoader, SettlesWhenTheCacheHoldsLessThanTheWholePrefetch) {
         WriteVideo(dir, "c" + std::to_string(k) + ".mp4", 30, cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
     sources.push_back(VideoFileSource::Open(path).value());
   }
+  return sources;
+}
+
+TEST(FrameLoader, SettlesWhenTheCacheHoldsLessThanTheWholePrefetch) {
+  std::vector<std::unique_ptr<FrameSource>> sources = ThreeVideosOf30Frames();
   LoaderOptions options;
   options.cache_budget_bytes = 12 * 160 * 96 * 3;  // 12 frames; the default window wants 3 x 11
   FrameLoader loader(std::move(sources), options);
@@ -188,13 +193,7 @@ TEST(FrameLoader, SettlesWhenTheCacheHoldsLessThanTheWholePrefetch) {
 
 // As the workbench waits: it never blocks, it polls IsSettled and asks again for what was pushed out.
 TEST(FrameLoader, AFramePushedOutBeforeEveryCameraHadItIsAskedForAgain) {
-  const std::string dir = test::MakeTempDir();
-  std::vector<std::unique_ptr<FrameSource>> sources;
-  for (int k = 0; k < 3; ++k) {
-    const std::string path =
-        WriteVideo(dir, "c" + std::to_string(k) + ".mp4", 30, cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
-    sources.push_back(VideoFileSource::Open(path).value());
-  }
+  std::vector<std::unique_ptr<FrameSource>> sources = ThreeVideosOf30Frames();
   LoaderOptions options;
   // 24 frames, and jumps back and forth: a frame already cached when it became current can be pushed out before
   // the tiles take it, and is not asked for again by itself (without RequestUnsettled, frame 4 never settled).
