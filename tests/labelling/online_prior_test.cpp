@@ -173,7 +173,7 @@ class VelocityPrior : public filter::RotationPrior {
 };
 
 FilteredPoses TruePoses(const FlightScene& scene) {
-  FilteredPoses poses{.poses = scene.flight.q, .segments = {0}};
+  FilteredPoses poses{.frames = {}, .poses = scene.flight.q, .segments = {0}};
   for (int f = 0; f < scene.flight.q.rows(); ++f) poses.frames.push_back(f);
   return poses;
 }
