@@ -333,40 +333,36 @@ bool WorkbenchDocument::AcceptPrediction(MarkerIndex marker, CameraIndex camera)
 
 int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   // The predictions are taken as they stand before any of them corrects the filter, and applied with one refresh.
-  std::vector<FrameEdit> before, after;
+  std::vector<FrameEdit> added;
   for (int k = 0; k < num_cameras(); ++k) {
     const LabelKey key = Here(MarkerIndex(marker), CameraIndex(k));
-    std::optional<session::Label> accepted = AcceptedPredictionLabel(key);
-    if (!accepted) continue;
-    before.push_back({key, std::nullopt});
-    after.push_back({key, std::move(accepted)});
+    if (std::optional<session::Label> accepted = AcceptedPredictionLabel(key)) added.push_back({key, accepted});
   }
-  if (after.empty()) return 0;
-  const int accepted = static_cast<int>(after.size());
-  undo_.push(new FrameLabelsCommand(this, frame_, std::move(before), std::move(after),
-                                    tr("Accept %1 in %2 cameras").arg(MarkerName(marker)).arg(accepted)));
-  return accepted;
+  return PushAddedLabels(std::move(added), tr("Accept %1 in %2 cameras").arg(MarkerName(marker)));
 }
 
 int WorkbenchDocument::AcceptTheRest() {
   // As A would take each, but with the predictions as they stand before any of them corrects the filter.
-  std::vector<FrameEdit> before, after;
+  std::vector<FrameEdit> added;
   for (int m = 0; m < num_markers(); ++m) {
     for (int k = 0; k < num_cameras(); ++k) {
       const LabelKey key = Here(MarkerIndex(m), CameraIndex(k));
       if (LabelAt(key)) continue;
       const labelling::Proposal* doubtful = DoubtfulAt(key.marker, key.camera);
       std::optional<session::Label> accepted = doubtful ? LabelOf(key, *doubtful) : AcceptedPredictionLabel(key);
-      if (!accepted) continue;
-      before.push_back({key, std::nullopt});
-      after.push_back({key, std::move(accepted)});
+      if (accepted) added.push_back({key, std::move(accepted)});
     }
   }
-  if (after.empty()) return 0;
-  const int accepted = static_cast<int>(after.size());
-  undo_.push(new FrameLabelsCommand(this, frame_, std::move(before), std::move(after),
-                                    tr("Accept the rest of frame %1 (%2 labels)").arg(frame_).arg(accepted)));
-  return accepted;
+  return PushAddedLabels(std::move(added), tr("Accept the rest of frame %1 (%2 labels)").arg(frame_));
+}
+
+int WorkbenchDocument::PushAddedLabels(std::vector<FrameEdit> added, const QString& text) {
+  if (added.empty()) return 0;
+  std::vector<FrameEdit> before;
+  for (const FrameEdit& edit : added) before.push_back({edit.key, std::nullopt});
+  const int count = static_cast<int>(added.size());
+  undo_.push(new FrameLabelsCommand(this, frame_, std::move(before), std::move(added), text.arg(count)));
+  return count;
 }
 
 const labelling::AutoLabelResult& WorkbenchDocument::AutoLabel() {

@@ -147,6 +147,9 @@ class WorkbenchDocument : public QObject {
                           const labelling::Prediction& prediction);
   // Accepting the slot's shown prediction: its label, or none when the prediction may not be accepted there.
   std::optional<session::Label> AcceptedPredictionLabel(const LabelKey& key);
+  // Labels for slots of this frame that had none, as one undo step (one guidance refresh); text's last
+  // placeholder takes how many. Returns how many.
+  int PushAddedLabels(std::vector<FrameEdit> added, const QString& text);
   QString MarkerName(int marker) const;
   void Advance();
   void ScheduleReplay();  // continues a pending filter replay between events
