@@ -58,17 +58,24 @@ OneFrameAheadErrors PredictionErrors(const filter::RotationPrior& prior, const F
   return errors;
 }
 
-FilteredPoses LatestPoses(const FilteredPoses& poses, int frames) {
-  const auto all = static_cast<int>(poses.frames.size());
-  if (all <= frames) return poses;
-  const int first = all - frames;
+namespace {
+
+// Rows [first, end) of the poses, a segment starting at the first.
+FilteredPoses PoseRows(const FilteredPoses& poses, int first, int end) {
   FilteredPoses out;
-  out.frames.assign(poses.frames.begin() + first, poses.frames.end());
-  out.poses = poses.poses.bottomRows(frames);
+  out.frames.assign(poses.frames.begin() + first, poses.frames.begin() + end);
+  out.poses = poses.poses.middleRows(first, end - first);
   out.segments.push_back(0);
   for (int s : poses.segments)
-    if (s > first) out.segments.push_back(s - first);
+    if (s > first && s < end) out.segments.push_back(s - first);
   return out;
+}
+
+}  // namespace
+
+FilteredPoses LatestPoses(const FilteredPoses& poses, int frames) {
+  const auto all = static_cast<int>(poses.frames.size());
+  return all <= frames ? poses : PoseRows(poses, all - frames, all);
 }
 
 namespace {
@@ -88,17 +95,6 @@ util::Expected<std::shared_ptr<const filter::RotationPrior>> Fit(
   return std::shared_ptr<const filter::RotationPrior>(*prior);
 }
 
-// The poses without their latest `frames` rows.
-FilteredPoses WithoutLatest(const FilteredPoses& poses, int frames) {
-  const int kept = static_cast<int>(poses.frames.size()) - frames;
-  FilteredPoses out;
-  out.frames.assign(poses.frames.begin(), poses.frames.begin() + kept);
-  out.poses = poses.poses.topRows(kept);
-  for (int s : poses.segments)
-    if (s < kept) out.segments.push_back(s);
-  return out;
-}
-
 // Fitted without the latest validation_frames, the prior must predict them with at most max_validation_error_ratio
 // times the RMS error of constant velocity.
 util::Status Validate(const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options,
@@ -109,7 +105,7 @@ util::Status Validate(const kinematics::Skeleton& skeleton, const OnlinePriorOpt
   const std::string validating = "validated on the latest " + std::to_string(options.validation_frames) + " of " +
                                  std::to_string(rows) + " frames: ";
   if (rows - options.validation_frames < 2) return util::Error{validating + "too few frames left to fit"};
-  auto trial = Fit(skeleton, options, process, WithoutLatest(poses, options.validation_frames), {}, cancel);
+  auto trial = Fit(skeleton, options, process, PoseRows(poses, 0, rows - options.validation_frames), {}, cancel);
   if (!trial) return util::Error{validating + trial.error().message};
   const OneFrameAheadErrors errors = PredictionErrors(**trial, poses, rows - options.validation_frames);
   if (errors.predictions == 0 || errors.prior_rms <= options.max_validation_error_ratio * errors.constant_velocity_rms)
