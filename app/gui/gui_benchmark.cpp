@@ -49,6 +49,7 @@ void WaitForPrefetch(MainWindow& window, int frame) {
 }
 
 nlohmann::json Summary(const std::vector<double>& ms) {
+  if (ms.empty()) return {{"count", 0}};
   return {{"median_ms", util::Median(ms)}, {"max_ms", *std::max_element(ms.begin(), ms.end())}, {"count", ms.size()}};
 }
 
@@ -61,6 +62,11 @@ nlohmann::json TrackForwardFigures(MainWindow& window, int frames) {
   doc.SetFrame(std::min(1, doc.num_frames() - 1));
   UntilShownAndPainted(window);
   std::vector<double> frame_ms, auto_label_ms;
+  std::vector<int> labelled, doubtful;
+  QMetaObject::Connection counted = QObject::connect(&track, &TrackForward::progress, [&](int, int, int in_frame) {
+    labelled.push_back(in_frame);
+    doubtful.push_back(doc.proposals().doubtful);
+  });
   int stops = 0;
   double wall_ms = 0;
   while (static_cast<int>(frame_ms.size()) < frames) {
@@ -78,13 +84,16 @@ nlohmann::json TrackForwardFigures(MainWindow& window, int frames) {
     if (end != TrackForward::End::kDoubtful) break;
     ++stops;  // and on from there, as the person presses T again
   }
+  QObject::disconnect(counted);
   doc.undo_stack()->setIndex(undo_index);
   if (frame_ms.empty()) return {{"frames", 0}};
   return {{"frames", frame_ms.size()},
           {"fps", 1000.0 * static_cast<double>(frame_ms.size()) / wall_ms},
           {"frame_median_ms", util::Median(frame_ms)},
           {"auto_label_median_ms", util::Median(auto_label_ms)},
-          {"stops_at_doubtful", stops}};
+          {"stops_at_doubtful", stops},
+          {"labelled_per_frame", labelled},
+          {"doubtful_per_frame", doubtful}};
 }
 
 }  // namespace
@@ -93,6 +102,10 @@ nlohmann::json RunGuiBenchmark(MainWindow& window, const GuiBenchmarkOptions& op
   WorkbenchDocument& doc = *window.document();
   const int frames = doc.num_frames();
   nlohmann::json out = {{"cameras", doc.num_cameras()}, {"frames", frames}};
+  if (options.track_forward_only) {
+    out["track_forward"] = TrackForwardFigures(window, options.tracked_frames);
+    return out;
+  }
 
   // Stepping as a labeller does: look (the prefetch catches up), then step.
   doc.SetFrame(0);

@@ -9,7 +9,10 @@
 //   track_forward  Track forward from the last labelled frame, every frame
 //           stepped to, auto-labelled and shown (the 10 frames/s target); where
 //           it stops at doubtful proposals the benchmark starts it again (they
-//           stay unlabelled); undone afterwards.
+//           stay unlabelled); undone afterwards. With the labels and the
+//           doubtful proposals of each frame, so a lost wing shows as a drop.
+// The workbench runs it on a scratch copy of the project (main.cpp): a run
+// killed before its undo leaves the project as it was.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -23,6 +26,7 @@ struct GuiBenchmarkOptions {
   int jumps = 10;
   int clicks = 20;
   int tracked_frames = 60;  // past the flapping prior's first fit (38 labelled frames), which once lost the wing
+  bool track_forward_only = false;  // from a cold start: nothing stepped to or decoded ahead before
   unsigned seed = 1;
 };
 

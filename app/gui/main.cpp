@@ -1,19 +1,22 @@
 // chirotrack: the ChiroTrack workbench.
 //   chirotrack [PROJECT.chiro | --demo] [--frame N] [--camera K] [--zoom F]
-//              [--screenshot FILE.png [--screenshot-3d FILE.png]] [--benchmark]
+//              [--screenshot FILE.png [--screenshot-3d FILE.png]] [--benchmark [--track-only N]]
 //   chirotrack --doc-tour FOLDER   (the pictures of the tuning and latent guides)
 // --screenshot opens the window, waits until every visible camera shows the
 // frame, saves the whole window as a PNG and exits 0 (2 on failure).
-// --benchmark prints the workbench's timings as JSON (gui_benchmark.h) and exits.
+// --benchmark prints the workbench's timings as JSON (gui_benchmark.h) and exits;
+// it works on a scratch copy of the project, so the project keeps its labels.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
+#include <optional>
 
 #include "app/gui/demo_builder.h"
 #include "app/gui/doc_tour.h"
 #include "app/gui/gui_benchmark.h"
 #include "app/gui/main_window.h"
+#include "app/gui/project_scratch_copy.h"
 #include "app/gui/skeleton_dock.h"
 #include "core/util/allocator.h"
 #include "widgets/vtk_view.h"
@@ -40,9 +43,24 @@ int main(int argc, char** argv) {
   const QCommandLineOption camera("camera", "Show this camera alone (1-based, natural order)", "K");
   const QCommandLineOption zoom("zoom", "Zoom the shown cameras by F about the bat (its labels and predictions)", "F");
   const QCommandLineOption benchmark("benchmark", "Print step, play, jump and click timings as JSON, then exit");
-  parser.addOptions({demo, frame, screenshot, screenshot_3d, camera, zoom, benchmark, doc_tour});
+  const QCommandLineOption track_only(
+      "track-only", "With --benchmark: time Track forward alone, for N frames, from a cold start", "N");
+  parser.addOptions({demo, frame, screenshot, screenshot_3d, camera, zoom, benchmark, track_only, doc_tour});
   parser.process(app);
 
+  chiro::gui::GuiBenchmarkOptions benchmark_options;
+  if (parser.isSet(track_only)) {
+    bool number = false;
+    benchmark_options.tracked_frames = parser.value(track_only).toInt(&number);
+    if (!number || benchmark_options.tracked_frames < 1) {
+      std::fprintf(stderr, "chirotrack: --track-only wants a number of frames >= 1, not '%s'\n",
+                   qPrintable(parser.value(track_only)));
+      return 2;
+    }
+    benchmark_options.track_forward_only = true;
+  }
+
+  std::optional<chiro::gui::ProjectScratchCopy> benchmark_copy;  // outlives the window, which closes it
   chiro::gui::MainWindow window;
   if (parser.isSet(doc_tour)) return chiro::gui::RunDocTour(window, parser.value(doc_tour));
   const bool scripted = parser.isSet(screenshot) || parser.isSet(benchmark);
@@ -51,6 +69,15 @@ int main(int argc, char** argv) {
   if (parser.isSet(demo)) {
     project = chiro::gui::EnsureDemoWithProgress(&window);
     if (project.isEmpty()) return 2;
+  }
+  if (parser.isSet(benchmark) && !project.isEmpty()) {
+    benchmark_copy.emplace(project);
+    if (benchmark_copy->path().isEmpty()) {
+      std::fprintf(stderr, "chirotrack: cannot copy the project for the benchmark: %s\n",
+                   qPrintable(benchmark_copy->error()));
+      return 2;
+    }
+    project = benchmark_copy->path();
   }
   window.show();
   if (!project.isEmpty() && !window.OpenProject(project) && scripted) return 2;
@@ -62,7 +89,7 @@ int main(int argc, char** argv) {
   if (!scripted) return QApplication::exec();
   if (parser.isSet(benchmark)) {
     if (!window.document()) return 2;
-    std::printf("%s\n", chiro::gui::RunGuiBenchmark(window).dump(2).c_str());
+    std::printf("%s\n", chiro::gui::RunGuiBenchmark(window, benchmark_options).dump(2).c_str());
     return 0;
   }
 

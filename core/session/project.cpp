@@ -322,6 +322,13 @@ util::Expected<int> Project::ImportLabels(const camera::PointTracks2d& tracks, L
   return imported;
 }
 
+util::Status Project::CopyTo(const std::string& path) const {
+  if (fs::exists(path)) return Error{path + ": exists already; a project copy does not overwrite it"};
+  auto statement = db_.Prepare("VACUUM INTO ?1");
+  if (!statement) return statement.error();
+  return statement->Bind(1, path).Run();
+}
+
 util::Status Project::SetSetting(const std::string& key, const std::string& json) {
   auto statement = db_.Prepare("INSERT OR REPLACE INTO settings(key, value) VALUES (?1, ?2)");
   if (!statement) return statement.error();

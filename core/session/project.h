@@ -80,6 +80,9 @@ class Project {
   std::string ResolvedPath(const CameraSource& source) const;
   // Project frames: the longest camera's frames after its offset.
   int num_frames() const;
+  // A consistent copy of the whole file at `path` (SQLite's VACUUM INTO), while it stays open; refuses to
+  // overwrite. Sources stay relative, so a copy beside the original finds the same videos.
+  util::Status CopyTo(const std::string& path) const;
 
   // A new calibration of the same cameras (the self-calibration wizard's): one camera per source, in the
   // project's order, each taking the project's camera name. The one before is kept in the file (meta

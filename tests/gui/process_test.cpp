@@ -1,11 +1,14 @@
-// chirotrack as a process: the scripted screenshot, and a SIGKILL in the
-// middle of labelling that must lose no committed label.
+// chirotrack as a process: the scripted screenshot, the benchmark on a scratch
+// copy, and a SIGKILL in the middle of labelling that must lose no committed
+// label.
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <QImage>
 #include <QProcess>
 #include <QRegularExpression>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "core/session/project.h"
 #include "tests/gui/gui_test_support.h"
@@ -40,6 +43,37 @@ TEST(ChirotrackProcess, ABadProjectExitsWithAMessageInsteadOfACrash) {
   EXPECT_EQ(app.exitStatus(), QProcess::NormalExit);
   EXPECT_EQ(app.exitCode(), 2);
   EXPECT_TRUE(app.readAllStandardError().contains("p.chiro"));
+}
+
+TEST(ChirotrackProcess, TheBenchmarkTracksAScratchCopyAndLeavesTheProjectAsItWas) {
+  const std::string dir = test::MakeTempDir();
+  const std::string project = test::MakeSmallDemo(dir + "/demo");
+  const int labels_before = *session::Project::Open(project)->CountLabels();
+  QProcess app;
+  app.start(CHIROTRACK_PATH, {QString::fromStdString(project), "--benchmark", "--track-only", "4"});
+  ASSERT_TRUE(app.waitForFinished(120000)) << "chirotrack did not exit";
+  ASSERT_EQ(app.exitCode(), 0) << app.readAllStandardError().toStdString();
+  const nlohmann::json out = nlohmann::json::parse(app.readAllStandardOutput().toStdString());
+  const nlohmann::json& track = out.at("track_forward");
+  EXPECT_FALSE(out.contains("step")) << "--track-only times Track forward alone";
+  EXPECT_EQ(track.at("frames"), 4);
+  ASSERT_EQ(track.at("labelled_per_frame").size(), 4u);
+  EXPECT_GT(track.at("labelled_per_frame").back().get<int>(), 0) << track.dump();
+  EXPECT_EQ(track.at("doubtful_per_frame").size(), 4u);
+
+  EXPECT_EQ(*session::Project::Open(project)->CountLabels(), labels_before);
+  std::vector<std::string> left;
+  for (const auto& entry : std::filesystem::directory_iterator(dir + "/demo"))
+    if (entry.path().filename().string().find("scratch") != std::string::npos) left.push_back(entry.path());
+  EXPECT_TRUE(left.empty()) << left.front();
+}
+
+TEST(ChirotrackProcess, ABadTrackOnlyCountExitsWithAMessage) {
+  QProcess app;
+  app.start(CHIROTRACK_PATH, {"--demo", "--benchmark", "--track-only", "many"});
+  ASSERT_TRUE(app.waitForFinished(60000));
+  EXPECT_EQ(app.exitCode(), 2);
+  EXPECT_TRUE(app.readAllStandardError().contains("--track-only wants a number of frames"));
 }
 
 TEST(ChirotrackProcess, SigkillWhileLabellingLosesNoCommittedLabel) {

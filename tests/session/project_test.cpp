@@ -154,6 +154,24 @@ TEST(Project, LabelsKeepProvenanceAndTimeAndCanBeReplacedOrRemoved) {
   EXPECT_FALSE(project->SetLabel({Key(3, 0, 0), {NAN, 1}, LabelProvenance::kManual, ""}));
 }
 
+TEST(Project, ACopyHasEveryLabelAndItsEditsLeaveTheOriginalAlone) {
+  const std::string dir = test::MakeTempDir();
+  auto original = Project::Create(dir + "/p.chiro", MakeSetup(dir));
+  ASSERT_TRUE(original) << original.error().message;
+  ASSERT_TRUE(original->SetLabel({Key(1, 3, 0), {10, 20}, LabelProvenance::kManual, ""}));
+  ASSERT_TRUE(original->CopyTo(dir + "/copy.chiro"));  // while the original is open, its last label in the WAL
+  auto copy = Project::Open(dir + "/copy.chiro");
+  ASSERT_TRUE(copy) << copy.error().message;
+  EXPECT_EQ(copy->sources().size(), 3u);
+  EXPECT_EQ(copy->AllLabels()->Get(Key(1, 3, 0)), Eigen::Vector2d(10, 20));
+  ASSERT_TRUE(copy->SetLabel({Key(2, 3, 0), {11, 21}, LabelProvenance::kManual, ""}));
+  EXPECT_EQ(*copy->CountLabels(), 2);
+  EXPECT_EQ(*original->CountLabels(), 1);
+  const util::Status again = original->CopyTo(dir + "/copy.chiro");
+  ASSERT_FALSE(again);
+  EXPECT_NE(again.error().message.find("exists already"), std::string::npos) << again.error().message;
+}
+
 TEST(Project, AppliesAFramesEditsInOneTransactionAllOrNone) {
   const std::string dir = test::MakeTempDir();
   auto project = Project::Create(dir + "/p.chiro", MakeSetup(dir));
