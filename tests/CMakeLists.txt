@@ -68,6 +68,7 @@ add_executable(chiro_tests
   session/project_test.cpp
   demo/demo_project_test.cpp
   video/frame_source_test.cpp
+  video/frame_allocator_test.cpp
   video/blob_centroid_test.cpp
   video/blob_search_test.cpp
   synth/flight_video_test.cpp

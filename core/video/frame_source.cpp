@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/video/frame_allocator.h"
 #include "core/video/source_probe.h"
 
 namespace chiro::video {
@@ -35,6 +36,7 @@ util::Status VideoFileSource::ReadInto(int frame, cv::Mat& image) {
                    std::to_string(reported)};
     }
   }
+  if (image.empty()) image.allocator = HugePageFrameAllocator();  // the decoder's copy allocates with it
   if (!capture_.read(image) || image.empty()) {
     next_frame_ = -1;  // unknown: seek on the next read
     return Error{path_ + ": frame " + std::to_string(frame) + " could not be decoded"};
