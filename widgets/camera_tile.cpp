@@ -63,6 +63,11 @@ void CameraTile::SetOverlay(TileOverlay overlay) {
   update();
 }
 
+void CameraTile::SetNextClick(std::optional<ClickHint> hint) {
+  overlay_.next_click = std::move(hint);
+  update();
+}
+
 void CameraTile::SetAdjust(const ImageAdjust& adjust) {
   if (adjust == adjust_) return;
   adjust_ = adjust;

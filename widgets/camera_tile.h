@@ -32,6 +32,7 @@ class CameraTile : public QWidget {
   void SetLoading(bool loading);
   void SetHeader(const QString& title, const QString& detail);
   void SetOverlay(TileOverlay overlay);
+  void SetNextClick(std::optional<ClickHint> hint);  // the overlay otherwise as it was
   void SetAdjust(const ImageAdjust& adjust);
   void SetMagnifier(bool on);
   void ResetView();

@@ -227,6 +227,11 @@ void MainWindow::RefreshOverlays() {
   follower_.Follow(*grid_);
 }
 
+void MainWindow::RefreshNextClick() {
+  next_click_ = show_.next_click ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
+  for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->SetNextClick(ClickHintIn(*document_, next_click_, k));
+}
+
 void MainWindow::RefreshMarkerStatus() {
   std::vector<widgets::MarkerStatus> status(static_cast<size_t>(document_->num_markers()));
   const int frame = document_->frame();

@@ -87,6 +87,7 @@ class MainWindow : public QMainWindow {
   void ShowFrame(int frame);
   void RefreshTileImage(int camera);
   void RefreshOverlays();
+  void RefreshNextClick();  // only the next-best click, on this frame's overlays
   void RefreshMarkerStatus();
   void RefreshTitle();
   void Report(const QString& title, const QString& message);

@@ -45,10 +45,15 @@ void MainWindow::BuildTrackingBar() {
     track_bar_->setValue(done);
     track_bar_->setFormat(tr("Track forward: frame %1, %2 labelled").arg(frame).arg(labelled));
   });
-  connect(track_, &TrackForward::finished, this, [this](TrackForward::End, const QString& message) {
+  connect(track_, &TrackForward::finished, this, [this](TrackForward::End end, const QString& message) {
     track_bar_->hide();
     track_cancel_->hide();
-    RefreshOverlays();  // the next-best click, held back while it ran
+    if (end == TrackForward::End::kStopped) {  // perhaps on a frame it stepped to and did not label: all of it
+      RefreshOverlays();
+      RefreshMarkerStatus();
+    } else {
+      RefreshNextClick();  // the last frame's auto labels rebuilt the rest (labelsChanged)
+    }
     status_->setText(message);
   });
 }

@@ -12,6 +12,13 @@ QColor MarkerColour(const kinematics::Skeleton& skeleton, int marker) {
   return QColor(c[0], c[1], c[2]);
 }
 
+std::optional<widgets::ClickHint> ClickHintIn(const WorkbenchDocument& document,
+                                              const std::optional<labelling::ClickSuggestion>& next_click, int camera) {
+  if (!next_click || next_click->camera.value != camera) return std::nullopt;
+  const labelling::Prediction& p = document.PredictionAt(next_click->marker, next_click->camera);
+  return widgets::ClickHint{next_click->marker.value, p.mean_px, next_click->gain_nats};
+}
+
 std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& document,
                                                     const widgets::OverlayVisibility& show,
                                                     const std::optional<labelling::ClickSuggestion>& next_click) {
@@ -54,10 +61,7 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
                                   QString::fromUtf8(labelling::ProposalReasonText(p.reason)),
                                   labelling::ProposesHidden(p)});
     }
-    if (next_click && next_click->camera.value == camera) {
-      const labelling::Prediction& p = document.PredictionAt(next_click->marker, next_click->camera);
-      overlay.next_click = widgets::ClickHint{next_click->marker.value, p.mean_px, next_click->gain_nats};
-    }
+    overlay.next_click = ClickHintIn(document, next_click, camera);
     const camera::Camera& here = cameras[static_cast<size_t>(camera)];
     std::optional<Eigen::Vector2d> label_here;
     for (const camera::PixelObservation& observation : seen) {

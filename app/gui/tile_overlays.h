@@ -21,6 +21,10 @@ std::vector<widgets::TileOverlay> BuildTileOverlays(const WorkbenchDocument& doc
                                                     const widgets::OverlayVisibility& show,
                                                     const std::optional<labelling::ClickSuggestion>& next_click);
 
+// next_click's hint for that camera's tile: none unless it is in that camera.
+std::optional<widgets::ClickHint> ClickHintIn(const WorkbenchDocument& document,
+                                              const std::optional<labelling::ClickSuggestion>& next_click, int camera);
+
 QColor MarkerColour(const kinematics::Skeleton& skeleton, int marker);
 
 }  // namespace chiro::gui

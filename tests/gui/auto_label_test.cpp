@@ -128,6 +128,9 @@ TEST_F(AutoLabelling, TrackForwardLabelsFrameAfterFrameStopsAtTheFirstDoubtAndOn
   EXPECT_EQ(window_.track_forward()->frames_done(), stopped - kKeptFrames + 1);
   EXPECT_TRUE(window_.status_text().contains("doubtful")) << window_.status_text().toStdString();
   ASSERT_FALSE(doc_->proposals().DoubtOrder().empty()) << "it stops where a proposal is doubtful";
+  ASSERT_TRUE(window_.next_click()) << "held back while it ran, the next-best click is suggested at the stop";
+  for (int k = 0; k < kCameras; ++k)
+    EXPECT_EQ(tile(k)->overlay().next_click.has_value(), k == window_.next_click()->camera.value) << "tile " << k;
   for (int f = kKeptFrames; f < stopped; ++f) {
     int wrong = 0;
     const int labelled = Count(f, camera::LabelProvenance::kAuto, &wrong);
