@@ -1,6 +1,7 @@
 #include "core/video/frame_allocator.h"
 
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <new>
@@ -12,19 +13,24 @@ constexpr size_t kHugePage = size_t{2} << 20;
 
 size_t RoundUp(size_t bytes, size_t to) { return (bytes + to - 1) / to * to; }
 
-// A 2 MiB-aligned mapping of `bytes` (a multiple of 2 MiB): map one page more and trim both ends.
-void* MapAligned(size_t bytes) {
-  const size_t mapped = bytes + kHugePage;
+size_t MappedBytes(size_t bytes) { return RoundUp(bytes, static_cast<size_t>(sysconf(_SC_PAGESIZE))); }
+
+// A 2 MiB-aligned mapping of `bytes`: map one huge page more and trim both ends. Only its whole 2 MiB are advised
+// for huge pages: the rest, in ordinary pages, keeps the frame's memory its own size (a 1280x720 frame in two huge
+// pages would take 4 MiB for its 2.64).
+void* MapFrame(size_t bytes) {
+  const size_t used = MappedBytes(bytes), mapped = used + kHugePage;
   void* raw = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
   const auto start = reinterpret_cast<uintptr_t>(raw);
   const uintptr_t aligned = RoundUp(start, kHugePage);
   if (aligned > start) munmap(raw, aligned - start);
-  const uintptr_t end = start + mapped, used_end = aligned + bytes;
+  const uintptr_t end = start + mapped, used_end = aligned + used;
   if (end > used_end) munmap(reinterpret_cast<void*>(used_end), end - used_end);
   void* data = reinterpret_cast<void*>(aligned);
 #ifdef MADV_HUGEPAGE
-  madvise(data, bytes, MADV_HUGEPAGE);  // advice only: refused, the pages are ordinary ones
+  if (const size_t whole = bytes / kHugePage * kHugePage; whole > 0)
+    madvise(data, whole, MADV_HUGEPAGE);  // advice only: refused, the pages are ordinary ones
 #endif
   return data;
 }
@@ -52,7 +58,7 @@ class HugePageAllocator final : public cv::MatAllocator {
       u->data = u->origdata = static_cast<uchar*>(data0);
       u->flags |= cv::UMatData::USER_ALLOCATED;
     } else {
-      u->data = u->origdata = static_cast<uchar*>(MapAligned(RoundUp(total, kHugePage)));
+      u->data = u->origdata = static_cast<uchar*>(MapFrame(total));
     }
     return u;
   }
@@ -62,7 +68,7 @@ class HugePageAllocator final : public cv::MatAllocator {
   void deallocate(cv::UMatData* u) const override {
     if (!u) return;
     CV_Assert(u->urefcount == 0 && u->refcount == 0);
-    if (!(u->flags & cv::UMatData::USER_ALLOCATED)) munmap(u->origdata, RoundUp(u->size, kHugePage));
+    if (!(u->flags & cv::UMatData::USER_ALLOCATED)) munmap(u->origdata, MappedBytes(u->size));
     delete u;
   }
 };

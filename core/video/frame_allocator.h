@@ -3,10 +3,11 @@
 // Until the frame cache is full, every decoded frame lands in memory the
 // process touches for the first time. With 4 KiB pages a 1280x720 frame costs
 // 675 page faults, and on virtual machines those faults cost more than the
-// decoding (docs/video.md). Each frame here is its own mapping, aligned to and
-// rounded up to 2 MiB and advised for transparent huge pages: two faults a
-// frame where the kernel grants them, and where it does not (THP "never"),
-// ordinary pages as before.
+// decoding (docs/video.md). Each frame here is its own mapping, aligned to
+// 2 MiB, whose whole 2 MiB are advised for transparent huge pages: a 1280x720
+// frame costs one fault for its first 2 MiB and 163 for the rest, where the
+// kernel grants huge pages, and where it does not (THP "never") ordinary pages
+// as before. The memory is the frame's size, rounded up to 4 KiB.
 #pragma once
 
 #include <opencv2/core/mat.hpp>
