@@ -220,6 +220,7 @@ void MainWindow::RefreshOverlays() {
   const bool suggest = show_.next_click && !(track_ && track_->running());
   next_click_ = suggest ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
   std::vector<widgets::TileOverlay> overlays = BuildTileOverlays(*document_, show_, next_click_);
+  overlay_frame_ = document_->frame();
   for (int k = 0; k < grid_->count(); ++k) {
     grid_->tile(k)->SetOverlay(std::move(overlays[static_cast<size_t>(k)]));
     RefreshTileImage(k);  // the header counts labels

@@ -129,6 +129,7 @@ class MainWindow : public QMainWindow {
   QPushButton* track_cancel_ = nullptr;
   int doubt_cursor_ = -1;  // into this frame's DoubtOrder(), of the proposal N selected last
   std::optional<labelling::ClickSuggestion> next_click_;  // drawn in its tile; G goes to it
+  int overlay_frame_ = -1;  // the frame the tiles' overlays were built for (Track forward leaves them behind)
   widgets::OverlayVisibility show_;
   BatFollower follower_;
   QTimer play_timer_;

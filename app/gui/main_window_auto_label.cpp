@@ -45,14 +45,14 @@ void MainWindow::BuildTrackingBar() {
     track_bar_->setValue(done);
     track_bar_->setFormat(tr("Track forward: frame %1, %2 labelled").arg(frame).arg(labelled));
   });
-  connect(track_, &TrackForward::finished, this, [this](TrackForward::End end, const QString& message) {
+  connect(track_, &TrackForward::finished, this, [this](TrackForward::End, const QString& message) {
     track_bar_->hide();
     track_cancel_->hide();
-    if (end == TrackForward::End::kStopped) {  // perhaps on a frame it stepped to and did not label: all of it
+    if (overlay_frame_ == document_->frame()) {
+      RefreshNextClick();  // the frame's auto labels rebuilt the rest (labelsChanged)
+    } else {               // a frame it stepped to and did not label, or one the person went to meanwhile
       RefreshOverlays();
       RefreshMarkerStatus();
-    } else {
-      RefreshNextClick();  // the last frame's auto labels rebuilt the rest (labelsChanged)
     }
     status_->setText(message);
   });

@@ -52,14 +52,11 @@ class HugePageAllocator final : public cv::MatAllocator {
       }
       total *= static_cast<size_t>(sizes[i]);
     }
+    uchar* data = data0 ? static_cast<uchar*>(data0) : static_cast<uchar*>(MapFrame(total));  // before new: it throws
     auto* u = new cv::UMatData(this);
     u->size = total;
-    if (data0) {
-      u->data = u->origdata = static_cast<uchar*>(data0);
-      u->flags |= cv::UMatData::USER_ALLOCATED;
-    } else {
-      u->data = u->origdata = static_cast<uchar*>(MapFrame(total));
-    }
+    u->data = u->origdata = data;
+    if (data0) u->flags |= cv::UMatData::USER_ALLOCATED;
     return u;
   }
 
@@ -76,8 +73,8 @@ class HugePageAllocator final : public cv::MatAllocator {
 }  // namespace
 
 cv::MatAllocator* HugePageFrameAllocator() {
-  static HugePageAllocator allocator;
-  return &allocator;
+  static HugePageAllocator* const allocator = new HugePageAllocator;  // never destroyed: frames may outlive statics
+  return allocator;
 }
 
 }  // namespace chiro::video

@@ -251,10 +251,14 @@ TEST_F(AutoLabelling, CtrlShiftAAcceptsEveryDoubtfulProposalAndShownPredictionLe
     if (e.provenance == camera::LabelProvenance::kAcceptedPrediction) {
       EXPECT_TRUE(label->provenance == e.provenance || label->provenance == camera::LabelProvenance::kSnapped)
           << "marker " << e.m << " camera " << e.k;
-      if (label->provenance == e.provenance) EXPECT_EQ(label->px, e.px);
+      if (label->provenance == e.provenance) {
+        EXPECT_EQ(label->px, e.px);
+      }
     } else {
       EXPECT_EQ(label->provenance, e.provenance) << "marker " << e.m << " camera " << e.k;
-      if (e.provenance == camera::LabelProvenance::kAuto) EXPECT_EQ(label->px, e.px);
+      if (e.provenance == camera::LabelProvenance::kAuto) {
+        EXPECT_EQ(label->px, e.px);
+      }
     }
   }
   EXPECT_TRUE(window_.status_text().startsWith(QString("Accepted %1 labels").arg(expected.size())))
@@ -305,6 +309,27 @@ TEST_F(AutoLabelling, TheNextBestClickIsDrawnInOneTileAndGGoesThere) {
   QTest::keyClick(&window_, Qt::Key_G, Qt::ShiftModifier);  // View > Next-best click off
   EXPECT_FALSE(window_.next_click());
   for (int k = 0; k < kCameras; ++k) EXPECT_FALSE(tile(k)->overlay().next_click) << "tile " << k;
+}
+
+// Frames can be changed while it runs, and it builds no overlays for a frame until it has labelled it: where it
+// ends on a frame the person went to, that frame's overlays are built then (here the last frame, so it ends at once).
+TEST_F(AutoLabelling, TrackForwardEndingOnAFrameThePersonWentToShowsThatFramesOverlays) {
+  const int last = doc_->num_frames() - 1;
+  doc_->SetFrame(kKeptFrames - 1);
+  ASSERT_TRUE(WaitUntil([&] { return window_.VisibleFramesShown(); }));
+  for (int k = 0; k < kCameras; ++k) ASSERT_FALSE(tile(k)->overlay().labels.empty()) << "frame 2 is labelled";
+  QTest::keyClick(&window_, Qt::Key_T);
+  ASSERT_TRUE(window_.track_forward()->running());
+  doc_->SetFrame(last);
+  ASSERT_TRUE(WaitUntil([&] { return !window_.track_forward()->running(); }));
+  EXPECT_EQ(doc_->frame(), last);
+  EXPECT_EQ(window_.track_forward()->frames_done(), 0);
+  for (int k = 0; k < kCameras; ++k) {
+    EXPECT_TRUE(tile(k)->overlay().labels.empty()) << "tile " << k << " shows frame 2's labels on frame " << last;
+    int shown = 0;
+    for (int m = 0; m < doc_->num_markers(); ++m) shown += doc_->PredictionAt(MarkerIndex(m), CameraIndex(k)).shown;
+    EXPECT_EQ(static_cast<int>(tile(k)->overlay().predictions.size()), shown) << "tile " << k;
+  }
 }
 
 TEST_F(AutoLabelling, EscStopsTrackForward) {

@@ -44,24 +44,35 @@ TEST(HugePageFrameAllocator, GivesAlignedFramesWithOpenCvsLayoutAndUnmapsTheLast
   EXPECT_FALSE(Mapped(last));
 }
 
+// 720p, so a frame spans a huge page and ordinary ones; decoded into a new buffer, then into the same one again as
+// the cache's spares are.
 TEST(HugePageFrameAllocator, VideoFramesAreDecodedIntoItAsOpenCvDecodesThem) {
   const std::string path = test::MakeTempDir() + "/noise.mp4";
   {
-    cv::VideoWriter writer(path, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), 120, cv::Size(320, 180));
+    cv::VideoWriter writer(path, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), 120, cv::Size(1280, 720));
     ASSERT_TRUE(writer.isOpened());
-    cv::Mat image(180, 320, CV_8UC3);
-    for (int f = 0; f < 5; ++f) writer.write((cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(256)), image));
+    cv::Mat image(720, 1280, CV_8UC3);
+    for (int f = 0; f < 3; ++f) writer.write((cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(256)), image));
   }
   auto source = VideoFileSource::Open(path);
   ASSERT_TRUE(source) << source.error().message;
   cv::VideoCapture capture(path, cv::CAP_FFMPEG);
-  for (int f = 0; f < 5; ++f) {
-    cv::Mat ours, theirs;
-    ASSERT_TRUE((*source)->ReadInto(f, ours)) << f;
+  cv::Mat reused;
+  for (int f = 0; f < 3; ++f) {
+    cv::Mat fresh, theirs;
+    ASSERT_TRUE((*source)->ReadInto(f, fresh)) << f;
     ASSERT_TRUE(capture.read(theirs)) << f;
-    EXPECT_EQ(ours.u->currAllocator, HugePageFrameAllocator()) << f;
-    ASSERT_EQ(ours.size(), theirs.size());
-    EXPECT_EQ(cv::norm(ours, theirs, cv::NORM_INF), 0) << f;
+    EXPECT_EQ(fresh.u->currAllocator, HugePageFrameAllocator()) << f;
+    ASSERT_EQ(fresh.size(), theirs.size());
+    EXPECT_EQ(cv::norm(fresh, theirs, cv::NORM_INF), 0) << f;
+    if (f == 0) {
+      reused = fresh;
+      continue;
+    }
+    const uchar* buffer = reused.data;
+    ASSERT_TRUE((*source)->ReadInto(f, reused)) << f;
+    EXPECT_EQ(reused.data, buffer) << "decoded into the buffer it was given, frame " << f;
+    EXPECT_EQ(cv::norm(reused, theirs, cv::NORM_INF), 0) << f;
   }
 }
 
