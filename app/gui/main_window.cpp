@@ -216,9 +216,7 @@ void MainWindow::RefreshTileImage(int camera) {
 
 void MainWindow::RefreshOverlays() {
   if (!document_) return;
-  // Not while Track forward runs: nobody clicks then, and it costs every frame a few milliseconds.
-  const bool suggest = show_.next_click && !(track_ && track_->running());
-  next_click_ = suggest ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
+  next_click_ = SuggestedClick();
   std::vector<widgets::TileOverlay> overlays = BuildTileOverlays(*document_, show_, next_click_);
   overlay_frame_ = document_->frame();
   for (int k = 0; k < grid_->count(); ++k) {
@@ -228,8 +226,14 @@ void MainWindow::RefreshOverlays() {
   follower_.Follow(*grid_);
 }
 
+std::optional<labelling::ClickSuggestion> MainWindow::SuggestedClick() const {
+  // Not while Track forward runs: nobody clicks then, and it costs every frame a few milliseconds.
+  const bool suggest = show_.next_click && !(track_ && track_->running());
+  return suggest ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
+}
+
 void MainWindow::RefreshNextClick() {
-  next_click_ = show_.next_click ? labelling::SuggestNextClick(document_->guidance()) : std::nullopt;
+  next_click_ = SuggestedClick();
   for (int k = 0; k < grid_->count(); ++k) grid_->tile(k)->SetNextClick(ClickHintIn(*document_, next_click_, k));
 }
 

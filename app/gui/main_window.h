@@ -88,6 +88,7 @@ class MainWindow : public QMainWindow {
   void RefreshTileImage(int camera);
   void RefreshOverlays();
   void RefreshNextClick();  // only the next-best click, on this frame's overlays
+  std::optional<labelling::ClickSuggestion> SuggestedClick() const;  // none where hidden or while tracking
   void RefreshMarkerStatus();
   void RefreshTitle();
   void Report(const QString& title, const QString& message);
