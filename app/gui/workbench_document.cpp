@@ -336,7 +336,8 @@ int WorkbenchDocument::AcceptPredictionEverywhere(int marker) {
   std::vector<FrameEdit> added;
   for (int k = 0; k < num_cameras(); ++k) {
     const LabelKey key = Here(MarkerIndex(marker), CameraIndex(k));
-    if (std::optional<session::Label> accepted = AcceptedPredictionLabel(key)) added.push_back({key, accepted});
+    if (std::optional<session::Label> accepted = AcceptedPredictionLabel(key))
+      added.push_back({key, std::move(accepted)});
   }
   return PushAddedLabels(std::move(added), tr("Accept %1 in %2 cameras").arg(MarkerName(marker)));
 }
