@@ -78,7 +78,8 @@ struct Round {
 std::vector<Proposal> SearchAllCameras(const LabellingSession& session, const std::vector<cv::Mat>& images,
                                        const AutoLabelOptions& options, const Round& round,
                                        const std::vector<int>& group_of_marker,
-                                       std::vector<std::optional<ProposalGate>>& searched) {
+                                       std::vector<std::optional<ProposalGate>>& searched,
+                                       std::vector<std::vector<SeenBlob>>& seen_blobs) {
   std::vector<std::vector<Proposal>> per_camera(images.size());
   util::ParallelFor(images.size(), options.threads, [&](size_t k) {
     if (images[k].empty()) return;
@@ -92,7 +93,7 @@ std::vector<Proposal> SearchAllCameras(const LabellingSession& session, const st
     }
     if (!any) return;
     per_camera[k] = ProposeInCamera(images[k], CameraIndex(static_cast<int>(k)), gates,
-                                    MarkersInView(session, static_cast<int>(k)), options, round.number);
+                                    MarkersInView(session, static_cast<int>(k)), options, round.number, &seen_blobs[k]);
   });
   std::vector<Proposal> found;
   for (const std::vector<Proposal>& in_camera : per_camera)
@@ -167,8 +168,10 @@ std::vector<int> GroupOfMarker(const kinematics::Skeleton& skeleton) {
 // labelled nothing.
 bool RunRound(LabellingSession& session, const std::vector<cv::Mat>& images, const AutoLabelOptions& options,
               const Round& round, const std::vector<int>& group_of_marker,
-              std::vector<std::optional<ProposalGate>>& searched, std::vector<std::optional<Proposal>>& last) {
-  std::vector<Proposal> found = SearchAllCameras(session, images, options, round, group_of_marker, searched);
+              std::vector<std::optional<ProposalGate>>& searched, std::vector<std::vector<SeenBlob>>& seen_blobs,
+              std::vector<std::optional<Proposal>>& last) {
+  std::vector<Proposal> found =
+      SearchAllCameras(session, images, options, round, group_of_marker, searched, seen_blobs);
   CheckRound(session, found, options);
   DoubtWhileSettling(session, found, options);
   std::vector<FrameLabel> labels;
@@ -269,6 +272,7 @@ const char* ProposalReasonText(ProposalReason reason) {
     case ProposalReason::kSharedBlob: return "another marker's gate holds the same blob";
     case ProposalReason::kCrowdedGate: return "another blob in the gate is nearly as likely";
     case ProposalReason::kFarInGate: return "the blob lies far out in the gate, not where the marker is expected";
+    case ProposalReason::kFaintBlob: return "the blob is much fainter than this camera's markers";
     case ProposalReason::kMergedBlob: return "the blob is two dots merged: its centre belongs to neither";
     case ProposalReason::kCrossViewOutlier: return "the other cameras see the marker elsewhere";
     case ProposalReason::kFilterSettling: return "the filter has only just started: check its first proposals";
@@ -306,6 +310,7 @@ AutoLabelResult AutoLabelFrame(LabellingSession& session, const std::vector<cv::
   const auto slots = static_cast<size_t>(session.labels().num_points() * cameras);
   std::vector<std::optional<Proposal>> last(slots);
   std::vector<std::optional<ProposalGate>> searched(slots);
+  std::vector<std::vector<SeenBlob>> seen_blobs(images.size());
   const std::vector<int> group_of_marker = GroupOfMarker(session.skeleton());
   const int groups = session.skeleton().num_groups();
   AutoLabelResult result;
@@ -313,10 +318,12 @@ AutoLabelResult AutoLabelFrame(LabellingSession& session, const std::vector<cv::
   bool labelled = false;
   for (int max_group = 0; max_group < groups;) {
     max_group = NextMaxGroup(session, group_of_marker, max_group);
-    labelled = RunRound(session, images, options, {++result.rounds, max_group}, group_of_marker, searched, last);
+    labelled =
+        RunRound(session, images, options, {++result.rounds, max_group}, group_of_marker, searched, seen_blobs, last);
   }
   for (int extra = 0; labelled && extra < options.final_rounds; ++extra)
-    labelled = RunRound(session, images, options, {++result.rounds, groups}, group_of_marker, searched, last);
+    labelled =
+        RunRound(session, images, options, {++result.rounds, groups}, group_of_marker, searched, seen_blobs, last);
   ProposeHidden(session, last, options);
   for (const std::optional<Proposal>& p : last) {
     if (!p) continue;

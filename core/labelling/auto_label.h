@@ -91,6 +91,7 @@ enum class ProposalReason {
   kSharedBlob,        // another marker's gate holds the same blob
   kCrowdedGate,       // another blob in the gate is nearly as likely
   kFarInGate,         // the blob lies far out in the gate (max_confident_mahalanobis): likely not the marker
+  kFaintBlob,         // the blob is much fainter than the camera's other blobs: a bone or a fold, not paint
   kMergedBlob,        // the blob is two dots merged (dropped: its centroid is neither's)
   kCrossViewOutlier,  // the other views put the marker elsewhere
   kFilterSettling,    // a clear blob, but the filter has only just started (settle_frames)

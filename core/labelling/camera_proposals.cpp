@@ -23,6 +23,11 @@ constexpr double kMergeMarginPx = 1.0;
 // median blob (motion blur stretches every fast dot alike) is two dots; the median needs kMinBlobsForMedian blobs.
 constexpr double kMergedElongation = 2.0;
 constexpr size_t kMinBlobsForMedian = 5;
+// Painted dots all clip, or nearly, however blurred; where the other wing's bones cross behind a membrane they make
+// blobs of 145-175 grey levels. A blob dimmer than this share of the camera's median blob peak is doubtful. On the
+// default rendering the right blobs' peaks were at least 244 (blur x2: 223), the median 255 ("Faint blobs" in
+// docs/labelling.md).
+constexpr double kFaintShare = 0.8;
 
 struct Hit {
   int blob = 0;
@@ -33,6 +38,7 @@ struct Blob {
   Eigen::Vector2d px;
   int area_px = 0;
   double elongation = 1;
+  double peak_grey = 0;
 };
 
 struct CameraEvidence {
@@ -45,7 +51,7 @@ struct CameraEvidence {
 int BlobIndex(std::vector<Blob>& blobs, const video::BlobCandidate& candidate) {
   for (size_t i = 0; i < blobs.size(); ++i)
     if ((blobs[i].px - candidate.centroid_px).norm() <= kSameBlobPx) return static_cast<int>(i);
-  blobs.push_back({candidate.centroid_px, candidate.area_px, candidate.elongation});
+  blobs.push_back({candidate.centroid_px, candidate.area_px, candidate.elongation, candidate.peak_grey});
   return static_cast<int>(blobs.size()) - 1;
 }
 
@@ -78,14 +84,39 @@ CameraEvidence Search(const cv::Mat& bgr, const std::vector<ProposalGate>& gates
   return evidence;
 }
 
-// The elongation of one dot in this camera: the median blob's; 1 when too few blobs to tell.
-double MedianElongation(const CameraEvidence& evidence) {
-  if (evidence.blobs.size() < kMinBlobsForMedian) return 1;
-  std::vector<double> elongations;
-  for (const Blob& blob : evidence.blobs) elongations.push_back(blob.elongation);
-  std::nth_element(elongations.begin(), elongations.begin() + static_cast<long>(elongations.size() / 2),
-                   elongations.end());
-  return elongations[elongations.size() / 2];
+// What one dot looks like in this camera: the median blob's elongation (this round's blobs) and peak (the frame's,
+// seen); an elongation of 1 and a peak of 0 (nothing is faint) when too few blobs to tell. The elongation stays per
+// round: taken from the frame's blobs too, it changed which blobs were merged and cost the clean drawing 0.3
+// actions a frame (docs/labelling.md, "Faint blobs").
+struct TypicalDot {
+  double elongation = 1;
+  double peak_grey = 0;
+};
+
+double Median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+// Adds this round's blobs to the camera's seen ones (a blob found again is counted once).
+TypicalDot MedianDot(const CameraEvidence& evidence, std::vector<SeenBlob>& seen) {
+  for (const Blob& blob : evidence.blobs) {
+    const bool again = std::any_of(seen.begin(), seen.end(),
+                                   [&](const SeenBlob& s) { return (s.px - blob.px).norm() <= kSameBlobPx; });
+    if (!again) seen.push_back({blob.px, blob.peak_grey});
+  }
+  TypicalDot dot;
+  if (evidence.blobs.size() >= kMinBlobsForMedian) {
+    std::vector<double> elongations;
+    for (const Blob& blob : evidence.blobs) elongations.push_back(blob.elongation);
+    dot.elongation = Median(elongations);
+  }
+  if (seen.size() >= kMinBlobsForMedian) {
+    std::vector<double> peaks;
+    for (const SeenBlob& blob : seen) peaks.push_back(blob.peak_grey);
+    dot.peak_grey = Median(peaks);
+  }
+  return dot;
 }
 
 // Gates linked through shared blobs (union-find); the group of every gate.
@@ -111,8 +142,8 @@ std::vector<int> Groups(const CameraEvidence& evidence) {
 
 double Logistic(double x) { return 1 / (1 + std::exp(-x)); }
 
-bool Merged(const Blob& blob, MarkerIndex own, const std::vector<MarkerInView>& markers, double median_elongation) {
-  if (blob.elongation > std::max(kMergedElongation, 2 * median_elongation)) return true;
+bool Merged(const Blob& blob, MarkerIndex own, const std::vector<MarkerInView>& markers, const TypicalDot& dot) {
+  if (blob.elongation > std::max(kMergedElongation, 2 * dot.elongation)) return true;
   const double radius = std::sqrt(blob.area_px / M_PI) + kMergeMarginPx;
   for (const MarkerInView& m : markers)
     if (m.marker.value != own.value && (m.px - blob.px).norm() <= radius) return true;
@@ -141,7 +172,7 @@ std::vector<double> WiderThanNarrowest(const std::vector<int>& rows, const std::
 
 // One group's gates (rows) against its blobs (columns): assign, then score every kept pair.
 void SettleGroup(const std::vector<int>& rows, const std::vector<ProposalGate>& gates, const CameraEvidence& evidence,
-                 double chi2, const std::vector<MarkerInView>& markers, double median_elongation,
+                 double chi2, const std::vector<MarkerInView>& markers, const TypicalDot& dot,
                  const AutoLabelOptions& options, std::vector<Proposal>& out) {
   std::vector<int> columns;
   for (int g : rows)
@@ -166,7 +197,7 @@ void SettleGroup(const std::vector<int>& rows, const std::vector<ProposalGate>& 
     }
     const Blob& blob = evidence.blobs[static_cast<size_t>(columns[static_cast<size_t>(c)])];
     p.mahalanobis = std::sqrt(std::max(0.0, 2 * (cost(static_cast<Eigen::Index>(r), c) - wider[r]) + chi2));
-    if (Merged(blob, p.marker, markers, median_elongation)) {
+    if (Merged(blob, p.marker, markers, dot)) {
       p.reason = ProposalReason::kMergedBlob;
       continue;
     }
@@ -175,9 +206,11 @@ void SettleGroup(const std::vector<int>& rows, const std::vector<ProposalGate>& 
     p.confidence = Logistic(PenaltyOfLosing(solved, r, c, blob_taken_by_other));
     const bool likely = p.confidence >= options.min_confidence;
     const bool near = p.mahalanobis <= options.max_confident_mahalanobis;
-    p.status = likely && near ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
+    const bool faint = blob.peak_grey < kFaintShare * dot.peak_grey;
+    p.status = likely && near && !faint ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
     p.reason = !likely ? (blob_taken_by_other ? ProposalReason::kSharedBlob : ProposalReason::kCrowdedGate)
                : !near ? ProposalReason::kFarInGate
+               : faint ? ProposalReason::kFaintBlob
                        : ProposalReason::kClearBlob;
   }
 }
@@ -186,7 +219,7 @@ void SettleGroup(const std::vector<int>& rows, const std::vector<ProposalGate>& 
 
 std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, const std::vector<ProposalGate>& gates,
                                       const std::vector<MarkerInView>& markers, const AutoLabelOptions& options,
-                                      int round) {
+                                      int round, std::vector<SeenBlob>* seen) {
   const double chi2 = math::ChiSquareTwoDof(options.gate_probability);
   const CameraEvidence evidence = Search(bgr, gates, chi2, options.blobs);
   std::vector<Proposal> out(gates.size());
@@ -201,13 +234,14 @@ std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, co
     p.blob_verdict = evidence.nearest_refused[g];
   }
   const std::vector<int> group = Groups(evidence);
-  const double median_elongation = MedianElongation(evidence);
+  std::vector<SeenBlob> this_round;
+  const TypicalDot dot = MedianDot(evidence, seen ? *seen : this_round);
   for (size_t g = 0; g < gates.size(); ++g) {
     if (group[g] != static_cast<int>(g) || evidence.hits[g].empty()) continue;  // each group once, from its root
     std::vector<int> rows;
     for (size_t h = 0; h < gates.size(); ++h)
       if (group[h] == static_cast<int>(g)) rows.push_back(static_cast<int>(h));
-    SettleGroup(rows, gates, evidence, chi2, markers, median_elongation, options, out);
+    SettleGroup(rows, gates, evidence, chi2, markers, dot, options, out);
   }
   std::vector<Proposal> searched;
   for (size_t g = 0; g < gates.size(); ++g)

@@ -32,12 +32,21 @@ struct MarkerInView {
   Eigen::Vector2d px;  // its label, or its prediction
 };
 
+// A blob accepted in one camera's frame. How bright a dot is there (the median blob's peak) is judged from every
+// blob the frame's rounds found in the camera, not only from the few a late round searches for.
+struct SeenBlob {
+  Eigen::Vector2d px;
+  double peak_grey = 0;
+};
+
 // One proposal per searched gate, in the gates' order; status kLabelled (kept, confident), kDoubtful or kDropped.
 // markers: every marker of the camera the caller knows a pixel of. A kept blob with another of them inside, or
 // much more elongated than a single dot, is two dots merged: its centroid belongs to neither, so the proposal is
-// dropped (kMergedBlob) and the marker's prediction stands.
+// dropped (kMergedBlob) and the marker's prediction stands. A kept blob much fainter than a dot is doubtful
+// (kFaintBlob). seen: the blobs of this camera's earlier rounds on this frame, to which this round's are added
+// (nullptr: this round's blobs alone).
 std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, const std::vector<ProposalGate>& gates,
                                       const std::vector<MarkerInView>& markers, const AutoLabelOptions& options,
-                                      int round);
+                                      int round, std::vector<SeenBlob>* seen = nullptr);
 
 }  // namespace chiro::labelling

@@ -172,6 +172,7 @@ BlobCandidate Measure(const Component& component, const Window& window, const Le
   blob.area_px = component.area;
   blob.elongation = component.Elongation();
   blob.contrast = component.peak - levels.median;
+  blob.peak_grey = component.peak;
   blob.verdict = Judge(blob, component.touches_edge, options);
   return blob;
 }

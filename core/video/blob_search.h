@@ -54,6 +54,7 @@ struct BlobCandidate {
   int area_px = 0;
   double elongation = 1;   // of the weighted second moments, each pixel a unit square (so a 1-px line is finite)
   double contrast = 0;     // peak - the window's median, grey levels
+  double peak_grey = 0;    // its brightest pixel, grey levels
   double mahalanobis = 0;  // sqrt((x - c)' S^-1 (x - c)) of the centroid
   BlobVerdict verdict = BlobVerdict::kAccepted;
 };

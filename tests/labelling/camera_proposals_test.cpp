@@ -9,13 +9,17 @@
 namespace chiro::labelling {
 namespace {
 
-// A dark 720p frame with Gaussian dots (sigma 1.3 px, peak 200 grey levels above the background) added.
-cv::Mat Frame(const std::vector<Eigen::Vector2d>& dots) {
+// A dark 720p frame (20 grey levels) with Gaussian dots (sigma 1.3 px, rising by rise[i] grey levels, 200 where
+// not given) added.
+cv::Mat Frame(const std::vector<Eigen::Vector2d>& dots, const std::vector<double>& rise = {}) {
   cv::Mat grey(720, 1280, CV_64F, cv::Scalar(20));
-  for (const Eigen::Vector2d& dot : dots)
+  for (size_t i = 0; i < dots.size(); ++i) {
+    const Eigen::Vector2d& dot = dots[i];
+    const double peak = i < rise.size() ? rise[i] : 200;
     for (int y = static_cast<int>(dot.y()) - 6; y <= static_cast<int>(dot.y()) + 6; ++y)
       for (int x = static_cast<int>(dot.x()) - 6; x <= static_cast<int>(dot.x()) + 6; ++x)
-        grey.at<double>(y, x) += 200 * std::exp(-(Eigen::Vector2d(x, y) - dot).squaredNorm() / (2 * 1.3 * 1.3));
+        grey.at<double>(y, x) += peak * std::exp(-(Eigen::Vector2d(x, y) - dot).squaredNorm() / (2 * 1.3 * 1.3));
+  }
   cv::Mat grey8, bgr;
   grey.convertTo(grey8, CV_8U);
   cv::merge(std::vector<cv::Mat>{grey8, grey8, grey8}, bgr);
@@ -138,6 +142,46 @@ TEST(CameraProposals, ABlobMuchMoreElongatedThanTheOthersIsMerged) {
   for (int g = 0; g < 5; ++g) EXPECT_EQ(out[static_cast<size_t>(g)].status, ProposalStatus::kLabelled) << g;
   EXPECT_EQ(out[5].status, ProposalStatus::kDropped);
   EXPECT_EQ(out[5].reason, ProposalReason::kMergedBlob);
+}
+
+TEST(CameraProposals, ABlobMuchFainterThanTheCamerasOthersIsDoubtful) {
+  // Five dots peaking at 220 grey levels; a sixth at 140 (a bone crossing behind a membrane), and a seventh at 200,
+  // within the spread of real dots.
+  const std::vector<Eigen::Vector2d> dots = {{300, 300}, {350, 300}, {400, 300}, {450, 300},
+                                             {500, 300}, {600, 300}, {700, 300}};
+  std::vector<ProposalGate> gates;
+  for (int g = 0; g < 7; ++g) gates.push_back(Gate(g, dots[static_cast<size_t>(g)] + Eigen::Vector2d(0.4, 0), 2));
+  const std::vector<Proposal> out =
+      ProposeInCamera(Frame(dots, {200, 200, 200, 200, 200, 120, 180}), CameraIndex(0), gates, {}, {}, 1);
+  for (int g : {0, 1, 2, 3, 4, 6}) EXPECT_EQ(out[static_cast<size_t>(g)].status, ProposalStatus::kLabelled) << g;
+  EXPECT_EQ(out[5].status, ProposalStatus::kDoubtful);
+  EXPECT_EQ(out[5].reason, ProposalReason::kFaintBlob);
+  EXPECT_LT((out[5].px - dots[5]).norm(), 0.05) << "still proposed where it is, for a person to judge";
+}
+
+TEST(CameraProposals, AFaintBlobAmongFewIsNotJudged) {
+  // Too few blobs to know what a dot looks like in this camera.
+  const std::vector<Proposal> out = ProposeInCamera(Frame({{300, 300}, {400, 300}}, {200, 120}), CameraIndex(0),
+                                                    {Gate(0, {300, 300}, 2), Gate(1, {400, 300}, 2)}, {}, {}, 1);
+  EXPECT_EQ(out[1].status, ProposalStatus::kLabelled);
+}
+
+TEST(CameraProposals, ALateRoundJudgesFaintnessByTheBlobsOfTheEarlierOnes) {
+  // Round 1 finds five dots; round 2 searches one gate only, over a faint blob.
+  const std::vector<Eigen::Vector2d> dots = {{300, 300}, {350, 300}, {400, 300}, {450, 300}, {500, 300}, {600, 300}};
+  const cv::Mat image = Frame(dots, {200, 200, 200, 200, 200, 120});
+  std::vector<ProposalGate> first;
+  for (int g = 0; g < 5; ++g) first.push_back(Gate(g, dots[static_cast<size_t>(g)], 2));
+  std::vector<SeenBlob> seen;
+  ProposeInCamera(image, CameraIndex(0), first, {}, {}, 1, &seen);
+  EXPECT_EQ(seen.size(), 5u);
+  const std::vector<ProposalGate> late = {Gate(5, dots[5], 2)};
+  EXPECT_EQ(ProposeInCamera(image, CameraIndex(0), late, {}, {}, 2, &seen)[0].reason, ProposalReason::kFaintBlob);
+  EXPECT_EQ(seen.size(), 6u);
+  ProposeInCamera(image, CameraIndex(0), first, {}, {}, 3, &seen);
+  EXPECT_EQ(seen.size(), 6u) << "a blob found again is counted once";
+  EXPECT_EQ(ProposeInCamera(image, CameraIndex(0), late, {}, {}, 2)[0].status, ProposalStatus::kLabelled)
+      << "alone, one blob says nothing about what a dot looks like";
 }
 
 TEST(CameraProposals, ACompetitorClaimsTheBlobItFitsBetterAndGetsNoProposal) {

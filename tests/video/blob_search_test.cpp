@@ -84,6 +84,7 @@ double WorstCentroidError(double noise, double sigma_px) {
     // The drawn amplitude at the brightest pixel, up to 0.7 px from the centre (200 exp(-0.5 / 4.5) = 179).
     EXPECT_GT(blob.contrast, 170);
     EXPECT_LT(blob.contrast, 212);
+    EXPECT_NEAR(blob.peak_grey, 22 + blob.contrast, 1.5);  // on the background of 22 grey levels
     EXPECT_LT(blob.elongation, 1.5);  // round
     // Above half the peak, a Gaussian covers pi * 2 ln 2 * sigma^2 pixels (9.8 for sigma 1.5).
     EXPECT_NEAR(blob.area_px, M_PI * 2 * std::log(2.0) * sigma_px * sigma_px, 0.4 * sigma_px * sigma_px + 2);
