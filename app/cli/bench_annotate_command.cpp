@@ -38,7 +38,7 @@ struct AnnotateOptions {
   std::string translation = "damped-velocity";
   std::string rotation = "constant-velocity";
   std::string gpdm_model;
-  int prior_after_frames = labelling::OnlinePriorOptions{}.first_fit_frames;
+  std::optional<int> prior_after_frames;
   int prior_every_frames = labelling::OnlinePriorOptions{}.refit_every_frames;
   int prior_validation_frames = labelling::OnlinePriorOptions{}.validation_frames;
   bool no_joint_limits = false;
@@ -332,8 +332,9 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
       ->capture_default_str();
   annotate->add_option("--gpdm-model", o->gpdm_model, "A trained GPDM (chiro gpdm train) as the prior from the start")
       ->check(CLI::ExistingFile);
-  annotate->add_option("--prior-after-frames", o->prior_after_frames, "Labelled frames before the prior's first fit")
-      ->capture_default_str();
+  annotate->add_option("--prior-after-frames", o->prior_after_frames,
+                       "Labelled frames before the prior's first fit (default: 0.25 s of frames to fit and the "
+                       "validation frames; 38 at 120 fps, 23 at 60)");
   annotate->add_option("--prior-every-frames", o->prior_every_frames, "Labelled frames more before each refit")
       ->capture_default_str();
   annotate

@@ -81,7 +81,7 @@ QString GuidancePrior::status() const {
            tr(", learned while labelling (fit %1, to the frames up to %2)").arg(fits).arg(installed->first_frame - 1);
   } else if (last.empty())
     text = tr("constant velocity until %1 frames are labelled (%2 so far), then a %3 prior")
-               .arg(online_->options().first_fit_frames)
+               .arg(online_->options().FirstFitFrames())
                .arg(session_.PosesSoFar().frames.size())
                .arg(kind);
   else text = tr("constant velocity; the %1 prior was %2").arg(kind, QString::fromStdString(last));

@@ -25,9 +25,9 @@ GuidancePriorBox::GuidancePriorBox(QWidget* parent) : QGroupBox(tr("Labelling gu
                      tr("GPDM, learned while labelling"), tr("GPDM from a file…")});
   choice_->setToolTip(
       tr("How the grid's predictions move the joint angles to the next frame. A learned prior is fitted in the "
-         "background once 38 frames are labelled, and again every 10 more; a fit that predicts the latest 8 frames "
-         "much worse than constant velocity is refused. A GPDM file (chiro gpdm train) trained on another trial "
-         "predicts from the start"));
+         "background once a quarter of a second of flight and 8 frames more are labelled (38 frames at 120 fps), "
+         "and again every 10 more; a fit that predicts the latest 8 frames much worse than constant velocity is "
+         "refused. A GPDM file (chiro gpdm train) trained on another trial predicts from the start"));
   choice_->setEnabled(false);
   status_ = new QLabel(this);
   status_->setWordWrap(true);

@@ -30,11 +30,11 @@ util::Expected<gpdm::Model> TrainRotationGpdm(const kinematics::Skeleton& skelet
 
 util::Expected<LearnedGpdmPrior> LearnGpdmPrior(const kinematics::Skeleton& skeleton, const Eigen::MatrixXd& poses,
                                                 const std::vector<int>& segments, const gpdm::TrainOptions& options,
-                                                const util::ProgressCallback& progress,
-                                                const util::CancelToken* cancel) {
-  if (poses.rows() < kMinGpdmPriorFrames) {
-    return util::Error{fmt::format("a GPDM prior needs {} labelled frames to learn from; there are {}",
-                                   kMinGpdmPriorFrames, poses.rows())};
+                                                const util::ProgressCallback& progress, const util::CancelToken* cancel,
+                                                int min_frames) {
+  if (poses.rows() < min_frames) {
+    return util::Error{
+        fmt::format("a GPDM prior needs {} labelled frames to learn from; there are {}", min_frames, poses.rows())};
   }
   gpdm::TrainSummary summary;
   auto model = TrainRotationGpdm(skeleton, poses, segments, options, summary, progress, cancel);

@@ -22,8 +22,8 @@ util::Expected<gpdm::Model> TrainRotationGpdm(const kinematics::Skeleton& skelet
                                               gpdm::TrainSummary& summary, const util::ProgressCallback& progress = {},
                                               const util::CancelToken* cancel = nullptr);
 
-// Fewer poses than this (two wingbeats at 8 Hz and 120 fps) are refused: a GPDM of less than one cycle per
-// dynamics pair learns no cycle.
+// Fewer poses than this (two wingbeats at 8 Hz and 120 fps) are refused by default: a GPDM of less than one cycle
+// per dynamics pair learns no cycle. A caller that knows the frame rate passes its own minimum.
 constexpr int kMinGpdmPriorFrames = 30;
 
 struct LearnedGpdmPrior {
@@ -31,11 +31,12 @@ struct LearnedGpdmPrior {
   std::string source;  // how it was trained: frames, termination, seconds
 };
 
-// TrainRotationGpdm, then the prior. Refused with a message: fewer than kMinGpdmPriorFrames poses, a cancelled
-// or failed training, a model that cannot predict (GpdmPrior::Create).
+// TrainRotationGpdm, then the prior. Refused with a message: fewer than min_frames poses, a cancelled or failed
+// training, a model that cannot predict (GpdmPrior::Create).
 util::Expected<LearnedGpdmPrior> LearnGpdmPrior(const kinematics::Skeleton& skeleton, const Eigen::MatrixXd& poses,
                                                 const std::vector<int>& segments, const gpdm::TrainOptions& options,
                                                 const util::ProgressCallback& progress = {},
-                                                const util::CancelToken* cancel = nullptr);
+                                                const util::CancelToken* cancel = nullptr,
+                                                int min_frames = kMinGpdmPriorFrames);
 
 }  // namespace chiro::filter

@@ -12,14 +12,24 @@
 
 namespace chiro::labelling {
 
+int OnlinePriorOptions::MinGpdmFrames() const { return static_cast<int>(std::ceil(first_fit_seconds * fps - 1e-9)); }
+
+int OnlinePriorOptions::FirstFitFrames() const {
+  return first_fit_frames.value_or(MinGpdmFrames() + validation_frames);
+}
+
 util::Status OnlinePriorOptions::Check() const {
+  const bool timed = fps > 0 && std::isfinite(fps) && first_fit_seconds > 0 && std::isfinite(first_fit_seconds);
   if (auto fields = util::CheckFields({
           {"model", model == filter::RotationModel::kPeriodic || model == filter::RotationModel::kGpdm,
            "must be periodic or gpdm", static_cast<int>(model)},
           {"fps", fps > 0 && std::isfinite(fps), "must be finite and positive", fps},
-          {"first_fit_frames", first_fit_frames >= 2, "must be at least 2", first_fit_frames},
+          {"first_fit_seconds", first_fit_seconds > 0 && std::isfinite(first_fit_seconds),
+           "must be finite and positive", first_fit_seconds},
+          {"first_fit_frames", !timed || FirstFitFrames() >= 2, "must be at least 2", timed ? FirstFitFrames() : 0},
           {"refit_every_frames", refit_every_frames >= 1, "must be at least 1", refit_every_frames},
-          {"max_fit_frames", max_fit_frames >= first_fit_frames, "must be at least first_fit_frames", max_fit_frames},
+          {"max_fit_frames", !timed || max_fit_frames >= FirstFitFrames(), "must be at least first_fit_frames",
+           max_fit_frames},
           {"validation_frames", validation_frames >= 0, "must be at least 0", validation_frames},
           {"max_validation_error_ratio", max_validation_error_ratio > 0 && std::isfinite(max_validation_error_ratio),
            "must be finite and positive", max_validation_error_ratio},
@@ -84,7 +94,8 @@ util::Expected<std::shared_ptr<const filter::RotationPrior>> Fit(
     const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options, const filter::ProcessNoiseOptions& process,
     const FilteredPoses& poses, const util::ProgressCallback& progress, const util::CancelToken* cancel) {
   if (options.model == filter::RotationModel::kGpdm) {
-    auto learned = filter::LearnGpdmPrior(skeleton, poses.poses, poses.segments, options.training, progress, cancel);
+    auto learned = filter::LearnGpdmPrior(skeleton, poses.poses, poses.segments, options.training, progress, cancel,
+                                          options.MinGpdmFrames());
     if (!learned) return learned.error();
     return std::shared_ptr<const filter::RotationPrior>(learned->prior);
   }
@@ -144,7 +155,7 @@ FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const Onl
 OnlinePrior::OnlinePrior(OnlinePriorOptions options) : options_(std::move(options)) { CHIRO_CHECK_OPTIONS(options_); }
 
 bool OnlinePrior::Due(int labelled_frames) const {
-  if (fits_.empty()) return labelled_frames >= options_.first_fit_frames;
+  if (fits_.empty()) return labelled_frames >= options_.FirstFitFrames();
   return labelled_frames >= fits_.back().labelled_frames + options_.refit_every_frames;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,12 @@ namespace chiro::labelling {
 
 struct OnlinePriorOptions {
   filter::RotationModel model = filter::RotationModel::kPeriodic;  // kPeriodic or kGpdm
-  double fps = 120;                                                // the periodic prior's time base
-  // Labelled frames before the first fit: 30 to fit (two wingbeats at 8 Hz and 120 fps) and validation_frames.
-  int first_fit_frames = 38;
+  double fps = 120;  // the periodic prior's time base, and the first fit's
+  // Flight to fit the first prior to: two wingbeats at 8 Hz (30 frames at 120 fps, 15 at 60). At 60 fps a first
+  // fit at 38 frames guided only the last third of a 1 s flight (docs/labelling.md, "The first fit in seconds").
+  double first_fit_seconds = 0.25;
+  // Labelled frames before the first fit; unset: first_fit_seconds of frames (rounded up) and validation_frames.
+  std::optional<int> first_fit_frames{};
   int refit_every_frames = 10;  // labelled frames more before the next (10 against 30: 6-7 actions a frame against 7-9)
   // A fit sees at most the latest this many labelled frames: a GPDM's training grows with the cube of its
   // frames (120 frames: 2 s on this machine), and the periodic prior fits a window of its own.
@@ -40,8 +44,13 @@ struct OnlinePriorOptions {
   double max_validation_error_ratio = 2;
   gpdm::TrainOptions training{};
 
-  // model periodic or gpdm, fps finite and positive, first_fit_frames >= 2, refit_every_frames >= 1,
-  // max_fit_frames >= first_fit_frames, validation_frames >= 0, max_validation_error_ratio > 0, training's.
+  int FirstFitFrames() const;
+  // The fewest frames a GPDM is fitted to: first_fit_seconds of them.
+  int MinGpdmFrames() const;
+
+  // model periodic or gpdm, fps finite and positive, first_fit_seconds positive, FirstFitFrames() >= 2,
+  // refit_every_frames >= 1, max_fit_frames >= FirstFitFrames(), validation_frames >= 0,
+  // max_validation_error_ratio > 0, training's.
   util::Status Check() const;
 };
 

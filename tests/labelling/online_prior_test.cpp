@@ -219,6 +219,28 @@ TEST(OnlinePrior, RefusesAPriorThatPredictsTheLatestFramesWorseThanConstantVeloc
   EXPECT_TRUE(FitOnlinePrior(scene.bat, unchecked, process, stopping).prior) << "without the check it is taken";
 }
 
+TEST(OnlinePrior, TheFirstFitWaitsForAQuarterSecondOfFlightAndTheValidationFrames) {
+  EXPECT_EQ(OnlinePriorOptions{}.FirstFitFrames(), 38) << "30 to fit and 8 to validate, at 120 fps";
+  EXPECT_EQ(OnlinePriorOptions{.fps = 60}.FirstFitFrames(), 23);
+  EXPECT_EQ(OnlinePriorOptions{.fps = 240}.FirstFitFrames(), 68);
+  EXPECT_EQ((OnlinePriorOptions{.fps = 60, .validation_frames = 0}.FirstFitFrames()), 15);
+  EXPECT_EQ((OnlinePriorOptions{.fps = 60, .first_fit_frames = 30}.FirstFitFrames()), 30) << "set, it is taken";
+  EXPECT_FALSE(OnlinePriorOptions{.first_fit_seconds = 0}.Check().ok());
+}
+
+TEST(OnlinePrior, AGpdmAt60FpsLearnsFromAQuarterSecondOfFrames) {
+  const FlightScene scene = MakeFlightScene({.cameras = 2, .fps = 60, .seconds = 0.4});
+  OnlinePriorOptions options{.model = filter::RotationModel::kGpdm, .fps = 60};
+  const FilteredPoses poses = LatestPoses(TruePoses(scene), options.FirstFitFrames());
+  ASSERT_EQ(poses.frames.size(), 23u);
+  const FittedOnlinePrior fitted = FitOnlinePrior(scene.bat, options, {}, poses);
+  EXPECT_TRUE(fitted.prior) << fitted.fit.description;
+  options.fps = 120;  // the same 15 frames are an eighth of a second at 120 fps: too few
+  const FittedOnlinePrior refused = FitOnlinePrior(scene.bat, options, {}, poses);
+  EXPECT_FALSE(refused.prior);
+  EXPECT_NE(refused.fit.description.find("needs 30 labelled frames"), std::string::npos) << refused.fit.description;
+}
+
 // The annotator learns a GPDM after 38 frames (30 to fit, 8 to validate the fit), as the workbench would, and the
 // wing's first look improves.
 TEST(SimulatedAnnotator, AGpdmLearnedWhileLabellingPredictsTheWingBetterThanConstantVelocity) {
@@ -234,7 +256,7 @@ TEST(SimulatedAnnotator, AGpdmLearnedWhileLabellingPredictsTheWingBetterThanCons
   }
   const AnnotationResult& learned = results[1];
   ASSERT_FALSE(learned.prior_fits.empty());
-  const int first_fit = OnlinePriorOptions{}.first_fit_frames;
+  const int first_fit = OnlinePriorOptions{}.FirstFitFrames();
   EXPECT_EQ(learned.prior_fits.front().labelled_frames, first_fit);
   EXPECT_EQ(learned.prior_fits.front().first_frame, first_fit) << learned.prior_fits.front().description;
   EXPECT_GE(learned.prior_fits.size(), 2u) << "refitted every 10 frames more";
