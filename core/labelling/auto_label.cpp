@@ -13,6 +13,7 @@
 #include "core/util/check.h"
 #include "core/util/field_check.h"
 #include "core/util/parallel_for.h"
+#include "core/util/statistics.h"
 
 namespace chiro::labelling {
 namespace {
@@ -142,9 +143,7 @@ double MedianPredictionSd(const LabellingSession& session, const std::vector<int
       sd.push_back(std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(p.cov_px2).eigenvalues().maxCoeff()));
     }
   }
-  if (sd.empty()) return 0;
-  std::nth_element(sd.begin(), sd.begin() + static_cast<long>(sd.size() / 2), sd.end());
-  return sd[sd.size() / 2];
+  return sd.empty() ? 0 : util::Median(std::move(sd));
 }
 
 // The last group the next round searches: the one after `previous`, and those after it whose predictions are

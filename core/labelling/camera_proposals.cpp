@@ -6,6 +6,7 @@
 
 #include "core/math/assignment.h"
 #include "core/math/confidence_ellipse.h"
+#include "core/util/statistics.h"
 
 namespace chiro::labelling {
 namespace {
@@ -93,11 +94,6 @@ struct TypicalDot {
   double peak_grey = 0;
 };
 
-double Median(std::vector<double> values) {
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
-  return values[values.size() / 2];
-}
-
 // Adds this round's blobs to the camera's seen ones (a blob found again is counted once).
 TypicalDot MedianDot(const CameraEvidence& evidence, std::vector<SeenBlob>& seen) {
   for (const Blob& blob : evidence.blobs) {
@@ -109,12 +105,12 @@ TypicalDot MedianDot(const CameraEvidence& evidence, std::vector<SeenBlob>& seen
   if (evidence.blobs.size() >= kMinBlobsForMedian) {
     std::vector<double> elongations;
     for (const Blob& blob : evidence.blobs) elongations.push_back(blob.elongation);
-    dot.elongation = Median(elongations);
+    dot.elongation = util::Median(std::move(elongations));
   }
   if (seen.size() >= kMinBlobsForMedian) {
     std::vector<double> peaks;
     for (const SeenBlob& blob : seen) peaks.push_back(blob.peak_grey);
-    dot.peak_grey = Median(peaks);
+    dot.peak_grey = util::Median(std::move(peaks));
   }
   return dot;
 }
