@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 
 #include "core/kinematics/forward_kinematics.h"
 #include "core/labelling/camera_proposals.h"
@@ -14,6 +16,7 @@
 #include "core/util/field_check.h"
 #include "core/util/parallel_for.h"
 #include "core/util/statistics.h"
+#include "core/video/grey_level.h"
 
 namespace chiro::labelling {
 namespace {
@@ -189,8 +192,25 @@ bool NoOwnBlob(const Proposal& p) {
           p.reason == ProposalReason::kBlobTaken);
 }
 
+// The grey level of the pixel nearest px, or nullopt outside the image.
+std::optional<double> GreyAt(const cv::Mat& bgr, const Eigen::Vector2d& px) {
+  const auto x = static_cast<int>(std::lround(px.x())), y = static_cast<int>(std::lround(px.y()));
+  if (bgr.type() != CV_8UC3 || x < 0 || y < 0 || x >= bgr.cols || y >= bgr.rows) return std::nullopt;
+  return video::GreyLevel(bgr.at<cv::Vec3b>(y, x));
+}
+
+// A hidden verdict on a pixel as bright as the camera's dots. In a crowd of dots (the feet, tail and rump of a
+// distant bat) a visible marker merges into its neighbours' blob, whose centroid lies outside its gate; on the
+// realistic rendering the 16 visible markers proposed hidden on seeds 1-3 all lay on pixels of 243 grey levels or
+// more, against 289 of the 1485 right verdicts at this threshold ("Hidden verdicts on paint", docs/labelling.md).
+bool OnPaint(const cv::Mat& bgr, const Proposal& p, const std::vector<SeenBlob>& seen) {
+  const std::optional<double> paint = PaintGrey(seen), grey = GreyAt(bgr, p.predicted_px);
+  return paint && grey && *grey >= *paint;
+}
+
 // The markers the wing hides and whose gates hold no blob of their own: proposed hidden, in one PutFrameLabels.
-void ProposeHidden(LabellingSession& session, std::vector<std::optional<Proposal>>& last,
+void ProposeHidden(LabellingSession& session, const std::vector<cv::Mat>& images,
+                   const std::vector<std::vector<SeenBlob>>& seen_blobs, std::vector<std::optional<Proposal>>& last,
                    const AutoLabelOptions& options) {
   if (!options.wings_hide_markers || !session.guidance_estimate()) return;
   // At the filter's mean first (one camera's answer for all its markers), then its sigma points where that says so.
@@ -219,6 +239,12 @@ void ProposeHidden(LabellingSession& session, std::vector<std::optional<Proposal
     candidates[i]->confidence = share[i];
     if (share[i] < options.min_sure_hidden_share) {
       candidates[i]->status = ProposalStatus::kDoubtful;
+      continue;
+    }
+    const auto k = static_cast<size_t>(candidates[i]->camera.value);
+    if (OnPaint(images[k], *candidates[i], seen_blobs[k])) {
+      candidates[i]->status = ProposalStatus::kDoubtful;
+      candidates[i]->reason = ProposalReason::kHiddenOnPaint;
       continue;
     }
     candidates[i]->status = ProposalStatus::kHidden;
@@ -279,13 +305,16 @@ const char* ProposalReasonText(ProposalReason reason) {
     case ProposalReason::kBlobRejected: return "the blobs in the gate failed the blob checks";
     case ProposalReason::kBlobTaken: return "the blobs in the gate went to other markers";
     case ProposalReason::kBehindWing: return "the other wing hides it from this camera";
+    case ProposalReason::kHiddenOnPaint:
+      return "the other wing should hide it, but its pixel is as bright as a marker: merged with a neighbour's dot?";
   }
   return "?";
 }
 
 bool ProposesHidden(const Proposal& p) {
   return p.status == ProposalStatus::kHidden ||
-         (p.status == ProposalStatus::kDoubtful && p.reason == ProposalReason::kBehindWing);
+         (p.status == ProposalStatus::kDoubtful &&
+          (p.reason == ProposalReason::kBehindWing || p.reason == ProposalReason::kHiddenOnPaint));
 }
 
 Eigen::Vector2d ShownAt(const Proposal& p) { return ProposesHidden(p) ? p.predicted_px : p.px; }
@@ -323,7 +352,7 @@ AutoLabelResult AutoLabelFrame(LabellingSession& session, const std::vector<cv::
   for (int extra = 0; labelled && extra < options.final_rounds; ++extra)
     labelled =
         RunRound(session, images, options, {++result.rounds, groups}, group_of_marker, searched, seen_blobs, last);
-  ProposeHidden(session, last, options);
+  ProposeHidden(session, images, seen_blobs, last, options);
   for (const std::optional<Proposal>& p : last) {
     if (!p) continue;
     result.guided = true;

@@ -28,7 +28,9 @@
 // gate holds no blob of its own (none, none that passed the checks, or only other markers') is proposed hidden
 // (kHidden, stored as kUntrackable) when min_sure_hidden_share of the prediction's sigma points agree: otherwise its
 // shown prediction would be accepted with the rest. When only min_hidden_share of them agree, the proposal is
-// doubtful (kBehindWing, no pixel): a person accepts it as hidden or labels the dot.
+// doubtful (kBehindWing, no pixel): a person accepts it as hidden or labels the dot. So is a sure one whose
+// predicted pixel is as bright as the camera's dots (kHiddenOnPaint): a visible marker merged into a
+// neighbour's dot makes no blob of its own either, but its pixel is paint.
 // Doubtful proposals are not labels: the caller shows them apart and a person accepts (Put kAuto) or corrects them.
 #pragma once
 
@@ -99,6 +101,7 @@ enum class ProposalReason {
   kBlobRejected,      // the gate's blobs all failed a check (blob_verdict says which)
   kBlobTaken,         // the gate's blobs went to other markers
   kBehindWing,        // the filter's pose puts it behind the other wing: hidden, or doubtful (ProposesHidden)
+  kHiddenOnPaint,     // behind the other wing, but its pixel is as bright as a dot: doubtful (ProposesHidden)
 };
 const char* ProposalReasonText(ProposalReason reason);  // a phrase for the status bar: "another marker's gate ..."
 
@@ -116,7 +119,7 @@ struct Proposal {
   int round = 1;                                                    // the search that made it
 };
 
-// Whether the proposal is that the marker does not show: kHidden, or doubtful with reason kBehindWing (no pixel;
+// Whether the proposal is that the marker does not show: kHidden, or doubtful behind a wing (no pixel;
 // its prediction at predicted_px). Accepting it marks the slot untrackable.
 bool ProposesHidden(const Proposal& p);
 // Where a proposal is shown: its blob, or its prediction when it proposes the marker hidden.

@@ -85,13 +85,13 @@ CameraEvidence Search(const cv::Mat& bgr, const std::vector<ProposalGate>& gates
   return evidence;
 }
 
-// What one dot looks like in this camera: the median blob's elongation (this round's blobs) and peak (the frame's,
-// seen); an elongation of 1 and a peak of 0 (nothing is faint) when too few blobs to tell. The elongation stays per
-// round: taken from the frame's blobs too, it changed which blobs were merged and cost the clean drawing 0.3
-// actions a frame (docs/labelling.md, "Faint blobs").
+// What one dot looks like in this camera: the median blob's elongation (this round's blobs) and the least grey of
+// its brightest pixel (PaintGrey, from the frame's blobs); an elongation of 1 and a grey of 0 (nothing is faint)
+// when too few blobs to tell. The elongation stays per round: taken from the frame's blobs too, it changed which
+// blobs were merged and cost the clean drawing 0.3 actions a frame (docs/labelling.md, "Faint blobs").
 struct TypicalDot {
   double elongation = 1;
-  double peak_grey = 0;
+  double paint_grey = 0;
 };
 
 // Adds this round's blobs to the camera's seen ones (a blob found again is counted once).
@@ -107,11 +107,7 @@ TypicalDot MedianDot(const CameraEvidence& evidence, std::vector<SeenBlob>& seen
     for (const Blob& blob : evidence.blobs) elongations.push_back(blob.elongation);
     dot.elongation = util::Median(std::move(elongations));
   }
-  if (seen.size() >= kMinBlobsForMedian) {
-    std::vector<double> peaks;
-    for (const SeenBlob& blob : seen) peaks.push_back(blob.peak_grey);
-    dot.peak_grey = util::Median(std::move(peaks));
-  }
+  dot.paint_grey = PaintGrey(seen).value_or(0);
   return dot;
 }
 
@@ -202,7 +198,7 @@ void SettleGroup(const std::vector<int>& rows, const std::vector<ProposalGate>& 
     p.confidence = Logistic(PenaltyOfLosing(solved, r, c, blob_taken_by_other));
     const bool likely = p.confidence >= options.min_confidence;
     const bool near = p.mahalanobis <= options.max_confident_mahalanobis;
-    const bool faint = blob.peak_grey < kFaintShare * dot.peak_grey;
+    const bool faint = blob.peak_grey < dot.paint_grey;
     p.status = likely && near && !faint ? ProposalStatus::kLabelled : ProposalStatus::kDoubtful;
     p.reason = !likely ? (blob_taken_by_other ? ProposalReason::kSharedBlob : ProposalReason::kCrowdedGate)
                : !near ? ProposalReason::kFarInGate
@@ -212,6 +208,13 @@ void SettleGroup(const std::vector<int>& rows, const std::vector<ProposalGate>& 
 }
 
 }  // namespace
+
+std::optional<double> PaintGrey(const std::vector<SeenBlob>& seen) {
+  if (seen.size() < kMinBlobsForMedian) return std::nullopt;
+  std::vector<double> peaks;
+  for (const SeenBlob& blob : seen) peaks.push_back(blob.peak_grey);
+  return kFaintShare * util::Median(std::move(peaks));
+}
 
 std::vector<Proposal> ProposeInCamera(const cv::Mat& bgr, CameraIndex camera, const std::vector<ProposalGate>& gates,
                                       const std::vector<MarkerInView>& markers, const AutoLabelOptions& options,

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "core/labelling/auto_label.h"
@@ -38,6 +39,10 @@ struct SeenBlob {
   Eigen::Vector2d px;
   double peak_grey = 0;
 };
+
+// The least grey level a painted dot's brightest pixel reaches in this camera: a share of the median peak of the
+// blobs seen there (dots clip, or nearly, however blurred); nullopt when too few blobs to tell.
+std::optional<double> PaintGrey(const std::vector<SeenBlob>& seen);
 
 // One proposal per searched gate, in the gates' order; status kLabelled (kept, confident), kDoubtful or kDropped.
 // markers: every marker of the camera the caller knows a pixel of. A kept blob with another of them inside, or

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <opencv2/imgproc.hpp>
 
 #include "core/labelling/auto_label.h"
 #include "core/synth/flight_video.h"
@@ -63,15 +64,17 @@ TEST(AutoLabelHidden, MarkersTheWingHidesAreProposedHiddenAndStoredUntrackable) 
   }
   std::printf("hidden proposals: %d right, %d wrong, %d doubtful; %d hidden views left to the person\n", right, wrong,
               doubtful, missed);
-  // Measured: 20 right, 0 wrong, 33 doubtful (the filter is five frames old), 19 left. With every verdict sure
-  // (before min_sure_hidden_share): 54 right, 1 wrong (a marker a few millimetres from the membrane's edge), 17 left.
+  // Measured: 17 right, 0 wrong, 36 doubtful (the filter is five frames old; 3 of them on paint), 19 left. With every
+  // verdict sure (before min_sure_hidden_share): 54 right, 1 wrong (a marker a few millimetres from the membrane's
+  // edge), 17 left.
   EXPECT_GT(right, 0);
   EXPECT_LE(wrong * 10, right);
   EXPECT_GT(right + doubtful, 2 * missed);
 }
 
 // The same frames, the same session before each: the sure threshold only splits the hidden verdicts. Those that
-// fewer than min_sure_hidden_share of the sigma points share are doubtful, without a pixel, and not stored.
+// fewer than min_sure_hidden_share of the sigma points share are doubtful, without a pixel, and not stored (those
+// on paint are doubtful at any share: the next test).
 TEST(AutoLabelHidden, AHiddenVerdictNotEverySigmaPointSharesIsDoubtfulAndNotStored) {
   HiddenScene s;
   AutoLabelOptions never_doubtful;
@@ -88,6 +91,10 @@ TEST(AutoLabelHidden, AHiddenVerdictNotEverySigmaPointSharesIsDoubtfulAndNotStor
       const Proposal& p = result.proposals[i];
       ASSERT_EQ(ProposesHidden(p), ProposesHidden(without_doubt.proposals[i])) << "frame " << f;
       if (!ProposesHidden(p)) continue;
+      if (without_doubt.proposals[i].reason == ProposalReason::kHiddenOnPaint) {
+        EXPECT_EQ(p.status, ProposalStatus::kDoubtful) << "on paint, whatever its share";
+        continue;
+      }
       EXPECT_EQ(without_doubt.proposals[i].status, ProposalStatus::kHidden);
       EXPECT_EQ(all_sure.provenance(p.marker, p.camera), LabelProvenance::kUntrackable);
       if (p.status == ProposalStatus::kHidden) {
@@ -108,6 +115,39 @@ TEST(AutoLabelHidden, AHiddenVerdictNotEverySigmaPointSharesIsDoubtfulAndNotStor
   std::printf("hidden verdicts: %d sure, %d doubtful\n", sure, doubtful);
   EXPECT_GT(sure, 0);
   EXPECT_GT(doubtful, 0);
+}
+
+// A visible marker merged into its neighbours' blob has no blob of its own either, but its pixel is paint: a
+// bright bar drawn from a hidden marker's prediction outwards (its centroid far from the gate) makes the verdict
+// doubtful.
+TEST(AutoLabelHidden, AHiddenVerdictOnAPixelAsBrightAsTheDotsIsDoubtful) {
+  HiddenScene s;
+  for (int f = 5; f < s.truth.num_frames(); ++f) {
+    s.session.BeginFrame(f);
+    LabellingSession on_clean_frames = s.session;
+    std::vector<cv::Mat> images = s.Render(f);
+    const AutoLabelResult clean = AutoLabelFrame(on_clean_frames, images);
+    const auto sure = std::find_if(clean.proposals.begin(), clean.proposals.end(),
+                                   [](const Proposal& p) { return p.status == ProposalStatus::kHidden; });
+    if (sure == clean.proposals.end()) {
+      s.session.EndFrame();
+      continue;
+    }
+    const cv::Point2d from(sure->predicted_px.x(), sure->predicted_px.y());
+    cv::line(images[static_cast<size_t>(sure->camera.value)], from, from + cv::Point2d(30, 0), cv::Scalar::all(255), 3);
+    const AutoLabelResult painted = AutoLabelFrame(s.session, images);
+    const auto same = std::find_if(painted.proposals.begin(), painted.proposals.end(), [&](const Proposal& p) {
+      return p.marker == sure->marker && p.camera == sure->camera;
+    });
+    ASSERT_NE(same, painted.proposals.end());
+    EXPECT_EQ(same->status, ProposalStatus::kDoubtful);
+    EXPECT_EQ(same->reason, ProposalReason::kHiddenOnPaint);
+    EXPECT_TRUE(ProposesHidden(*same));
+    EXPECT_FALSE(same->px.allFinite());
+    EXPECT_FALSE(s.session.provenance(same->marker, same->camera)) << "doubtful: left for a person";
+    return;
+  }
+  FAIL() << "no sure hidden verdict to paint over";
 }
 
 TEST(AutoLabelHidden, NothingIsProposedHiddenWhenTheWingsDoNotHideMarkers) {
