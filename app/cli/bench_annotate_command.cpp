@@ -102,6 +102,13 @@ nlohmann::json GroupFigures(const kinematics::Skeleton& bat, const labelling::An
   return groups;
 }
 
+// When the given prior (--gpdm-model) failed its check (null: it did not, or none was given).
+nlohmann::json GivenPriorDropped(const labelling::AnnotationResult& result) {
+  if (!result.given_prior_dropped) return nullptr;
+  return {{"labelled_frames", result.given_prior_dropped->labelled_frames},
+          {"reason", result.given_prior_dropped->description}};
+}
+
 // The frames from the first prior fitted online on: the figures the prior is for (null: none was fitted).
 nlohmann::json WithPrior(const labelling::AnnotationResult& result) {
   int from = -1;
@@ -153,6 +160,8 @@ void PrintAnnotation(const AnnotateOptions& o, bool filter_guidance, const label
     for (double e : with_prior["first_look_median_error_px_per_group"]) fmt::print(" {:.2f}", e);
     fmt::print(" px\n");
   }
+  if (const auto& dropped = result.given_prior_dropped)
+    fmt::print("given prior dropped at {} labelled frames: {}\n", dropped->labelled_frames, dropped->description);
   for (const labelling::OnlinePriorFit& fit : result.prior_fits) {
     if (fit.first_frame < 0)
       fmt::print("prior refused at {} labelled frames: {}\n", fit.labelled_frames, fit.description);
@@ -163,8 +172,8 @@ void PrintAnnotation(const AnnotateOptions& o, bool filter_guidance, const label
 }
 
 // A prior (periodic, gpdm) is learned online from the frames labelled so far, as in the workbench, or a GPDM
-// is given (--gpdm-model) and predicts from the start; before the first fit the joint angles are predicted by
-// constant velocity, the guidance's default.
+// is given (--gpdm-model) and predicts from the start until it fails its check on the labelled frames; before the
+// first fit the joint angles are predicted by constant velocity, the guidance's default.
 void SetRotationModel(const AnnotateOptions& o, const kinematics::Skeleton& bat, labelling::LabellingOptions& options,
                       labelling::AnnotatorOptions& annotator) {
   const filter::RotationModel model = OrThrow(tracking::ParseRotationModel(o.rotation));
@@ -173,11 +182,9 @@ void SetRotationModel(const AnnotateOptions& o, const kinematics::Skeleton& bat,
     throw CommandError("--gpdm-model needs --rotation gpdm");
   options.estimator.process.rotation_model = prior ? filter::RotationModel::kConstantVelocity : model;
   if (!prior) return;
-  if (!o.gpdm_model.empty()) {
+  if (!o.gpdm_model.empty())
     options.estimator.rotation_prior =
         OrThrow(filter::GpdmPrior::Create(bat, OrThrow(gpdm::ReadModelFile(o.gpdm_model))));
-    return;
-  }
   labelling::OnlinePriorOptions online;
   online.model = model;
   online.fps = o.fps;
@@ -260,6 +267,7 @@ void Run(const AnnotateOptions& o) {
                               {"joint_limits", !o.no_joint_limits},
                               {"limits_before_prior", o.limits_before_prior},
                               {"prior_fits", PriorFits(result)},
+                              {"given_prior_dropped", GivenPriorDropped(result)},
                               {"with_prior", WithPrior(result)},
                               {"process_noise", o.process_noise},
                               {"click", o.click},
@@ -330,7 +338,10 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
                    "or gpdm (constant velocity until it is fitted)")
       ->check(CLI::IsMember({"random-walk", "constant-velocity", "periodic", "gpdm"}))
       ->capture_default_str();
-  annotate->add_option("--gpdm-model", o->gpdm_model, "A trained GPDM (chiro gpdm train) as the prior from the start")
+  annotate
+      ->add_option("--gpdm-model", o->gpdm_model,
+                   "A trained GPDM (chiro gpdm train) as the prior from the start; dropped for learned ones "
+                   "if it predicts the labelled frames worse than --prior-validation-frames allows")
       ->check(CLI::ExistingFile);
   annotate->add_option("--prior-after-frames", o->prior_after_frames,
                        "Labelled frames before the prior's first fit (default: 0.25 s of frames to fit and the "

@@ -12,17 +12,21 @@ GuidancePrior::GuidancePrior(const kinematics::Skeleton& skeleton, labelling::La
                              QObject* parent)
     : QObject(parent), skeleton_(skeleton), session_(session), fps_(fps) {}
 
+labelling::OnlinePriorOptions GuidancePrior::Learning(filter::RotationModel model) const {
+  labelling::OnlinePriorOptions options;
+  options.model = model;
+  options.fps = fps_;
+  return options;
+}
+
 void GuidancePrior::SetMode(Mode mode) {
   job_.Abandon();
   mode_ = mode;
   online_.reset();
   given_.clear();
-  if (mode == Mode::kPeriodic || mode == Mode::kGpdm) {
-    labelling::OnlinePriorOptions options;
-    options.model = mode == Mode::kPeriodic ? filter::RotationModel::kPeriodic : filter::RotationModel::kGpdm;
-    options.fps = fps_;
-    online_.emplace(options);
-  }
+  if (mode == Mode::kPeriodic || mode == Mode::kGpdm)
+    online_.emplace(
+        Learning(mode == Mode::kPeriodic ? filter::RotationModel::kPeriodic : filter::RotationModel::kGpdm));
   Install(nullptr);
   FrameFinished();  // the frames labelled already may be enough
 }
@@ -34,7 +38,9 @@ util::Status GuidancePrior::UseGpdm(gpdm::Model model, const QString& source) {
   mode_ = Mode::kGivenGpdm;
   online_.reset();
   given_ = QString::fromStdString((*prior)->Describe()) + tr(" (%1)").arg(source);
+  online_.emplace(Learning(filter::RotationModel::kGpdm), *prior);  // checks it, and learns one once it fails
   Install(*prior);
+  FrameFinished();  // the frames labelled already may tell
   return util::Ok{};
 }
 
@@ -46,6 +52,10 @@ void GuidancePrior::Install(std::shared_ptr<const filter::RotationPrior> prior) 
 void GuidancePrior::FrameFinished() {
   if (!online_ || job_.running()) return;
   labelling::FilteredPoses poses = session_.PosesSoFar();
+  if (online_->given()) {
+    if (online_->KeepGiven(poses)) return;
+    Install(nullptr);  // constant velocity until a learned prior
+  }
   if (!online_->Due(static_cast<int>(poses.frames.size()))) return;
   // The worker reads only its copies (and the skeleton, which outlives the document's jobs).
   BackgroundJob::Work work = [this, options = online_->options(), process = session_.estimator_options().process,
@@ -65,13 +75,16 @@ void GuidancePrior::FrameFinished() {
 }
 
 QString GuidancePrior::status() const {
-  switch (mode_) {
-    case Mode::kConstantVelocity: return tr("constant velocity");
-    case Mode::kGivenGpdm: return given_;
-    case Mode::kPeriodic:
-    case Mode::kGpdm: break;
+  if (mode_ == Mode::kConstantVelocity) return tr("constant velocity");
+  if (mode_ == Mode::kGivenGpdm) {
+    if (online_->given()) return given_;
+    return LearnedStatus(tr("GPDM")) + tr("; the given %1 was dropped: %2")
+                                           .arg(given_, QString::fromStdString(online_->given_dropped()->description));
   }
-  const QString kind = mode_ == Mode::kPeriodic ? tr("periodic") : tr("GPDM");
+  return LearnedStatus(mode_ == Mode::kPeriodic ? tr("periodic") : tr("GPDM"));
+}
+
+QString GuidancePrior::LearnedStatus(const QString& kind) const {
   const std::string last = online_->Status();
   QString text;
   if (const labelling::OnlinePriorFit* installed = online_->last_installed(); session_.rotation_prior() && installed) {

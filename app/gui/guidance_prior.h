@@ -2,7 +2,8 @@
 // enough frames are labelled, a periodic prior or a GPDM is fitted on a worker thread to the guidance filter's
 // poses so far, and refitted as labelling goes on; each fit switches the guidance filter over from the next
 // prediction on. Given: a GPDM trained on another trial (a model file, or the project's) predicts from the
-// start. The estimator dock shows status() and offers the choice.
+// start, and is checked on the labelled frames as a learned fit is validated; once it fails, constant velocity
+// guides and a GPDM is learned as in kGpdm. The estimator dock shows status() and offers the choice.
 #pragma once
 
 #include <QObject>
@@ -28,7 +29,8 @@ class GuidancePrior : public QObject {
 
   // kConstantVelocity, kPeriodic or kGpdm (learned from the next finished frame on); drops the prior in use.
   void SetMode(Mode mode);
-  // kGivenGpdm: the model predicts from now on; refused when it cannot be the skeleton's prior.
+  // kGivenGpdm: the model predicts from now on (until it fails its check); refused when it cannot be the
+  // skeleton's prior.
   util::Status UseGpdm(gpdm::Model model, const QString& source);
   // After each finished frame: starts a fit when one is due and none runs.
   void FrameFinished();
@@ -43,6 +45,8 @@ class GuidancePrior : public QObject {
 
  private:
   void Install(std::shared_ptr<const filter::RotationPrior> prior);
+  labelling::OnlinePriorOptions Learning(filter::RotationModel model) const;
+  QString LearnedStatus(const QString& kind) const;  // with online_: the prior learned, or what it waits for
 
   const kinematics::Skeleton& skeleton_;
   labelling::LabellingSession& session_;

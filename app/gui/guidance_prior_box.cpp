@@ -27,7 +27,8 @@ GuidancePriorBox::GuidancePriorBox(QWidget* parent) : QGroupBox(tr("Labelling gu
       tr("How the grid's predictions move the joint angles to the next frame. A learned prior is fitted in the "
          "background once a quarter of a second of flight and 8 frames more are labelled (38 frames at 120 fps), "
          "and again every 10 more; a fit that predicts the latest 8 frames much worse than constant velocity is "
-         "refused. A GPDM file (chiro gpdm train) trained on another trial predicts from the start"));
+         "refused. A GPDM file (chiro gpdm train) trained on another trial predicts from the start, and is "
+         "dropped for a learned GPDM once it predicts the latest 8 frames much worse than constant velocity"));
   choice_->setEnabled(false);
   status_ = new QLabel(this);
   status_->setWordWrap(true);

@@ -33,6 +33,8 @@ util::Status OnlinePriorOptions::Check() const {
           {"validation_frames", validation_frames >= 0, "must be at least 0", validation_frames},
           {"max_validation_error_ratio", max_validation_error_ratio > 0 && std::isfinite(max_validation_error_ratio),
            "must be finite and positive", max_validation_error_ratio},
+          {"max_given_normalised_error", max_given_normalised_error > 0 && std::isfinite(max_given_normalised_error),
+           "must be finite and positive", max_given_normalised_error},
       });
       !fields)
     return fields;
@@ -43,7 +45,7 @@ OneFrameAheadErrors PredictionErrors(const filter::RotationPrior& prior, const F
   OneFrameAheadErrors errors;
   if (poses.frames.empty()) return errors;
   const std::vector<int>& dofs = prior.dofs();
-  double prior_sum = 0, velocity_sum = 0;
+  double prior_sum = 0, velocity_sum = 0, normalised_sum = 0;
   Eigen::VectorXd state = prior.InitialState(poses.frames[0], poses.poses.row(0).transpose());
   for (size_t i = 0; i + 1 < poses.frames.size(); ++i) {
     const Eigen::VectorXd q = poses.poses.row(static_cast<Eigen::Index>(i)).transpose();
@@ -56,7 +58,9 @@ OneFrameAheadErrors PredictionErrors(const filter::RotationPrior& prior, const F
     const Eigen::VectorXd next = poses.poses.row(static_cast<Eigen::Index>(i) + 1).transpose();
     for (size_t j = 0; j < dofs.size(); ++j) {
       const int d = dofs[j];
-      prior_sum += std::pow(predicted.rotations(static_cast<Eigen::Index>(j)) - next(d), 2);
+      const double squared = std::pow(predicted.rotations(static_cast<Eigen::Index>(j)) - next(d), 2);
+      prior_sum += squared;
+      normalised_sum += squared / predicted.variance(static_cast<Eigen::Index>(j));
       velocity_sum += std::pow(2 * q(d) - before(d) - next(d), 2);
     }
     ++errors.predictions;
@@ -65,6 +69,7 @@ OneFrameAheadErrors PredictionErrors(const filter::RotationPrior& prior, const F
   const double n = static_cast<double>(errors.predictions) * static_cast<double>(dofs.size());
   errors.prior_rms = std::sqrt(prior_sum / n);
   errors.constant_velocity_rms = std::sqrt(velocity_sum / n);
+  errors.prior_normalised = normalised_sum / n;
   return errors;
 }
 
@@ -152,7 +157,47 @@ FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const Onl
   return out;
 }
 
-OnlinePrior::OnlinePrior(OnlinePriorOptions options) : options_(std::move(options)) { CHIRO_CHECK_OPTIONS(options_); }
+util::Status CheckGivenPrior(const filter::RotationPrior& prior, const OnlinePriorOptions& options,
+                             const FilteredPoses& all_poses) {
+  const FilteredPoses poses = LatestPoses(all_poses, options.max_fit_frames);
+  const int rows = static_cast<int>(poses.frames.size());
+  if (options.validation_frames == 0 || rows < options.validation_frames + 2) return util::Ok{};
+  const OneFrameAheadErrors errors = PredictionErrors(prior, poses, rows - options.validation_frames);
+  if (errors.predictions == 0) return util::Ok{};
+  const bool worse = errors.prior_rms > options.max_validation_error_ratio * errors.constant_velocity_rms;
+  const bool overconfident = errors.prior_normalised > options.max_given_normalised_error;
+  if (!worse && !overconfident) return util::Ok{};
+  const std::string latest =
+      " the latest " + std::to_string(options.validation_frames) + " of " + std::to_string(rows) + " labelled frames";
+  char text[160];
+  if (worse)
+    std::snprintf(text, sizeof text,
+                  "it predicts%s worse than constant velocity (%.3f against %.3f rad RMS, a "
+                  "frame ahead; at most %g times is taken)",
+                  latest.c_str(), errors.prior_rms, errors.constant_velocity_rms, options.max_validation_error_ratio);
+  else
+    std::snprintf(text, sizeof text, "its errors on%s are %.1f times the variance it claims (at most %g is taken)",
+                  latest.c_str(), errors.prior_normalised, options.max_given_normalised_error);
+  return util::Error{text};
+}
+
+OnlinePrior::OnlinePrior(OnlinePriorOptions options, std::shared_ptr<const filter::RotationPrior> given)
+    : options_(std::move(options)), given_(std::move(given)) {
+  CHIRO_CHECK_OPTIONS(options_);
+}
+
+bool OnlinePrior::KeepGiven(const FilteredPoses& poses) {
+  const auto labelled = static_cast<int>(poses.frames.size());
+  const bool due = labelled >= options_.validation_frames + 2 &&
+                   (given_checked_at_ < 0 || labelled >= given_checked_at_ + options_.refit_every_frames);
+  if (!given_ || !due) return true;
+  given_checked_at_ = labelled;
+  const util::Status check = CheckGivenPrior(*given_, options_, poses);
+  if (check) return true;
+  given_dropped_ = OnlinePriorFit{.labelled_frames = labelled, .first_frame = -1, .description = check.error().message};
+  given_.reset();
+  return false;
+}
 
 bool OnlinePrior::Due(int labelled_frames) const {
   if (fits_.empty()) return labelled_frames >= options_.FirstFitFrames();
@@ -174,6 +219,10 @@ std::string OnlinePrior::Status() const {
 
 bool OnlinePrior::RefitIfDue(LabellingSession& session, const kinematics::Skeleton& skeleton) {
   const FilteredPoses poses = session.PosesSoFar();
+  if (given_) {
+    if (KeepGiven(poses)) return false;
+    session.SetRotationPrior(nullptr);
+  }
   if (!Due(static_cast<int>(poses.frames.size()))) return false;
   FittedOnlinePrior fitted = FitOnlinePrior(skeleton, options_, session.estimator_options().process, poses);
   Record(fitted.fit);

@@ -42,6 +42,11 @@ struct OnlinePriorOptions {
   // badly"). validation_frames 0: no check.
   int validation_frames = 8;
   double max_validation_error_ratio = 2;
+  // A given prior's gates come from the variance it claims. A GPDM of another flight at 60 fps predicted 1.1-1.3
+  // times worse than constant velocity, passing the ratio, but with errors 9-11 times its variance; the priors
+  // learned online that helped were at 0.06-2.9, one of the same flight at 0.06-0.8 (docs/labelling.md, "A GPDM
+  // from another flight").
+  double max_given_normalised_error = 4;
   gpdm::TrainOptions training{};
 
   int FirstFitFrames() const;
@@ -50,7 +55,7 @@ struct OnlinePriorOptions {
 
   // model periodic or gpdm, fps finite and positive, first_fit_seconds positive, FirstFitFrames() >= 2,
   // refit_every_frames >= 1, max_fit_frames >= FirstFitFrames(), validation_frames >= 0,
-  // max_validation_error_ratio > 0, training's.
+  // max_validation_error_ratio > 0, max_given_normalised_error > 0, training's.
   util::Status Check() const;
 };
 
@@ -74,6 +79,7 @@ struct FittedOnlinePrior {
 // the two frames before them in the poses count.
 struct OneFrameAheadErrors {
   double prior_rms = 0, constant_velocity_rms = 0;
+  double prior_normalised = 0;  // the prior's mean squared error over the variance it claims (1: honest)
   int predictions = 0;
 };
 OneFrameAheadErrors PredictionErrors(const filter::RotationPrior& prior, const FilteredPoses& poses, int first);
@@ -85,10 +91,20 @@ FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const Onl
                                  const util::ProgressCallback& progress = {},
                                  const util::CancelToken* cancel = nullptr);
 
-// When to fit, and what each fit gave.
+// A prior given from the start (a GPDM trained on another trial) checked on the labelled frames: over the latest
+// validation_frames of poses, a frame ahead, its RMS error at most max_validation_error_ratio times constant
+// velocity's (as a fit is validated), and its mean squared error at most max_given_normalised_error times the
+// variance it claims. Ok while too few frames tell, or with validation_frames 0.
+util::Status CheckGivenPrior(const filter::RotationPrior& prior, const OnlinePriorOptions& options,
+                             const FilteredPoses& poses);
+
+// When to fit, and what each fit gave. A given prior guides until it fails CheckGivenPrior (checked from
+// validation_frames + 2 labelled frames on, and every refit_every_frames more); then it is dropped, and priors
+// are learned from the labelled frames as without one. A GPDM of another flight misled the annotator at 60 fps
+// (32-38 actions a frame, against 6-8 learning one; docs/labelling.md, "A GPDM from another flight").
 class OnlinePrior {
  public:
-  explicit OnlinePrior(OnlinePriorOptions options);
+  explicit OnlinePrior(OnlinePriorOptions options, std::shared_ptr<const filter::RotationPrior> given = nullptr);
 
   const OnlinePriorOptions& options() const { return options_; }
   bool Due(int labelled_frames) const;
@@ -99,12 +115,22 @@ class OnlinePrior {
   // The last prior installed, or the last refusal when none was (empty: no fit yet).
   std::string Status() const;
 
-  // Fits in line when due and installs the prior in the session; true when a prior was installed.
+  const std::shared_ptr<const filter::RotationPrior>& given() const { return given_; }  // null: none, or dropped
+  // When the given prior was dropped: the labelled frames then, and why (first_frame -1).
+  const std::optional<OnlinePriorFit>& given_dropped() const { return given_dropped_; }
+  // Checks the given prior when due; false when it failed now (and was dropped): the caller stops its guiding.
+  bool KeepGiven(const FilteredPoses& poses);
+
+  // Checks a given prior (dropped: constant velocity guides) or fits in line when due and installs the prior in
+  // the session; true when a prior was installed.
   bool RefitIfDue(LabellingSession& session, const kinematics::Skeleton& skeleton);
 
  private:
   OnlinePriorOptions options_;
   std::vector<OnlinePriorFit> fits_;
+  std::shared_ptr<const filter::RotationPrior> given_;
+  int given_checked_at_ = -1;  // labelled frames at the last check
+  std::optional<OnlinePriorFit> given_dropped_;
 };
 
 }  // namespace chiro::labelling

@@ -23,7 +23,7 @@ class Annotator {
         options_(options),
         rng_(options.seed),
         noise_(0, options.click_noise_px) {
-    if (options.online_prior) online_prior_.emplace(*options.online_prior);
+    if (options.online_prior) online_prior_.emplace(*options.online_prior, session_.rotation_prior());
     marker_group_.assign(static_cast<size_t>(truth.num_points()), 0);
     for (int g = 1; g <= skeleton.num_groups(); ++g)
       for (int m : skeleton.GroupMarkers(g)) marker_group_[static_cast<size_t>(m)] = g;
@@ -57,7 +57,10 @@ class Annotator {
 
   AnnotationResult Finish() {
     ScoreLabels();
-    if (online_prior_) result_.prior_fits = online_prior_->fits();
+    if (online_prior_) {
+      result_.prior_fits = online_prior_->fits();
+      result_.given_prior_dropped = online_prior_->given_dropped();
+    }
     return result_;
   }
   AnnotationResult& result() { return result_; }

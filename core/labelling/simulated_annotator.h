@@ -62,6 +62,8 @@ struct AnnotatorOptions {
   double click_noise_px = 0.5;  // standard deviation per coordinate
   unsigned seed = 1;
   LabelPolicy policy;  // the workbench's: which clicks it would flag
+  // With a rotation prior in the session from the start (a GPDM file), that prior is checked on the labelled
+  // frames and dropped for learned ones once it fails (OnlinePrior).
   std::optional<OnlinePriorOptions> online_prior{};
   ClickOrder click_order = ClickOrder::kWorstFirst;
   // One decoded image per camera of a frame: set, the filter mode auto-labels from them.
@@ -112,6 +114,7 @@ struct AnnotationResult {
   int missed = 0;                          // visible but left unlabelled
   int spurious = 0;                        // labelled where the marker is not visible
   std::vector<OnlinePriorFit> prior_fits;  // with an online prior: every fit, refusals too
+  std::optional<OnlinePriorFit> given_prior_dropped;  // when the given prior failed its check
   AutoLabelTally auto_labels;              // on pixels
   bool cancelled = false;
 };

@@ -52,6 +52,16 @@ void AnswerFileDialog(const std::string& path) {
   poll->start(50);
 }
 
+// Another trial: a flight of another seed, its rotations' GPDM written as chiro gpdm train writes it.
+void WriteOtherFlightsGpdm(const std::string& path) {
+  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
+  const synth::Flight other = synth::SynthesiseFlight(bat, {.seconds = 0.4, .seed = 7});
+  gpdm::TrainSummary summary;
+  auto model = filter::TrainRotationGpdm(bat, other.q, {0}, {}, summary);
+  ASSERT_TRUE(model) << model.error().message;
+  test::WriteFile(path, gpdm::FormatModelJson(*model));
+}
+
 TEST(GuidancePrior, AGpdmLearnedInTheBackgroundGuidesOnceThirtyEightFramesAreLabelled) {
   const std::string project = test::MakeSmallDemo(test::MakeTempDir() + "/demo", 4, 0.4, 40);
   MainWindow window;
@@ -76,13 +86,7 @@ TEST(GuidancePrior, AGpdmLearnedInTheBackgroundGuidesOnceThirtyEightFramesAreLab
 TEST(GuidancePrior, AGpdmFileFromAnotherTrialGuidesFromTheStartAndABadFileIsRefused) {
   const std::string dir = test::MakeTempDir();
   const std::string project = test::MakeSmallDemo(dir + "/demo", 4, 0.1, 2);
-  // Another trial: a flight of another seed, its rotations' GPDM written as chiro gpdm train writes it.
-  const kinematics::Skeleton& bat = kinematics::BuiltinBat();
-  const synth::Flight other = synth::SynthesiseFlight(bat, {.seconds = 0.4, .seed = 7});
-  gpdm::TrainSummary summary;
-  auto model = filter::TrainRotationGpdm(bat, other.q, {0}, {}, summary);
-  ASSERT_TRUE(model) << model.error().message;
-  test::WriteFile(dir + "/other_trial.json", gpdm::FormatModelJson(*model));
+  WriteOtherFlightsGpdm(dir + "/other_trial.json");
   test::WriteFile(dir + "/broken.json", "{ not a model");
 
   MainWindow window;
@@ -102,6 +106,36 @@ TEST(GuidancePrior, AGpdmFileFromAnotherTrialGuidesFromTheStartAndABadFileIsRefu
   EXPECT_TRUE(window.document()->guidance().rotation_prior()) << "the file loaded before still guides";
   Choose(box.choice(), "GPDM, learned while labelling");
   EXPECT_FALSE(window.document()->guidance().rotation_prior()) << "none learned yet from 2 labelled frames";
+}
+
+// 40 frames labelled and looked at, then a GPDM of another flight: it predicts them worse than constant velocity
+// (or beyond the variance it claims), so it is dropped at once, the dock says why, and a GPDM is learned from the
+// labelled frames instead.
+TEST(GuidancePrior, AGpdmFileThatMispredictsTheLabelledFramesIsDroppedForALearnedOne) {
+  const std::string dir = test::MakeTempDir();
+  const std::string project = test::MakeSmallDemo(dir + "/demo", 4, 0.4, 40);
+  WriteOtherFlightsGpdm(dir + "/other_flight.json");
+
+  MainWindow window;
+  TuningDock& dock = test::ShowTuningDock(window, project);
+  GuidancePriorBox& box = *dock.guidance_prior_box();
+  Choose(box.choice(), "constant velocity");
+  for (int f = 2; f < 40; ++f) QTest::keyClick(&window, Qt::Key_Right);
+  ASSERT_EQ(window.document()->frame(), 40);
+  AnswerFileDialog(dir + "/other_flight.json");
+  Choose(box.choice(), "GPDM from a file…");
+  ASSERT_TRUE(test::WaitUntil([&] { return StatusOf(box).find("was dropped") != std::string::npos; })) << StatusOf(box);
+  EXPECT_NE(StatusOf(box).find("(other_flight.json) was dropped: "), std::string::npos) << StatusOf(box);
+  EXPECT_NE(StatusOf(box).find("the latest 8 of 40 labelled frames"), std::string::npos) << StatusOf(box);
+  EXPECT_EQ(StatusOf(box).find("Guiding: constant velocity"), 0u) << "until a GPDM is learned: " << StatusOf(box);
+  ASSERT_TRUE(
+      test::WaitUntil([&] { return StatusOf(box).find("learned while labelling (fit 1") != std::string::npos; }, 60000))
+      << StatusOf(box);
+  ASSERT_TRUE(window.document()->guidance().rotation_prior());
+  EXPECT_EQ(window.document()->guidance().rotation_prior()->Describe().find("gpdm: 3-d latent, 40 training frames"), 0u)
+      << "learned from this trial's 40 frames, not the file's 48";
+  dock.grab().save(QString::fromStdString(dir + "/guidance_prior_dropped.png"));
+  std::printf("dock: %s\n", (dir + "/guidance_prior_dropped.png").c_str());
 }
 
 }  // namespace

@@ -149,12 +149,15 @@ TEST(OnlinePrior, RefusesBadOptionsByName) {
   EXPECT_FALSE((OnlinePriorOptions{.first_fit_frames = 40, .max_fit_frames = 39}.Check().ok()));
   EXPECT_FALSE(OnlinePriorOptions{.validation_frames = -1}.Check().ok());
   EXPECT_FALSE(OnlinePriorOptions{.max_validation_error_ratio = 0}.Check().ok());
+  EXPECT_FALSE(OnlinePriorOptions{.max_given_normalised_error = 0}.Check().ok());
 }
 
-// Predicts every rotation to move on as it did from the frame before: constant velocity, as a prior.
+// Predicts every rotation to move on as it did from the frame before: constant velocity, as a prior (gain 1), or
+// gain times that step, claiming `variance`.
 class VelocityPrior : public filter::RotationPrior {
  public:
-  explicit VelocityPrior(std::vector<int> dofs) : dofs_(std::move(dofs)) {}
+  explicit VelocityPrior(std::vector<int> dofs, double variance = 1e-6, double gain = 1)
+      : dofs_(std::move(dofs)), variance_(variance), gain_(gain) {}
   std::string Describe() const override { return "velocity"; }
   const std::vector<int>& dofs() const override { return dofs_; }
   Eigen::VectorXd InitialState(int, const Eigen::VectorXd& q) const override { return q; }
@@ -163,13 +166,14 @@ class VelocityPrior : public filter::RotationPrior {
     Eigen::VectorXd next(n);
     for (Eigen::Index i = 0; i < n; ++i) {
       const int d = dofs_[static_cast<size_t>(i)];
-      next(i) = 2 * q(d) - before(d);
+      next(i) = q(d) + gain_ * (q(d) - before(d));
     }
-    return {next, Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd::Constant(n, 1e-6), q};
+    return {next, Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd::Constant(n, variance_), q};
   }
 
  private:
   std::vector<int> dofs_;
+  double variance_, gain_;
 };
 
 FilteredPoses TruePoses(const FlightScene& scene) {
@@ -196,6 +200,82 @@ TEST(OnlinePrior, PredictionErrorsAreZeroForTheTruthAndEqualForConstantVelocity)
   poses.poses << all.topRows(12), all.bottomRows(rows - 13);
   poses.segments = {0, 12};
   EXPECT_EQ(PredictionErrors(oracle, poses, 10).predictions, static_cast<int>(poses.frames.size()) - 10 - 2);
+}
+
+TEST(OnlinePrior, PredictionErrorsWeighAPriorsErrorsByTheVarianceItClaims) {
+  const FlightScene scene = MakeFlightScene({.cameras = 2, .seconds = 0.2});
+  const FilteredPoses poses = TruePoses(scene);
+  const OraclePrior oracle(scene);
+  EXPECT_LT(PredictionErrors(oracle, poses, 10).prior_normalised, 1e-12);
+  const double cv = PredictionErrors(oracle, poses, 10).constant_velocity_rms;
+  for (double variance : {1e-6, cv * cv, 100 * cv * cv}) {
+    const OneFrameAheadErrors errors = PredictionErrors(VelocityPrior(oracle.dofs(), variance), poses, 10);
+    EXPECT_NEAR(errors.prior_normalised, cv * cv / variance, 1e-9 * cv * cv / variance);
+  }
+}
+
+// Labelled frames so far: the flight's true poses up to `frames`.
+FilteredPoses FirstPoses(const FlightScene& scene, int frames) {
+  FilteredPoses poses = TruePoses(scene);
+  poses.frames.resize(static_cast<size_t>(frames));
+  poses.poses.conservativeResize(frames, Eigen::NoChange);
+  return poses;
+}
+
+TEST(OnlinePrior, AGivenPriorIsCheckedOnceTheValidationFramesAreLabelledAndDroppedWhenItFails) {
+  const FlightScene scene = MakeFlightScene({.cameras = 2, .seconds = 0.3});
+  const std::vector<int> dofs = OraclePrior(scene).dofs();
+  const OnlinePriorOptions options{.model = filter::RotationModel::kGpdm};
+  const int first_check = options.validation_frames + 2;
+  const double cv = PredictionErrors(OraclePrior(scene), TruePoses(scene), 2).constant_velocity_rms;
+  struct Case {
+    std::shared_ptr<const filter::RotationPrior> prior;
+    const char* dropped_because;  // nullptr: kept
+  };
+  const Case cases[] = {
+      {std::make_shared<OraclePrior>(scene), nullptr},
+      {std::make_shared<VelocityPrior>(dofs, 4 * cv * cv), nullptr},        // constant velocity, honest about it
+      {std::make_shared<VelocityPrior>(dofs, 1e-6), "variance it claims"},  // the same, overconfident
+      {std::make_shared<VelocityPrior>(dofs, 1e3, 10), "worse than constant velocity"},
+  };
+  for (const Case& c : cases) {
+    OnlinePrior online(options, c.prior);
+    EXPECT_TRUE(online.KeepGiven(FirstPoses(scene, first_check - 1))) << c.prior->Describe() << ": too early to tell";
+    EXPECT_TRUE(online.given());
+    const bool kept = online.KeepGiven(FirstPoses(scene, first_check));
+    EXPECT_EQ(kept, c.dropped_because == nullptr);
+    EXPECT_EQ(online.given() != nullptr, kept);
+    if (kept) {
+      EXPECT_FALSE(online.given_dropped());
+      continue;
+    }
+    ASSERT_TRUE(online.given_dropped());
+    EXPECT_EQ(online.given_dropped()->labelled_frames, first_check);
+    EXPECT_NE(online.given_dropped()->description.find(c.dropped_because), std::string::npos)
+        << online.given_dropped()->description;
+    EXPECT_TRUE(online.fits().empty()) << "the first learned fit still waits for its frames";
+  }
+  OnlinePriorOptions unchecked = options;
+  unchecked.validation_frames = 0;
+  OnlinePrior trusting(unchecked, std::make_shared<VelocityPrior>(dofs, 1e-6));
+  EXPECT_TRUE(trusting.KeepGiven(TruePoses(scene)));
+}
+
+// In the session: the given prior guides until its check fails, then constant velocity does.
+TEST(OnlinePrior, AGivenPriorThatFailsStopsGuidingTheSession) {
+  const FlightScene scene = MakeFlightScene({.cameras = 4, .seconds = 0.1});
+  LabellingOptions options;
+  options.estimator.rotation_prior = std::make_shared<VelocityPrior>(OraclePrior(scene).dofs(), 1e-9);
+  LabellingSession session(scene.bat, scene.cameras, scene.tracks.num_frames(), options);
+  OnlinePrior online(OnlinePriorOptions{.model = filter::RotationModel::kGpdm}, session.rotation_prior());
+  int dropped_after = -1;
+  for (int f = 0; f < 12 && dropped_after < 0; ++f) {
+    LabelFrameFromTruth(session, scene, f);
+    EXPECT_FALSE(online.RefitIfDue(session, scene.bat));
+    if (!session.rotation_prior()) dropped_after = f + 1;
+  }
+  EXPECT_EQ(dropped_after, online.options().validation_frames + 2);
+  EXPECT_FALSE(online.given());
 }
 
 // A wing that stops flapping in the last frames: the periodic prior fitted before it would keep flapping.
