@@ -169,7 +169,7 @@ util::Status CheckGivenPrior(const filter::RotationPrior& prior, const OnlinePri
   if (!worse && !overconfident) return util::Ok{};
   const std::string latest =
       " the latest " + std::to_string(options.validation_frames) + " of " + std::to_string(rows) + " labelled frames";
-  char text[160];
+  char text[256];
   if (worse)
     std::snprintf(text, sizeof text,
                   "it predicts%s worse than constant velocity (%.3f against %.3f rad RMS, a "

@@ -43,7 +43,7 @@ struct OnlinePriorOptions {
   int validation_frames = 8;
   double max_validation_error_ratio = 2;
   // A given prior's gates come from the variance it claims. A GPDM of another flight at 60 fps predicted 1.1-1.3
-  // times worse than constant velocity, passing the ratio, but with errors 9-11 times its variance; the priors
+  // times worse than constant velocity, passing the ratio, but with errors 9-13 times its variance; the priors
   // learned online that helped were at 0.06-2.9, one of the same flight at 0.06-0.8 (docs/labelling.md, "A GPDM
   // from another flight").
   double max_given_normalised_error = 4;
