@@ -341,7 +341,8 @@ void AddBenchAnnotateCommand(CLI::App& bench) {
   annotate
       ->add_option("--gpdm-model", o->gpdm_model,
                    "A trained GPDM (chiro gpdm train) as the prior from the start; dropped for learned ones "
-                   "if it predicts the labelled frames worse than --prior-validation-frames allows")
+                   "once it predicts the latest --prior-validation-frames worse than constant velocity, or "
+                   "with errors beyond the variance it claims")
       ->check(CLI::ExistingFile);
   annotate->add_option("--prior-after-frames", o->prior_after_frames,
                        "Labelled frames before the prior's first fit (default: 0.25 s of frames to fit and the "

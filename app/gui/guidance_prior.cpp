@@ -77,7 +77,7 @@ void GuidancePrior::FrameFinished() {
 QString GuidancePrior::status() const {
   if (mode_ == Mode::kConstantVelocity) return tr("constant velocity");
   if (mode_ == Mode::kGivenGpdm) {
-    if (online_->given()) return given_;
+    if (!online_ || online_->given()) return given_;
     return LearnedStatus(tr("GPDM")) + tr("; the given %1 was dropped: %2")
                                            .arg(given_, QString::fromStdString(online_->given_dropped()->description));
   }

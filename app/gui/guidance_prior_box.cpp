@@ -28,7 +28,7 @@ GuidancePriorBox::GuidancePriorBox(QWidget* parent) : QGroupBox(tr("Labelling gu
          "background once a quarter of a second of flight and 8 frames more are labelled (38 frames at 120 fps), "
          "and again every 10 more; a fit that predicts the latest 8 frames much worse than constant velocity is "
          "refused. A GPDM file (chiro gpdm train) trained on another trial predicts from the start, and is "
-         "dropped for a learned GPDM once it predicts the latest 8 frames much worse than constant velocity, or "
+         "dropped for a learned GPDM once it predicts the latest 8 frames worse than constant velocity, or "
          "with errors well beyond those it claims"));
   choice_->setEnabled(false);
   status_ = new QLabel(this);

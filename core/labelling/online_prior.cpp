@@ -33,6 +33,8 @@ util::Status OnlinePriorOptions::Check() const {
           {"validation_frames", validation_frames >= 0, "must be at least 0", validation_frames},
           {"max_validation_error_ratio", max_validation_error_ratio > 0 && std::isfinite(max_validation_error_ratio),
            "must be finite and positive", max_validation_error_ratio},
+          {"max_given_error_ratio", max_given_error_ratio > 0 && std::isfinite(max_given_error_ratio),
+           "must be finite and positive", max_given_error_ratio},
           {"max_given_normalised_error", max_given_normalised_error > 0 && std::isfinite(max_given_normalised_error),
            "must be finite and positive", max_given_normalised_error},
       });
@@ -164,17 +166,18 @@ util::Status CheckGivenPrior(const filter::RotationPrior& prior, const OnlinePri
   if (options.validation_frames == 0 || rows < options.validation_frames + 2) return util::Ok{};
   const OneFrameAheadErrors errors = PredictionErrors(prior, poses, rows - options.validation_frames);
   if (errors.predictions == 0) return util::Ok{};
-  const bool worse = errors.prior_rms > options.max_validation_error_ratio * errors.constant_velocity_rms;
-  const bool overconfident = errors.prior_normalised > options.max_given_normalised_error;
+  // Written so that a NaN (a claimed variance of 0) fails.
+  const bool worse = !(errors.prior_rms <= options.max_given_error_ratio * errors.constant_velocity_rms);
+  const bool overconfident = !(errors.prior_normalised <= options.max_given_normalised_error);
   if (!worse && !overconfident) return util::Ok{};
-  const std::string latest =
-      " the latest " + std::to_string(options.validation_frames) + " of " + std::to_string(rows) + " labelled frames";
+  const std::string latest = " the latest " + std::to_string(options.validation_frames) + " of " +
+                             std::to_string(all_poses.frames.size()) + " labelled frames";
   char text[256];
   if (worse)
     std::snprintf(text, sizeof text,
                   "it predicts%s worse than constant velocity (%.3f against %.3f rad RMS, a "
                   "frame ahead; at most %g times is taken)",
-                  latest.c_str(), errors.prior_rms, errors.constant_velocity_rms, options.max_validation_error_ratio);
+                  latest.c_str(), errors.prior_rms, errors.constant_velocity_rms, options.max_given_error_ratio);
   else
     std::snprintf(text, sizeof text, "its errors on%s are %.1f times the variance it claims (at most %g is taken)",
                   latest.c_str(), errors.prior_normalised, options.max_given_normalised_error);

@@ -42,10 +42,14 @@ struct OnlinePriorOptions {
   // badly"). validation_frames 0: no check.
   int validation_frames = 8;
   double max_validation_error_ratio = 2;
-  // A given prior's gates come from the variance it claims. A GPDM of another flight at 60 fps predicted 1.1-1.3
-  // times worse than constant velocity, passing the ratio, but with errors 9-13 times its variance; the priors
-  // learned online that helped were at 0.06-2.9, one of the same flight at 0.06-0.8 (docs/labelling.md, "A GPDM
-  // from another flight").
+  // A given prior must predict the latest validation_frames no worse than constant velocity, which guides
+  // without it: a learned fit may be worse at first and improve with its refits, a file does not. A GPDM of another
+  // flight predicted 1.1-1.3 times worse at 60 fps and 2.0-2.5 times at 120 fps, and cost 18-38 actions a frame
+  // against 6-10 without it; one of the same flight 0.02-0.1 times (docs/labelling.md, "A GPDM from another
+  // flight").
+  double max_given_error_ratio = 1;
+  // And its gates come from the variance it claims: at 60 fps the other flight's errors were 9-13 times that
+  // variance; the priors learned online that helped 0.06-2.9, the same flight's 0.06-0.8.
   double max_given_normalised_error = 4;
   gpdm::TrainOptions training{};
 
@@ -55,7 +59,7 @@ struct OnlinePriorOptions {
 
   // model periodic or gpdm, fps finite and positive, first_fit_seconds positive, FirstFitFrames() >= 2,
   // refit_every_frames >= 1, max_fit_frames >= FirstFitFrames(), validation_frames >= 0,
-  // max_validation_error_ratio > 0, max_given_normalised_error > 0, training's.
+  // max_validation_error_ratio, max_given_error_ratio and max_given_normalised_error > 0, training's.
   util::Status Check() const;
 };
 
@@ -92,16 +96,16 @@ FittedOnlinePrior FitOnlinePrior(const kinematics::Skeleton& skeleton, const Onl
                                  const util::CancelToken* cancel = nullptr);
 
 // A prior given from the start (a GPDM trained on another trial) checked on the labelled frames: over the latest
-// validation_frames of poses, a frame ahead, its RMS error at most max_validation_error_ratio times constant
-// velocity's (as a fit is validated), and its mean squared error at most max_given_normalised_error times the
-// variance it claims. Ok while too few frames tell, or with validation_frames 0.
+// validation_frames of poses, a frame ahead, its RMS error at most max_given_error_ratio times constant
+// velocity's, and its mean squared error at most max_given_normalised_error times the variance it claims. Ok while
+// too few frames tell, or with validation_frames 0.
 util::Status CheckGivenPrior(const filter::RotationPrior& prior, const OnlinePriorOptions& options,
                              const FilteredPoses& poses);
 
 // When to fit, and what each fit gave. A given prior guides until it fails CheckGivenPrior (checked from
 // validation_frames + 2 labelled frames on, and every refit_every_frames more); then it is dropped, and priors
-// are learned from the labelled frames as without one. A GPDM of another flight misled the annotator at 60 fps
-// (32-38 actions a frame, against 6-8 learning one; docs/labelling.md, "A GPDM from another flight").
+// are learned from the labelled frames as without one. A GPDM of another flight misled the annotator (18-38
+// actions a frame, against 6-10 learning one; docs/labelling.md, "A GPDM from another flight").
 class OnlinePrior {
  public:
   explicit OnlinePrior(OnlinePriorOptions options, std::shared_ptr<const filter::RotationPrior> given = nullptr);

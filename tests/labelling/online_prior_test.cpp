@@ -149,6 +149,7 @@ TEST(OnlinePrior, RefusesBadOptionsByName) {
   EXPECT_FALSE((OnlinePriorOptions{.first_fit_frames = 40, .max_fit_frames = 39}.Check().ok()));
   EXPECT_FALSE(OnlinePriorOptions{.validation_frames = -1}.Check().ok());
   EXPECT_FALSE(OnlinePriorOptions{.max_validation_error_ratio = 0}.Check().ok());
+  EXPECT_FALSE(OnlinePriorOptions{.max_given_error_ratio = 0}.Check().ok());
   EXPECT_FALSE(OnlinePriorOptions{.max_given_normalised_error = 0}.Check().ok());
 }
 
@@ -202,6 +203,26 @@ TEST(OnlinePrior, PredictionErrorsAreZeroForTheTruthAndEqualForConstantVelocity)
   EXPECT_EQ(PredictionErrors(oracle, poses, 10).predictions, static_cast<int>(poses.frames.size()) - 10 - 2);
 }
 
+// Halfway between the truth and constant velocity: half constant velocity's error, claiming `variance`.
+class HalfwayPrior : public filter::RotationPrior {
+ public:
+  HalfwayPrior(const FlightScene& scene, double variance) : oracle_(scene), velocity_(oracle_.dofs(), variance) {}
+  std::string Describe() const override { return "halfway"; }
+  const std::vector<int>& dofs() const override { return oracle_.dofs(); }
+  Eigen::VectorXd InitialState(int frame, const Eigen::VectorXd& q) const override {
+    return velocity_.InitialState(frame, q);
+  }
+  filter::PriorPrediction Predict(int frame, const Eigen::VectorXd& q, const Eigen::VectorXd& before) const override {
+    filter::PriorPrediction p = velocity_.Predict(frame, q, before);
+    p.rotations = 0.5 * (p.rotations + oracle_.Predict(frame, q, before).rotations);
+    return p;
+  }
+
+ private:
+  OraclePrior oracle_;
+  VelocityPrior velocity_;
+};
+
 TEST(OnlinePrior, PredictionErrorsWeighAPriorsErrorsByTheVarianceItClaims) {
   const FlightScene scene = MakeFlightScene({.cameras = 2, .seconds = 0.2});
   const FilteredPoses poses = TruePoses(scene);
@@ -234,9 +255,9 @@ TEST(OnlinePrior, AGivenPriorIsCheckedOnceTheValidationFramesAreLabelledAndDropp
   };
   const Case cases[] = {
       {std::make_shared<OraclePrior>(scene), nullptr},
-      {std::make_shared<VelocityPrior>(dofs, 4 * cv * cv), nullptr},        // constant velocity, honest about it
-      {std::make_shared<VelocityPrior>(dofs, 1e-6), "variance it claims"},  // the same, overconfident
-      {std::make_shared<VelocityPrior>(dofs, 1e3, 10), "worse than constant velocity"},
+      {std::make_shared<HalfwayPrior>(scene, cv * cv), nullptr},            // better, and honest about it
+      {std::make_shared<HalfwayPrior>(scene, 1e-6), "variance it claims"},  // the same, overconfident
+      {std::make_shared<VelocityPrior>(dofs, 1e3, 1.5), "worse than constant velocity"},
   };
   for (const Case& c : cases) {
     OnlinePrior online(options, c.prior);
@@ -259,6 +280,34 @@ TEST(OnlinePrior, AGivenPriorIsCheckedOnceTheValidationFramesAreLabelledAndDropp
   unchecked.validation_frames = 0;
   OnlinePrior trusting(unchecked, std::make_shared<VelocityPrior>(dofs, 1e-6));
   EXPECT_TRUE(trusting.KeepGiven(TruePoses(scene)));
+}
+
+// A wing that stops flapping after frame 12: the flight's own prior passes its first check at 10 labelled frames,
+// is not checked again until 10 frames later, and then fails (constant velocity predicts a still wing exactly).
+TEST(OnlinePrior, AGivenPriorIsCheckedAgainEveryRefitFramesAndDroppedWhenItFailsLater) {
+  const FlightScene scene = MakeFlightScene({.cameras = 2, .seconds = 0.3});
+  FilteredPoses stopping = TruePoses(scene);
+  for (Eigen::Index f = 13; f < stopping.poses.rows(); ++f) stopping.poses.row(f) = stopping.poses.row(12);
+  const OnlinePriorOptions options{.model = filter::RotationModel::kGpdm};
+  ASSERT_EQ(options.validation_frames + 2, 10);
+  ASSERT_EQ(options.refit_every_frames, 10);
+  const auto first = [&](int frames) {
+    FilteredPoses poses = stopping;
+    poses.frames.resize(static_cast<size_t>(frames));
+    poses.poses.conservativeResize(frames, Eigen::NoChange);
+    return poses;
+  };
+  OnlinePrior online(options, std::make_shared<OraclePrior>(scene));
+  EXPECT_TRUE(online.KeepGiven(first(10)));
+  EXPECT_FALSE(CheckGivenPrior(OraclePrior(scene), options, first(19)).ok()) << "it would fail now";
+  EXPECT_TRUE(online.KeepGiven(first(19))) << "but is not due before 20";
+  EXPECT_TRUE(online.given());
+  EXPECT_FALSE(online.KeepGiven(first(20)));
+  ASSERT_TRUE(online.given_dropped());
+  EXPECT_EQ(online.given_dropped()->labelled_frames, 20);
+  EXPECT_NE(online.given_dropped()->description.find("the latest 8 of 20 labelled frames worse than constant velocity"),
+            std::string::npos)
+      << online.given_dropped()->description;
 }
 
 // In the session: the given prior guides until its check fails, then constant velocity does.
