@@ -113,6 +113,14 @@ util::Expected<std::shared_ptr<const filter::RotationPrior>> Fit(
   return std::shared_ptr<const filter::RotationPrior>(*prior);
 }
 
+// "0.115 against 0.046 rad RMS, a frame ahead; at most 2 times is taken": why a prior predicts too badly.
+std::string AgainstConstantVelocity(const OneFrameAheadErrors& errors, double max_ratio) {
+  char text[128];
+  std::snprintf(text, sizeof text, "%.3f against %.3f rad RMS, a frame ahead; at most %g times is taken",
+                errors.prior_rms, errors.constant_velocity_rms, max_ratio);
+  return text;
+}
+
 // Fitted without the latest validation_frames, the prior must predict them with at most max_validation_error_ratio
 // times the RMS error of constant velocity.
 util::Status Validate(const kinematics::Skeleton& skeleton, const OnlinePriorOptions& options,
@@ -128,11 +136,8 @@ util::Status Validate(const kinematics::Skeleton& skeleton, const OnlinePriorOpt
   const OneFrameAheadErrors errors = PredictionErrors(**trial, poses, rows - options.validation_frames);
   if (errors.predictions == 0 || errors.prior_rms <= options.max_validation_error_ratio * errors.constant_velocity_rms)
     return util::Ok{};
-  char rms[128];
-  std::snprintf(rms, sizeof rms, "%.3f against %.3f rad RMS, a frame ahead; at most %g times is taken",
-                errors.prior_rms, errors.constant_velocity_rms, options.max_validation_error_ratio);
   return util::Error{validating + (*trial)->Describe() + ", fitted without them, predicts them worse than constant " +
-                     "velocity (" + rms + ")"};
+                     "velocity (" + AgainstConstantVelocity(errors, options.max_validation_error_ratio) + ")"};
 }
 
 }  // namespace
@@ -172,16 +177,13 @@ util::Status CheckGivenPrior(const filter::RotationPrior& prior, const OnlinePri
   if (!worse && !overconfident) return util::Ok{};
   const std::string latest = " the latest " + std::to_string(options.validation_frames) + " of " +
                              std::to_string(all_poses.frames.size()) + " labelled frames";
-  char text[256];
   if (worse)
-    std::snprintf(text, sizeof text,
-                  "it predicts%s worse than constant velocity (%.3f against %.3f rad RMS, a "
-                  "frame ahead; at most %g times is taken)",
-                  latest.c_str(), errors.prior_rms, errors.constant_velocity_rms, options.max_given_error_ratio);
-  else
-    std::snprintf(text, sizeof text, "its errors on%s are %.1f times the variance it claims (at most %g is taken)",
-                  latest.c_str(), errors.prior_normalised, options.max_given_normalised_error);
-  return util::Error{text};
+    return util::Error{"it predicts" + latest + " worse than constant velocity (" +
+                       AgainstConstantVelocity(errors, options.max_given_error_ratio) + ")"};
+  char text[128];
+  std::snprintf(text, sizeof text, "%.1f times the variance it claims (at most %g is taken)", errors.prior_normalised,
+                options.max_given_normalised_error);
+  return util::Error{"its errors on" + latest + " are " + text};
 }
 
 OnlinePrior::OnlinePrior(OnlinePriorOptions options, std::shared_ptr<const filter::RotationPrior> given)

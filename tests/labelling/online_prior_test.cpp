@@ -235,9 +235,8 @@ TEST(OnlinePrior, PredictionErrorsWeighAPriorsErrorsByTheVarianceItClaims) {
   }
 }
 
-// Labelled frames so far: the flight's true poses up to `frames`.
-FilteredPoses FirstPoses(const FlightScene& scene, int frames) {
-  FilteredPoses poses = TruePoses(scene);
+// Labelled frames so far: the first `frames` of the poses.
+FilteredPoses FirstPoses(FilteredPoses poses, int frames) {
   poses.frames.resize(static_cast<size_t>(frames));
   poses.poses.conservativeResize(frames, Eigen::NoChange);
   return poses;
@@ -261,9 +260,10 @@ TEST(OnlinePrior, AGivenPriorIsCheckedOnceTheValidationFramesAreLabelledAndDropp
   };
   for (const Case& c : cases) {
     OnlinePrior online(options, c.prior);
-    EXPECT_TRUE(online.KeepGiven(FirstPoses(scene, first_check - 1))) << c.prior->Describe() << ": too early to tell";
+    EXPECT_TRUE(online.KeepGiven(FirstPoses(TruePoses(scene), first_check - 1)))
+        << c.prior->Describe() << ": too early to tell";
     EXPECT_TRUE(online.given());
-    const bool kept = online.KeepGiven(FirstPoses(scene, first_check));
+    const bool kept = online.KeepGiven(FirstPoses(TruePoses(scene), first_check));
     EXPECT_EQ(kept, c.dropped_because == nullptr);
     EXPECT_EQ(online.given() != nullptr, kept);
     if (kept) {
@@ -291,18 +291,12 @@ TEST(OnlinePrior, AGivenPriorIsCheckedAgainEveryRefitFramesAndDroppedWhenItFails
   const OnlinePriorOptions options{.model = filter::RotationModel::kGpdm};
   ASSERT_EQ(options.validation_frames + 2, 10);
   ASSERT_EQ(options.refit_every_frames, 10);
-  const auto first = [&](int frames) {
-    FilteredPoses poses = stopping;
-    poses.frames.resize(static_cast<size_t>(frames));
-    poses.poses.conservativeResize(frames, Eigen::NoChange);
-    return poses;
-  };
   OnlinePrior online(options, std::make_shared<OraclePrior>(scene));
-  EXPECT_TRUE(online.KeepGiven(first(10)));
-  EXPECT_FALSE(CheckGivenPrior(OraclePrior(scene), options, first(19)).ok()) << "it would fail now";
-  EXPECT_TRUE(online.KeepGiven(first(19))) << "but is not due before 20";
+  EXPECT_TRUE(online.KeepGiven(FirstPoses(stopping, 10)));
+  EXPECT_FALSE(CheckGivenPrior(OraclePrior(scene), options, FirstPoses(stopping, 19)).ok()) << "it would fail now";
+  EXPECT_TRUE(online.KeepGiven(FirstPoses(stopping, 19))) << "but is not due before 20";
   EXPECT_TRUE(online.given());
-  EXPECT_FALSE(online.KeepGiven(first(20)));
+  EXPECT_FALSE(online.KeepGiven(FirstPoses(stopping, 20)));
   ASSERT_TRUE(online.given_dropped());
   EXPECT_EQ(online.given_dropped()->labelled_frames, 20);
   EXPECT_NE(online.given_dropped()->description.find("the latest 8 of 20 labelled frames worse than constant velocity"),
